@@ -1,0 +1,55 @@
+#pragma once
+// A scene: the cloth's description and the components that act on it, in order, plus the
+// timeline of events. What YAML loads and saves, and what a Simulation runs.
+
+#include <weft/ClothSpec.h>
+#include <weft/Collider.h>
+#include <weft/Component.h>
+#include <weft/Constraint.h>
+#include <weft/Force.h>
+#include <weft/Integrator.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace weft {
+
+// `events: [{at: 2.0, do: pins.release, args: {...}}]`
+struct SceneEvent {
+    double at = 0;           // simulated seconds
+    std::string component;   // component name
+    std::string action;
+    ActionArgs args;
+};
+
+class Scene {
+public:
+    std::string name = "Untitled";
+    ClothSpec cloth;
+    std::filesystem::path file;  // the YAML it came from; relative paths resolve against it
+
+    std::shared_ptr<Integrator> integrator;
+    std::vector<std::shared_ptr<Force>> forces;
+    std::vector<std::shared_ptr<Collider>> colliders;
+    std::vector<std::shared_ptr<Constraint>> constraints;
+    std::vector<SceneEvent> events;
+
+    // The folder that relative paths of this scene resolve against.
+    std::filesystem::path baseDirectory() const;
+
+    // Integrator, forces, colliders, constraints, in that order.
+    std::vector<Component*> components() const;
+    // By name; "integrator" also names the integrator. nullptr when there is none.
+    Component* find(const std::string& name) const;
+
+    // `--set NAME.PARAM=VALUE`: parses and sets; throws ParameterError naming what is wrong.
+    void setFromAssignment(const std::string& assignment);
+
+    // Problems that keep the scene from running: no integrator, duplicate component names,
+    // events naming unknown components or actions. Empty when the scene is sound.
+    std::vector<std::string> problems() const;
+};
+
+}  // namespace weft

@@ -1,0 +1,43 @@
+# The QtTest suite. Every tests/<area>/test_<name>.cpp is one test executable, registered
+# with CTest as <area>.<name>. Framework and plugin tests are GUI-less.
+find_package(Qt6 REQUIRED COMPONENTS Core Test)
+
+# Plugins that exist only to test the registry: built apart from the standard plugins so
+# that no default search ever finds them.
+set(WEFT_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/fakeplugins)
+add_subdirectory(fakeplugins)
+
+file(GLOB WEFT_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(weft_test_support STATIC ${WEFT_TEST_SUPPORT_SOURCES})
+target_include_directories(weft_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(weft_test_support PUBLIC weft Qt6::Core Qt6::Test)
+target_compile_definitions(weft_test_support PUBLIC
+  WEFT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  WEFT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  WEFT_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  WEFT_TEST_PLUGIN_DIR="${WEFT_TEST_PLUGIN_DIR}"
+  WEFT_CLI_PATH="$<TARGET_FILE:weft_cli>")
+weft_set_warnings(weft_test_support)
+
+# weft_add_test(AREA NAME SOURCE): one QtTest executable registered with CTest.
+function(weft_add_test area name source)
+  set(target weft_test_${area}_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE weft_test_support)
+  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+  weft_set_warnings(${target})
+  add_test(NAME ${area}.${name} COMMAND ${target})
+  set_tests_properties(${area}.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # Tests that drive the command line or load plugins need them built first.
+  add_dependencies(${target} weft_cli)
+endfunction()
+
+file(GLOB_RECURSE WEFT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)
+foreach(source IN LISTS WEFT_TEST_SOURCES)
+  get_filename_component(folder ${source} DIRECTORY)
+  file(RELATIVE_PATH area ${CMAKE_CURRENT_SOURCE_DIR} ${folder})
+  string(REPLACE "/" "_" area ${area})
+  get_filename_component(name ${source} NAME_WE)
+  string(REGEX REPLACE "^test_" "" name ${name})
+  weft_add_test(${area} ${name} ${source})
+endforeach()
