@@ -24,6 +24,8 @@ function(weft_add_plugin name)
   if(COMMAND weft_set_warnings)
     weft_set_warnings(${name})
   endif()
+  # Lets the test suite build every plugin before the tests that load them.
+  set_property(GLOBAL APPEND PROPERTY WEFT_PLUGIN_TARGETS ${name})
   if(NOT WEFT_PLUGIN_NO_INSTALL)
     install(TARGETS ${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/weft/plugins)
   endif()

@@ -24,12 +24,14 @@ function(weft_add_test area name source)
   set(target weft_test_${area}_${name})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE weft_test_support)
-  set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
+  set_target_properties(${target} PROPERTIES AUTOMOC ON
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
   weft_set_warnings(${target})
   add_test(NAME ${area}.${name} COMMAND ${target})
   set_tests_properties(${area}.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
   # Tests that drive the command line or load plugins need them built first.
-  add_dependencies(${target} weft_cli)
+  get_property(plugins GLOBAL PROPERTY WEFT_PLUGIN_TARGETS)
+  add_dependencies(${target} weft_cli ${plugins})
 endfunction()
 
 file(GLOB_RECURSE WEFT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.cpp)

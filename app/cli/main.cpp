@@ -1,1 +1,52 @@
-int main() { return 0; }
+// weft: the command line. `weft run`, `weft validate`, `weft plugins`.
+
+#include "Commands.h"
+#include "ExitCodes.h"
+
+#include <weft/Version.h>
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage =
+    "usage: weft <command> [options]\n"
+    "\n"
+    "commands:\n"
+    "  run SCENE.yaml [--duration S | --steps N] [--set NAME.PARAM=VALUE]...\n"
+    "                 [--export DIR [--every K]] [--stats FILE.csv] [--threads T] [--quiet]\n"
+    "                 simulate a scene headless and print a summary\n"
+    "  validate SCENE.yaml   check a scene and list every error with file:line:column\n"
+    "  plugins [--json]      list plugin files, their status, and every component type\n"
+    "\n"
+    "every command accepts --plugin-dir DIR (repeatable), searched before WEFT_PLUGIN_PATH\n"
+    "and the standard plugin directory.\n"
+    "\n"
+    "exit codes: 0 success, 1 the simulation failed, 2 bad input\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        std::cerr << kUsage;
+        return weft::cli::kExitBadInput;
+    }
+    const std::string command = args.front();
+    args.erase(args.begin());
+    if (command == "run") return weft::cli::runCommand(args);
+    if (command == "validate") return weft::cli::validateCommand(args);
+    if (command == "plugins") return weft::cli::pluginsCommand(args);
+    if (command == "--help" || command == "-h" || command == "help") {
+        std::cout << kUsage;
+        return weft::cli::kExitSuccess;
+    }
+    if (command == "--version") {
+        std::cout << "weft " << WEFT_VERSION_STRING << "\n";
+        return weft::cli::kExitSuccess;
+    }
+    std::cerr << "weft: unknown command '" << command << "'\n\n" << kUsage;
+    return weft::cli::kExitBadInput;
+}

@@ -1,5 +1,6 @@
 #include <weft/Cloth.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <sstream>
 

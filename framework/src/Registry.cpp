@@ -30,9 +30,10 @@ struct Registry::Library {
 };
 
 struct Registry::Entry {
+    // First, so that it is destroyed last: the factory in `info` is code of the library.
+    std::shared_ptr<Library> library;  // null for built-in types
     ComponentInfo info;
-    std::string origin;                 // plugin file, or "built-in"
-    std::shared_ptr<Library> library;   // null for built-in types
+    std::string origin;                // plugin file, or "built-in"
 };
 
 Registry::Registry() = default;
@@ -165,7 +166,7 @@ const PluginFileInfo& Registry::loadFile(const std::filesystem::path& file) {
     }
     for (ComponentInfo& info : staging.infos) {
         record.types.push_back(info.type);
-        entries_.push_back(std::make_unique<Entry>(Entry{std::move(info), canonical.string(), library}));
+        entries_.push_back(std::make_unique<Entry>(Entry{library, std::move(info), canonical.string()}));
     }
     return finish(PluginStatus::Loaded, "");
 }
@@ -174,7 +175,7 @@ void Registry::addBuiltin(ComponentInfo info, const std::string& origin) {
     if (!isSnakeCase(info.type)) throw std::invalid_argument("type name '" + info.type + "' is not snake_case");
     if (find(info.type))
         throw std::invalid_argument("type '" + info.type + "' is already provided by " + originOf(info.type));
-    entries_.push_back(std::make_unique<Entry>(Entry{std::move(info), origin, nullptr}));
+    entries_.push_back(std::make_unique<Entry>(Entry{nullptr, std::move(info), origin}));
 }
 
 std::vector<const ComponentInfo*> Registry::components() const {

@@ -10,3 +10,4 @@ weft_add_plugin(fake_throwing fake_throwing.cpp)
 add_library(not_a_plugin MODULE not_a_plugin.cpp)
 set_target_properties(not_a_plugin PROPERTIES PREFIX "" OUTPUT_NAME "weft_not_a_plugin"
   LIBRARY_OUTPUT_DIRECTORY ${WEFT_TEST_PLUGIN_DIR})
+set_property(GLOBAL APPEND PROPERTY WEFT_PLUGIN_TARGETS not_a_plugin)

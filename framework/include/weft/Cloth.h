@@ -66,6 +66,11 @@ struct Cloth {
     // Springs removed since the cloth was built (tearing).
     std::size_t removedSprings = 0;
 
+    // Set by the grid builder (0 otherwise), so that selectors such as "the top corners"
+    // can name grid vertices: vertex (row, col) is row * gridCols + col.
+    int gridRows = 0;
+    int gridCols = 0;
+
     std::size_t particleCount() const { return x.size(); }
 
     // Sizes every per-particle array for n particles: zero velocity and force, unit mass.

@@ -5,6 +5,7 @@
 // loops; parameter values are double so that reflection, YAML and the editor never round.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products, used by every geometric component
 #include <cstdint>
 
 namespace weft {

@@ -1,0 +1,27 @@
+#pragma once
+// The rows that `weft run --stats FILE.csv` writes: one per exported frame.
+
+#include <weft/Simulation.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace weft::cli {
+
+class StatsTable {
+public:
+    // Measures the simulation as it is now and keeps a row.
+    void record(const Simulation& simulation, int frame);
+    // Writes the header and every row atomically; throws std::runtime_error naming the file.
+    void write(const std::filesystem::path& file) const;
+    bool empty() const { return rows_.empty(); }
+
+private:
+    std::vector<std::string> rows_;
+};
+
+// The potential energy of every conservative force of the scene, J.
+double potentialEnergy(const Simulation& simulation);
+
+}  // namespace weft::cli

@@ -1,0 +1,18 @@
+# The report's figure 3: the curtain hangs, then at t = 1 s its pins get their mass back
+# (the report's key `p`) and it falls onto the report's ground, y = -10, where the seed's
+# rule stops every particle that reaches it.
+weft: 1
+name: Falling curtain
+cloth:
+  grid: {rows: 32, cols: 32, width: 2.0, height: 2.0, origin: [-1, 0, 0], plane: xy}
+  mass: 1.0
+integrator: {type: semi_implicit_euler, dt: 0.00025, viscosity: 0.9998}
+forces:
+  - {type: springs}
+  - {type: gravity}
+colliders:
+  - {type: plane, point: [0, -10, 0], normal: [0, 1, 0], response: seed}
+constraints:
+  - {type: pins, select: top_corners}
+events:
+  - {at: 1.0, do: pins.release}

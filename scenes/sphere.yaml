@@ -1,0 +1,13 @@
+# A square cloth dropped onto a sphere: it drapes over it and slides into folds.
+weft: 1
+name: Drape over a sphere
+cloth:
+  grid: {rows: 40, cols: 40, width: 2.0, height: 2.0, origin: [-1, 0.3, -1], plane: xz}
+  mass: 0.8
+integrator: {type: semi_implicit_euler, dt: 0.0002, viscosity: 0.9998}
+forces:
+  - {type: springs}
+  - {type: gravity}
+colliders:
+  - {type: sphere, center: [0, -0.6, 0], radius: 0.6, response: contact, mu: 0.4, thickness: 0.01}
+  - {type: plane, point: [0, -1.2, 0], normal: [0, 1, 0], response: contact, mu: 0.6}

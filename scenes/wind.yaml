@@ -1,0 +1,18 @@
+# A flag pinned along its left edge (column 0: vertices r * 24) in a gusty wind along +x.
+weft: 1
+name: Flag in gusty wind
+cloth:
+  grid: {rows: 16, cols: 24, width: 1.5, height: 1.0, origin: [0, 2.0, 0], plane: xy}
+  mass: 0.3
+  springs:
+    structural: {stiffness: 800, damping: 0.3}
+    shear: {stiffness: 400, damping: 0.3}
+    bend: {stiffness: 20, damping: 0.05}
+integrator: {type: semi_implicit_euler, dt: 0.0005, viscosity: 0.9995}
+forces:
+  - {type: springs}
+  - {type: gravity}
+  - {type: wind, force: [0.004, 0, 0.001], gust_amplitude: 0.003, gust_frequency: 0.7}
+  - {type: air_drag, coefficient: 0.001}
+constraints:
+  - {type: pins, vertices: [0, 24, 48, 72, 96, 120, 144, 168, 192, 216, 240, 264, 288, 312, 336, 360]}
