@@ -4,6 +4,10 @@ name: Drape over a sphere
 cloth:
   grid: {rows: 40, cols: 40, width: 2.0, height: 2.0, origin: [-1, 0.3, -1], plane: xz}
   mass: 0.8
+  springs:
+    structural: {stiffness: 1000, damping: 0.05}
+    shear: {stiffness: 500, damping: 0.05}
+    bend: {stiffness: 50, damping: 0.01}
 integrator: {type: semi_implicit_euler, dt: 0.0002, viscosity: 0.9998}
 forces:
   - {type: springs}

@@ -5,10 +5,10 @@ cloth:
   grid: {rows: 16, cols: 24, width: 1.5, height: 1.0, origin: [0, 2.0, 0], plane: xy}
   mass: 0.3
   springs:
-    structural: {stiffness: 800, damping: 0.3}
-    shear: {stiffness: 400, damping: 0.3}
-    bend: {stiffness: 20, damping: 0.05}
-integrator: {type: semi_implicit_euler, dt: 0.0005, viscosity: 0.9995}
+    structural: {stiffness: 800, damping: 0.05}
+    shear: {stiffness: 400, damping: 0.05}
+    bend: {stiffness: 20, damping: 0.01}
+integrator: {type: semi_implicit_euler, dt: 0.00025, viscosity: 0.9998}
 forces:
   - {type: springs}
   - {type: gravity}

@@ -1,8 +1,10 @@
 // Particle masses from the scene's mass mode.
 //
-// Lumped area: each triangle gives a third of its area to each corner, so a particle
-// carries the cloth that surrounds it and a refined region is not heavier than a coarse one
-// of the same size. Sums run in double so that a large cloth's total stays exact to float.
+// Lumped area: a particle carries the cloth that surrounds it, so a refined region is not
+// heavier than a coarse one of the same size. On a grid each quad gives a quarter of its
+// area to each of its corners (the four corners of the cloth weigh alike, whichever way the
+// quads are split into triangles); elsewhere each triangle gives a third of its area to
+// each corner. Sums run in double so that a large cloth's total stays exact to float.
 
 #include <weft/ClothBuilder.h>
 
@@ -15,7 +17,29 @@ namespace weft {
 
 namespace {
 
+bool isIntactGrid(const Cloth& cloth) {
+    return cloth.gridRows >= 2 && cloth.gridCols >= 2 &&
+           std::size_t(cloth.gridRows) * std::size_t(cloth.gridCols) == cloth.particleCount();
+}
+
+std::vector<double> gridLumpedAreas(const Cloth& cloth) {
+    std::vector<double> area(cloth.particleCount(), 0.0);
+    const int cols = cloth.gridCols;
+    for (int r = 0; r + 1 < cloth.gridRows; ++r) {
+        for (int c = 0; c + 1 < cols; ++c) {
+            const Index a = r * cols + c, b = a + 1, d = a + cols + 1, e = a + cols;
+            // Half the cross product of the diagonals: the area of a planar quad.
+            const Vec3d ad = cloth.x[d].cast<double>() - cloth.x[a].cast<double>();
+            const Vec3d eb = cloth.x[b].cast<double>() - cloth.x[e].cast<double>();
+            const double quarter = 0.5 * ad.cross(eb).norm() / 4.0;
+            for (Index corner : {a, b, d, e}) area[corner] += quarter;
+        }
+    }
+    return area;
+}
+
 std::vector<double> lumpedAreas(const Cloth& cloth) {
+    if (isIntactGrid(cloth)) return gridLumpedAreas(cloth);
     std::vector<double> area(cloth.particleCount(), 0.0);
     for (std::size_t t = 0; t < cloth.triangles.size(); ++t) {
         const auto& tri = cloth.triangles.v[t];

@@ -255,27 +255,20 @@ private slots:
     }
 
     void totalMassSplitByLumpedArea() {
-        // Each triangle has area 1/2 and gives 1/6 m^2 to each corner. Counting triangles per
-        // vertex in the diagonal a-d layout:
-        //   interior vertex: a of one quad (2), d of one (2), b of one (1), c of one (1) -> 6
-        //                    triangles -> 1 m^2;
-        //   edge vertex (not a corner): e.g. top edge = a (2) + b (1) -> 3 -> 1/2 m^2, and
-        //                    likewise on every side;
-        //   corners: top-left is a (2) -> 1/3, top-right is b (1) -> 1/6, bottom-left is
-        //                    c (1) -> 1/6, bottom-right is d (2) -> 1/3.
-        // The four corners together hold 1 m^2, so a corner averages 1/4 of an interior
-        // vertex (the quad-lumping figure), split 1/3 : 1/6 by the diagonal.
-        // Sum: 2 interior * 1 + 6 edge * 1/2 + 1 = 6 m^2 = 3 m x 2 m. With 12 kg the cloth
-        // weighs 2 kg/m^2: interior 2 kg, edge 1 kg, corners 2/3 and 1/3 kg.
+        // On a grid each 1 m^2 quad gives 1/4 m^2 to each of its four corners:
+        //   interior vertex: 4 quads -> 1 m^2; edge vertex (not a corner): 2 quads -> 1/2 m^2;
+        //   corner: 1 quad -> 1/4 m^2, the same for all four corners.
+        // Sum: 2 interior * 1 + 6 edge * 1/2 + 4 * 1/4 = 6 m^2 = 3 m x 2 m. With 12 kg the
+        // cloth weighs 2 kg/m^2: interior 2 kg, edge 1 kg, corners 1/2 kg.
         const GridSpec grid = referenceGrid();
         Cloth cloth = buildGridGeometry(grid);
         MassSpec mass;
         mass.mode = MassSpec::Mode::Total;
         mass.value = 12;
         assignMasses(cloth, mass);
-        const double expected[12] = {2.0 / 3, 1, 1, 1.0 / 3,  //
-                                     1,       2, 2, 1,        //
-                                     1.0 / 3, 1, 1, 2.0 / 3};
+        const double expected[12] = {0.5, 1, 1, 0.5,  //
+                                     1,   2, 2, 1,    //
+                                     0.5, 1, 1, 0.5};
         double sum = 0;
         for (int p = 0; p < 12; ++p) {
             QVERIFY2(near(cloth.mass[p], expected[p]), qPrintable(QString::number(p)));
@@ -283,12 +276,12 @@ private slots:
             sum += cloth.mass[p];
         }
         QVERIFY(near(sum, 12.0, 1e-5));
-        const double corners = cloth.mass[0] + cloth.mass[3] + cloth.mass[8] + cloth.mass[11];
-        QVERIFY(near(corners / 4, cloth.mass[5] / 4));
+        // A corner weighs a quarter of an interior vertex.
+        QVERIFY(near(cloth.mass[0], cloth.mass[5] / 4));
     }
 
     void densityMasses() {
-        // 0.5 kg/m^2 times the lumped areas above: interior 0.5, edge 0.25, corners 1/6, 1/12.
+        // 0.5 kg/m^2 times the lumped areas above: interior 0.5, edge 0.25, corners 0.125.
         Cloth cloth = buildGridGeometry(referenceGrid());
         MassSpec mass;
         mass.mode = MassSpec::Mode::Density;
@@ -298,9 +291,9 @@ private slots:
         QVERIFY(near(cloth.mass[6], 0.5));
         QVERIFY(near(cloth.mass[1], 0.25));
         QVERIFY(near(cloth.mass[4], 0.25));
-        QVERIFY(near(cloth.mass[0], 1.0 / 6));
-        QVERIFY(near(cloth.mass[3], 1.0 / 12));
-        QVERIFY(near(cloth.mass[11], 1.0 / 6));
+        QVERIFY(near(cloth.mass[0], 0.125));
+        QVERIFY(near(cloth.mass[3], 0.125));
+        QVERIFY(near(cloth.mass[11], 0.125));
         double sum = 0;
         for (Real m : cloth.mass) sum += m;
         QVERIFY(near(sum, 0.5 * 6, 1e-5));  // density * 6 m^2
@@ -327,7 +320,10 @@ private slots:
     void orphanVertexGetsTheMeanMass() {
         // The 12 grid vertices hold 6 m^2, a mean of 1/2 m^2; an extra particle on no
         // triangle gets that mean, so the cloth counts 6.5 m^2. 13 kg over 6.5 m^2 is
-        // 2 kg/m^2: the orphan weighs 1 kg and the grid keeps the masses above.
+        // 2 kg/m^2: the orphan weighs 1 kg. With a particle beyond its rows and columns the
+        // cloth is no plain grid, so the triangle rule lumps it: each triangle (1/2 m^2) gives
+        // 1/6 m^2 to each corner; the top-left vertex is on two triangles (the a-d diagonal
+        // layout), 1/3 m^2 -> 2/3 kg; an interior vertex is on six, 1 m^2 -> 2 kg.
         Cloth cloth = buildGridGeometry(referenceGrid());
         cloth.addParticle(Vec3(10, 10, 10), 1);
         MassSpec mass;

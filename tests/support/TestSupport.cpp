@@ -14,6 +14,11 @@ std::unique_ptr<Registry> standardRegistry() {
     return registry;
 }
 
+Registry& plugins() {
+    static const std::unique_ptr<Registry> registry = standardRegistry();
+    return *registry;
+}
+
 CliResult runCli(const QStringList& arguments, int timeoutMs) {
     QProcess process;
     process.start(QString::fromUtf8(WEFT_CLI_PATH), arguments);

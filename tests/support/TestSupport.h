@@ -17,6 +17,8 @@ std::string scenePath(const std::string& name);
 
 // A registry with the standard plugins of this build loaded (lib/weft/plugins).
 std::unique_ptr<Registry> standardRegistry();
+// One standard registry shared by a whole test program, loaded on first use.
+Registry& plugins();
 
 struct CliResult {
     int exitCode = -1;

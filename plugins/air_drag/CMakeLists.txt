@@ -1,0 +1,1 @@
+weft_add_plugin(air_drag AirDrag.cpp Plugin.cpp)

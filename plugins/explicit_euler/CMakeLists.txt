@@ -1,0 +1,1 @@
+weft_add_plugin(explicit_euler ExplicitEuler.cpp Plugin.cpp)

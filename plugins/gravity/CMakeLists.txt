@@ -1,0 +1,1 @@
+weft_add_plugin(gravity Gravity.cpp Plugin.cpp)

@@ -1,0 +1,255 @@
+#include "Pins.h"
+
+#include <algorithm>
+#include <string>
+
+namespace weft {
+
+namespace {
+
+// A move is complete when the substep ends within this fraction of a substep of its end
+// time: accumulated float substeps never land exactly on `duration`, and one extra substep
+// at near-zero velocity would be a visible stutter.
+constexpr double kEndTolerance = 1e-3;
+
+ParamSpec argSpec(std::string name, ParamType type, ParamValue def, std::string unit,
+                  std::string help) {
+    ParamSpec spec;
+    spec.name = std::move(name);
+    spec.type = type;
+    spec.defaultValue = std::move(def);
+    spec.unit = std::move(unit);
+    spec.help = std::move(help);
+    return spec;
+}
+
+ParamSpec vertexArg(std::string help, std::int64_t min) {
+    ParamSpec spec = argSpec("vertex", ParamType::Int, std::int64_t(min), "", std::move(help));
+    spec.min = static_cast<double>(min);
+    return spec;
+}
+
+}  // namespace
+
+Pins::Pins() {
+    params()
+        .intList("vertices", vertices_, {})
+        .min(0)
+        .group("Pins")
+        .help("Indices of the vertices held fixed (mass 0).");
+    params()
+        .enumeration("select", select_, {"none", "top_corners", "top_row", "corners"}, Select::None)
+        .group("Pins")
+        .help("Grid vertices pinned besides the list: the top corners, the top row or all four "
+              "corners.");
+
+    addAction(Action{"release",
+                     "Gives every pin of this constraint its mass back: the cloth falls.",
+                     {},
+                     [this](ActionContext& context, const ActionArgs&) {
+                         release(context.cloth);
+                     }});
+    addAction(Action{"pin", "Pins one more vertex and adds it to the list.",
+                     {vertexArg("Index of the vertex to pin.", 0)},
+                     [this](ActionContext& context, const ActionArgs& args) {
+                         pinVertex(context.cloth, std::get<std::int64_t>(args.at("vertex")));
+                     }});
+    addAction(Action{"unpin", "Frees one pinned vertex (it gets its mass back) and removes it from "
+                              "the pins.",
+                     {vertexArg("Index of the pinned vertex to free.", 0)},
+                     [this](ActionContext& context, const ActionArgs& args) {
+                         unpinVertex(context.cloth, std::get<std::int64_t>(args.at("vertex")));
+                     }});
+
+    ParamSpec duration = argSpec("duration", ParamType::Real, 0.5, "s",
+                                 "Time the move takes; 0 jumps at once.");
+    duration.min = 0.0;
+    addAction(Action{
+        "move",
+        "Moves pins in a straight line at constant velocity, by an offset or to a target.",
+        {vertexArg("Pinned vertex to move; -1 moves every pin of this constraint together.", -1),
+         argSpec("offset", ParamType::Vec3, Vec3d(Vec3d::Zero()), "m",
+                 "Displacement, used unless to_target is set."),
+         argSpec("target", ParamType::Vec3, Vec3d(Vec3d::Zero()), "m",
+                 "Where the vertex (or the centroid of all pins) ends, used with to_target."),
+         argSpec("to_target", ParamType::Bool, false, "",
+                 "Move to `target` instead of by `offset`."),
+         duration},
+        [this](ActionContext& context, const ActionArgs& args) { move(context, args); }});
+}
+
+Index Pins::checkedVertex(const Cloth& cloth, std::int64_t vertex, const std::string& what) const {
+    const auto n = static_cast<std::int64_t>(cloth.particleCount());
+    if (vertex < 0 || vertex >= n) {
+        throw ParameterError(name() + "." + what + ": vertex " + std::to_string(vertex) +
+                             " is out of range: the cloth has " + std::to_string(n) +
+                             " particles (0 to " + std::to_string(n - 1) + ")");
+    }
+    return static_cast<Index>(vertex);
+}
+
+std::vector<Index> Pins::resolveVertices(const Cloth& cloth) const {
+    std::vector<Index> result;
+    std::vector<char> taken(cloth.particleCount(), 0);
+    const auto add = [&](Index p) {
+        if (!taken[p]) {
+            taken[p] = 1;
+            result.push_back(p);
+        }
+    };
+    for (std::int64_t vertex : vertices_) add(checkedVertex(cloth, vertex, "vertices"));
+    if (select_ == Select::None) return result;
+
+    const int rows = cloth.gridRows, cols = cloth.gridCols;
+    if (rows <= 0 || cols <= 0 ||
+        static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) != cloth.particleCount()) {
+        throw ParameterError(name() + ".select: '" + params().getString("select") +
+                             "' names grid vertices, but the cloth is not a grid (" +
+                             std::to_string(cloth.particleCount()) +
+                             " particles, no rows and columns); list them in `vertices` instead");
+    }
+    const auto at = [cols](int r, int c) { return static_cast<Index>(r * cols + c); };
+    switch (select_) {
+    case Select::None: break;
+    case Select::TopCorners:
+        add(at(0, 0));
+        add(at(0, cols - 1));
+        break;
+    case Select::TopRow:
+        for (int c = 0; c < cols; ++c) add(at(0, c));
+        break;
+    case Select::Corners:
+        add(at(0, 0));
+        add(at(0, cols - 1));
+        add(at(rows - 1, 0));
+        add(at(rows - 1, cols - 1));
+        break;
+    }
+    return result;
+}
+
+void Pins::attach(Cloth& cloth) {
+    std::vector<Index> wanted = resolveVertices(cloth);  // throws before anything changes
+    // A reattach after the list changed must free what is no longer named. On a freshly
+    // built cloth these particles are free already and unpin() leaves them as they are.
+    std::vector<char> keep(cloth.particleCount(), 0);
+    for (Index p : wanted) keep[p] = 1;
+    for (Index p : pinned_)
+        if (static_cast<std::size_t>(p) < cloth.particleCount() && !keep[p]) cloth.unpin(p);
+    for (Index p : wanted) cloth.pin(p);
+    pinned_ = std::move(wanted);
+    motions_.clear();
+}
+
+bool Pins::holds(Index particle) const {
+    return std::find(pinned_.begin(), pinned_.end(), particle) != pinned_.end();
+}
+
+void Pins::dropMotion(Index particle) {
+    std::erase_if(motions_, [particle](const Motion& m) { return m.particle == particle; });
+}
+
+void Pins::release(Cloth& cloth) {
+    for (Index p : pinned_)
+        if (static_cast<std::size_t>(p) < cloth.particleCount()) cloth.unpin(p);
+    pinned_.clear();
+    motions_.clear();
+}
+
+void Pins::pinVertex(Cloth& cloth, std::int64_t vertex) {
+    const Index p = checkedVertex(cloth, vertex, "pin");
+    if (std::find(vertices_.begin(), vertices_.end(), vertex) == vertices_.end()) {
+        vertices_.push_back(vertex);
+        params().touch();
+    }
+    if (!holds(p)) pinned_.push_back(p);
+    cloth.pin(p);
+}
+
+void Pins::unpinVertex(Cloth& cloth, std::int64_t vertex) {
+    const Index p = checkedVertex(cloth, vertex, "unpin");
+    if (!holds(p)) {
+        throw ParameterError(name() + ".unpin: vertex " + std::to_string(vertex) +
+                             " is not pinned by " + name());
+    }
+    const bool listed = std::find(vertices_.begin(), vertices_.end(), vertex) != vertices_.end();
+    if (!listed && select_ != Select::None) {
+        // The vertex came from the selector: spell the selection out as a list so that the
+        // edit survives the next attach (reset, rebuild).
+        vertices_.assign(pinned_.begin(), pinned_.end());
+        select_ = Select::None;
+    }
+    std::erase(vertices_, vertex);
+    params().touch();
+    std::erase(pinned_, p);
+    dropMotion(p);
+    cloth.unpin(p);
+}
+
+void Pins::move(ActionContext& context, const ActionArgs& args) {
+    Cloth& cloth = context.cloth;
+    const std::int64_t vertex = std::get<std::int64_t>(args.at("vertex"));
+    const bool toTarget = std::get<bool>(args.at("to_target"));
+    const double duration = std::get<double>(args.at("duration"));
+
+    std::vector<Index> moved;
+    if (vertex < 0) {
+        moved = pinned_;
+    } else {
+        const Index p = checkedVertex(cloth, vertex, "move");
+        if (!holds(p)) {
+            throw ParameterError(name() + ".move: vertex " + std::to_string(vertex) +
+                                 " is not pinned by " + name() + "; pin it first");
+        }
+        moved.push_back(p);
+    }
+    if (moved.empty()) return;
+
+    // All moved pins travel together: by the offset, or so that their centroid (the vertex
+    // itself when there is one) lands on the target.
+    Vec3 displacement = std::get<Vec3d>(args.at("offset")).cast<Real>();
+    if (toTarget) {
+        Vec3d centroid = Vec3d::Zero();
+        for (Index p : moved) centroid += cloth.x[p].cast<double>();
+        centroid /= static_cast<double>(moved.size());
+        displacement = (std::get<Vec3d>(args.at("target")) - centroid).cast<Real>();
+    }
+
+    for (Index p : moved) {
+        dropMotion(p);
+        if (duration <= 0) {
+            cloth.x[p] += displacement;
+            cloth.v[p].setZero();
+        } else {
+            motions_.push_back(Motion{p, cloth.x[p], displacement, context.time, duration});
+        }
+    }
+}
+
+void Pins::project(const StepContext& context, Cloth& cloth) {
+    if (motions_.empty()) return;
+    // Time is taken from the substep's end rather than accumulated, so that a solver that
+    // projects several times per substep does not advance the move more than once.
+    const double end = context.time + static_cast<double>(context.dt);
+    const double tolerance = kEndTolerance * static_cast<double>(context.dt);
+    for (const Motion& m : motions_) {
+        const auto p = static_cast<std::size_t>(m.particle);
+        if (p >= cloth.particleCount() || !cloth.isPinned(m.particle)) continue;
+        const double elapsed = end - m.startTime;
+        if (elapsed + tolerance >= m.duration) {
+            cloth.x[p] = m.start + m.displacement;
+            cloth.v[p].setZero();
+        } else {
+            const Real fraction = static_cast<Real>(std::max(0.0, elapsed) / m.duration);
+            cloth.x[p] = m.start + fraction * m.displacement;
+            cloth.v[p] = m.displacement / static_cast<Real>(m.duration);
+        }
+    }
+    std::erase_if(motions_, [&](const Motion& m) {
+        const auto p = static_cast<std::size_t>(m.particle);
+        return p >= cloth.particleCount() || !cloth.isPinned(m.particle) ||
+               end - m.startTime + tolerance >= m.duration;
+    });
+}
+
+}  // namespace weft

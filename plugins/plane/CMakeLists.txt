@@ -1,0 +1,1 @@
+weft_add_plugin(plane PlaneCollider.cpp Plugin.cpp)

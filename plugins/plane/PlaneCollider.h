@@ -1,0 +1,37 @@
+#pragma once
+// An infinite plane, solid on the side opposite its normal. The seed's ground is the
+// plane y = -10 with the `seed` response: a particle on or below it gets velocity 0 and
+// keeps its position. The `contact` response projects particles back to the surface and
+// applies restitution and Coulomb friction.
+
+#include <weft/Cloth.h>
+#include <weft/Collider.h>
+
+namespace weft {
+
+class PlaneCollider final : public Collider {
+public:
+    enum class Response { Seed, Contact };
+
+    PlaneCollider();
+
+    // Checks the normal (it must not be zero).
+    void attach(Cloth& cloth) override;
+    void resolve(const StepContext& context, Cloth& cloth) override;
+    // n · (p - point), with n the normalised normal.
+    Real signedDistance(const Vec3& p) const override;
+    ColliderShape shape() const override;
+
+    // The normalised normal; throws ParameterError for a zero normal.
+    Vec3d unitNormal() const;
+
+private:
+    Vec3d point_;
+    Vec3d normal_;
+    Response response_ = Response::Seed;
+    double mu_ = 0.3;
+    double restitution_ = 0;
+    double thickness_ = 0;
+};
+
+}  // namespace weft

@@ -1,0 +1,1 @@
+weft_add_plugin(semi_implicit_euler SemiImplicitEuler.cpp Plugin.cpp)

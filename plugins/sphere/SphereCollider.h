@@ -1,0 +1,34 @@
+#pragma once
+// A solid sphere. The seed's response: a particle closer to the centre than the radius is
+// stopped (velocity and force 0) and put back on the surface along the centre-to-particle
+// direction. The `contact` response puts it back the same way and applies restitution and
+// Coulomb friction.
+
+#include <weft/Cloth.h>
+#include <weft/Collider.h>
+
+namespace weft {
+
+class SphereCollider final : public Collider {
+public:
+    enum class Response { Seed, Contact };
+
+    SphereCollider();
+
+    // Checks the radius (it must be positive).
+    void attach(Cloth& cloth) override;
+    void resolve(const StepContext& context, Cloth& cloth) override;
+    // |p - center| - radius.
+    Real signedDistance(const Vec3& p) const override;
+    ColliderShape shape() const override;
+
+private:
+    Vec3d center_;
+    double radius_ = 1;
+    Response response_ = Response::Seed;
+    double mu_ = 0.3;
+    double restitution_ = 0;
+    double thickness_ = 0;
+};
+
+}  // namespace weft

@@ -1,0 +1,1 @@
+weft_add_plugin(springs SpringForce.cpp Plugin.cpp)

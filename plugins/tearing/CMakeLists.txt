@@ -1,0 +1,1 @@
+weft_add_plugin(tearing Tearing.cpp Plugin.cpp)

@@ -1,0 +1,1 @@
+weft_add_plugin(wind Wind.cpp Plugin.cpp)

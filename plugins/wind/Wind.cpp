@@ -1,0 +1,37 @@
+#include "Wind.h"
+
+#include <weft/Cloth.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace weft {
+
+Wind::Wind() {
+    params().vec3("force", force_, Vec3d(0.002, 0, 0.0008)).unit("N").group("Wind")
+        .help("Steady force added to every free particle.");
+    params().real("gust_amplitude", gustAmplitude_, 0.0).min(0.0).unit("N").group("Gust")
+        .help("Amplitude A of the gust F(t) = force + A sin(2 pi f t) force / |force|; "
+              "0 is a steady wind.");
+    params().real("gust_frequency", gustFrequency_, 0.5).range(0.0, 1000.0).unit("Hz")
+        .group("Gust").help("Frequency f of the sinusoidal gust along the wind's direction.");
+}
+
+Vec3d Wind::forceAt(double t) const {
+    const double strength = force_.norm();
+    // Without a steady force the gust has no direction to blow along.
+    if (gustAmplitude_ == 0 || strength == 0) return force_;
+    const double gust = gustAmplitude_ * std::sin(2 * std::numbers::pi * gustFrequency_ * t);
+    return force_ + (gust / strength) * force_;
+}
+
+void Wind::addForces(const StepContext& context, Cloth& cloth) {
+    const Vec3 f = forceAt(context.time).cast<Real>();
+    const std::vector<Real>& invMass = cloth.invMass;
+    std::vector<Vec3>& force = cloth.force;
+    const std::size_t n = cloth.particleCount();
+    for (std::size_t p = 0; p < n; ++p)
+        if (invMass[p] > Real(0)) force[p] += f;
+}
+
+}  // namespace weft
