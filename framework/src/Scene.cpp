@@ -26,6 +26,80 @@ Component* Scene::find(const std::string& componentName) const {
 }
 
 namespace {
+
+template <class T>
+int indexIn(const std::vector<std::shared_ptr<T>>& list, const Component& component) {
+    for (std::size_t k = 0; k < list.size(); ++k)
+        if (list[k].get() == &component) return static_cast<int>(k);
+    return -1;
+}
+
+template <class T>
+void insertInto(std::vector<std::shared_ptr<T>>& list, std::shared_ptr<Component> component, int index) {
+    auto typed = std::dynamic_pointer_cast<T>(std::move(component));
+    const int size = static_cast<int>(list.size());
+    const int at = index < 0 || index > size ? size : index;
+    list.insert(list.begin() + at, std::move(typed));
+}
+
+template <class T>
+int removeFrom(std::vector<std::shared_ptr<T>>& list, const Component& component) {
+    const int at = indexIn(list, component);
+    if (at >= 0) list.erase(list.begin() + at);
+    return at;
+}
+
+}  // namespace
+
+std::shared_ptr<Component> Scene::insert(std::shared_ptr<Component> component, int index) {
+    switch (component->kind()) {
+    case ComponentKind::Integrator: {
+        std::shared_ptr<Component> previous = integrator;
+        integrator = std::dynamic_pointer_cast<Integrator>(std::move(component));
+        return previous;
+    }
+    case ComponentKind::Force: insertInto(forces, std::move(component), index); break;
+    case ComponentKind::Collider: insertInto(colliders, std::move(component), index); break;
+    case ComponentKind::Constraint: insertInto(constraints, std::move(component), index); break;
+    }
+    return nullptr;
+}
+
+int Scene::remove(const Component& component) {
+    switch (component.kind()) {
+    case ComponentKind::Integrator:
+        if (integrator.get() != &component) return -1;
+        integrator.reset();
+        return 0;
+    case ComponentKind::Force: return removeFrom(forces, component);
+    case ComponentKind::Collider: return removeFrom(colliders, component);
+    case ComponentKind::Constraint: return removeFrom(constraints, component);
+    }
+    return -1;
+}
+
+int Scene::indexOf(const Component& component) const {
+    switch (component.kind()) {
+    case ComponentKind::Integrator: return integrator.get() == &component ? 0 : -1;
+    case ComponentKind::Force: return indexIn(forces, component);
+    case ComponentKind::Collider: return indexIn(colliders, component);
+    case ComponentKind::Constraint: return indexIn(constraints, component);
+    }
+    return -1;
+}
+
+std::shared_ptr<Component> Scene::share(const Component& component) const {
+    if (integrator.get() == &component) return integrator;
+    for (const auto& c : forces)
+        if (c.get() == &component) return c;
+    for (const auto& c : colliders)
+        if (c.get() == &component) return c;
+    for (const auto& c : constraints)
+        if (c.get() == &component) return c;
+    return nullptr;
+}
+
+namespace {
 std::string componentNames(const Scene& scene) {
     std::string text;
     for (Component* c : scene.components()) text += (text.empty() ? "" : ", ") + c->name();

@@ -6,13 +6,12 @@
 
 #include <weft/Cloth.h>
 #include <weft/Collider.h>
+#include <weft/ContactResponse.h>
 
 namespace weft {
 
 class PlaneCollider final : public Collider {
 public:
-    enum class Response { Seed, Contact };
-
     PlaneCollider();
 
     // Checks the normal (it must not be zero).
@@ -28,10 +27,7 @@ public:
 private:
     Vec3d point_;
     Vec3d normal_;
-    Response response_ = Response::Seed;
-    double mu_ = 0.3;
-    double restitution_ = 0;
-    double thickness_ = 0;
+    ContactResponse response_;
 };
 
 }  // namespace weft

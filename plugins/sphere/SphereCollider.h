@@ -6,13 +6,12 @@
 
 #include <weft/Cloth.h>
 #include <weft/Collider.h>
+#include <weft/ContactResponse.h>
 
 namespace weft {
 
 class SphereCollider final : public Collider {
 public:
-    enum class Response { Seed, Contact };
-
     SphereCollider();
 
     // Checks the radius (it must be positive).
@@ -25,10 +24,7 @@ public:
 private:
     Vec3d center_;
     double radius_ = 1;
-    Response response_ = Response::Seed;
-    double mu_ = 0.3;
-    double restitution_ = 0;
-    double thickness_ = 0;
+    ContactResponse response_;
 };
 
 }  // namespace weft

@@ -44,6 +44,17 @@ public:
     // By name; "integrator" also names the integrator. nullptr when there is none.
     Component* find(const std::string& name) const;
 
+    // Editing the lists (the editor's add, remove and reorder). insert() puts a component
+    // into its kind's list at `index` (clamped; -1 = the end) and returns the component it
+    // replaced: the old integrator when an integrator is inserted, otherwise null.
+    std::shared_ptr<Component> insert(std::shared_ptr<Component> component, int index = -1);
+    // Takes a component out of its list; returns its former index, or -1 if absent.
+    int remove(const Component& component);
+    // Position within its kind's list (0 for the integrator), or -1 if absent.
+    int indexOf(const Component& component) const;
+    // The shared pointer that holds a component of this scene, or null.
+    std::shared_ptr<Component> share(const Component& component) const;
+
     // `--set NAME.PARAM=VALUE`: parses and sets; throws ParameterError naming what is wrong.
     void setFromAssignment(const std::string& assignment);
 
