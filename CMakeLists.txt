@@ -34,6 +34,8 @@ add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(app)
 
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/weft/scenes)
+
 if(WEFT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,6 +1,6 @@
 # The QtTest suite. Every tests/<area>/test_<name>.cpp is one test executable, registered
 # with CTest as <area>.<name>. Framework and plugin tests are GUI-less.
-find_package(Qt6 REQUIRED COMPONENTS Core Test)
+find_package(Qt6 REQUIRED COMPONENTS Core Test Widgets)
 
 # Plugins that exist only to test the registry: built apart from the standard plugins so
 # that no default search ever finds them.
@@ -20,15 +20,27 @@ target_compile_definitions(weft_test_support PUBLIC
 weft_set_warnings(weft_test_support)
 
 # weft_add_test(AREA NAME SOURCE): one QtTest executable registered with CTest.
+# Editor tests link the editor's classes; editor tests named test_render_* draw with OpenGL
+# and run under xvfb-run (Qt's offscreen platform has no OpenGL context), the others on the
+# offscreen platform.
 function(weft_add_test area name source)
   set(target weft_test_${area}_${name})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE weft_test_support)
+  if(area MATCHES "^editor")
+    target_link_libraries(${target} PRIVATE weft_editor_lib)
+  endif()
   set_target_properties(${target} PROPERTIES AUTOMOC ON
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
   weft_set_warnings(${target})
-  add_test(NAME ${area}.${name} COMMAND ${target})
-  set_tests_properties(${area}.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  if(name MATCHES "^render")
+    add_test(NAME ${area}.${name}
+             COMMAND xvfb-run -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:${target}>)
+    set_tests_properties(${area}.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+  else()
+    add_test(NAME ${area}.${name} COMMAND ${target})
+    set_tests_properties(${area}.${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
   # Tests that drive the command line or load plugins need them built first.
   get_property(plugins GLOBAL PROPERTY WEFT_PLUGIN_TARGETS)
   add_dependencies(${target} weft_cli ${plugins})

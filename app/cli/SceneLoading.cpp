@@ -29,10 +29,11 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
     try {
         loaded->simulation = std::make_unique<Simulation>(loaded->scene);
     } catch (const BuildError& e) {
-        std::cerr << file << ": cloth: " << e.what() << "\n";
+        const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
+        std::cerr << locateProblem(loaded->scene, e.what(), part).toString() << "\n";
         return nullptr;
     } catch (const ParameterError& e) {
-        std::cerr << file << ": " << e.what() << "\n";
+        std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
         return nullptr;
     }
     return loaded;

@@ -230,6 +230,8 @@ private:
     Where integratorWhere_;
     bool integratorReported_ = false;  // its absence or failure is already diagnosed
     std::map<const Component*, Where> componentWhere_;
+    std::map<std::string, Where> clothWhere_;                       // "cloth", "cloth.mesh", ...
+    std::map<const Component*, std::map<std::string, Where>> parameterWhere_;
     std::vector<Where> eventWhere_;  // parallel to scene.events
     // Names of components that could not be created: events naming them are not reported
     // again as naming an unknown component.
@@ -627,6 +629,9 @@ void Parser::parseCloth(const Field& f, ClothSpec& cloth) {
 
     const Field* grid = fields->find("grid");
     const Field* mesh = fields->find("mesh");
+    clothWhere_["cloth"] = f.keyWhere();
+    for (const char* key : {"grid", "mesh", "springs", "texture", "mass", "vertex_mass", "density"})
+        if (const Field* part = fields->find(key)) clothWhere_[std::string("cloth.") + key] = part->where();
     std::int64_t vertexCount = 0;  // known for a grid only
     if (grid && mesh) {
         const Field* second = fields->position(grid) > fields->position(mesh) ? grid : mesh;
@@ -723,6 +728,7 @@ std::shared_ptr<Component> Parser::parseComponent(const YAML::Node& node, Where 
                                     " (besides type, name, enabled)");
             continue;
         }
+        parameterWhere_[component.get()][f.key] = f.where();
         const auto value = paramValue(parameter->spec, f, component->name());
         if (!value) continue;
         try {
@@ -966,10 +972,45 @@ Scene Parser::parse(const std::string& text) {
                          });
         throw SceneError(std::move(diagnostics_));
     }
+    auto located = [](Where w) { return SourceLocation{w.line, w.column}; };
+    for (const auto& [key, where] : clothWhere_) scene.sourceLocations[key] = located(where);
+    for (Component* c : scene.components()) {
+        if (const auto it = componentWhere_.find(c); it != componentWhere_.end())
+            scene.sourceLocations[c->name()] = located(it->second);
+        if (const auto it = parameterWhere_.find(c); it != parameterWhere_.end())
+            for (const auto& [param, where] : it->second)
+                scene.sourceLocations[c->name() + "." + param] = located(where);
+    }
     return scene;
 }
 
 }  // namespace
+
+Diagnostic locateProblem(const Scene& scene, const std::string& message,
+                         const std::string& fallbackKey) {
+    // The longest key that the message starts with, followed by ':', '.' or ' '. Cloth
+    // keys also match without their "cloth." ("springs.list entry 3: ...").
+    auto startsWith = [&message](const std::string& prefix) {
+        return message.size() > prefix.size() && message.compare(0, prefix.size(), prefix) == 0 &&
+               std::string(":. ").find(message[prefix.size()]) != std::string::npos;
+    };
+    const std::string* best = nullptr;
+    for (const auto& [key, where] : scene.sourceLocations) {
+        (void)where;
+        const bool cloth = key.rfind("cloth.", 0) == 0;
+        if ((startsWith(key) || (cloth && startsWith(key.substr(6)))) && (!best || key.size() > best->size()))
+            best = &key;
+    }
+    const auto found = scene.sourceLocations.find(best ? *best : fallbackKey);
+    Diagnostic d;
+    d.file = scene.file.string();
+    d.message = message;
+    if (found != scene.sourceLocations.end()) {
+        d.line = found->second.line;
+        d.column = found->second.column;
+    }
+    return d;
+}
 
 Scene parseScene(const std::string& text, const std::string& file, const Registry& registry) {
     return Parser(file, registry).parse(text);

@@ -105,6 +105,18 @@ private slots:
         QCOMPARE(runCli({"run", scene("cli_bad.yaml")}).exitCode, 2);
     }
 
+    void problemsFoundAfterLoadingPointAtTheFile() {
+        const auto pins = runCli({"validate", scene("cli_bad_pins.yaml")});
+        QCOMPARE(pins.exitCode, 2);
+        // `vertices: [0, 16]` is on line 9, its value at column 28.
+        QVERIFY2(pins.err.contains(QRegularExpression("cli_bad_pins.yaml:9:28: pins.vertices: .*16")),
+                 qPrintable(pins.err));
+        const auto mesh = runCli({"run", scene("cli_missing_mesh.yaml")});
+        QCOMPARE(mesh.exitCode, 2);
+        QVERIFY2(mesh.err.contains(QRegularExpression("cli_missing_mesh.yaml:4:9: .*no_such_flag.obj")),
+                 qPrintable(mesh.err));
+    }
+
     void validateAcceptsAGoodScene() {
         const auto r = runCli({"validate", scene("cli_small.yaml")});
         QCOMPARE(r.exitCode, 0);

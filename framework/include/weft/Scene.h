@@ -10,6 +10,7 @@
 #include <weft/Integrator.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -24,6 +25,12 @@ struct SceneEvent {
     ActionArgs args;
 };
 
+// Where something was written in the scene's file, 1-based.
+struct SourceLocation {
+    int line = 0;
+    int column = 0;
+};
+
 class Scene {
 public:
     std::string name = "Untitled";
@@ -35,6 +42,11 @@ public:
     std::vector<std::shared_ptr<Collider>> colliders;
     std::vector<std::shared_ptr<Constraint>> constraints;
     std::vector<SceneEvent> events;
+
+    // Filled by the loader, so that a problem found later (building the cloth, attaching a
+    // component) can point at the file: keys "cloth", "cloth.mesh", "cloth.springs", a
+    // component's name, and "NAME.PARAM" for each parameter written.
+    std::map<std::string, SourceLocation> sourceLocations;
 
     // The folder that relative paths of this scene resolve against.
     std::filesystem::path baseDirectory() const;

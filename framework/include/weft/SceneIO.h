@@ -33,6 +33,12 @@ private:
     std::vector<Diagnostic> diagnostics_;
 };
 
+// Locates a problem found after loading (a BuildError, or a ParameterError from attach) in
+// the scene's file: the message's leading `NAME.PARAM`, `NAME` or "cloth" key picks the
+// place from scene.sourceLocations; `fallbackKey` is used when the message names none.
+Diagnostic locateProblem(const Scene& scene, const std::string& message,
+                         const std::string& fallbackKey = "cloth");
+
 // The current scene format version (`weft: 1`).
 inline constexpr int kSceneFormatVersion = 1;
 
