@@ -118,7 +118,15 @@ void Scene::setFromAssignment(const std::string& assignment) {
     if (!component)
         throw ParameterError("'" + assignment + "': no component named '" + componentName +
                              "'; the scene has " + componentNames(*this));
-    component->params().setFromString(parameter, assignment.substr(equals + 1));
+    const std::string value = assignment.substr(equals + 1);
+    if (parameter == "enabled" && !component->params().contains("enabled")) {
+        ParamSpec spec;
+        spec.name = "enabled";
+        spec.type = ParamType::Bool;
+        component->setEnabled(std::get<bool>(parseValue(spec, value, component->name())));
+        return;
+    }
+    component->params().setFromString(parameter, value);
 }
 
 std::vector<std::string> Scene::problems() const {

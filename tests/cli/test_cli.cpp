@@ -132,6 +132,17 @@ private slots:
         const auto unknown = runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "wind.force=1,2,3"});
         QCOMPARE(unknown.exitCode, 2);
         QVERIFY2(unknown.err.contains("no component named 'wind'"), qPrintable(unknown.err));
+        // Without its gravity the cloth stays where it is: the lowest point keeps y = -1.
+        QTemporaryDir dir;
+        const QString stats = dir.filePath("still.csv");
+        const auto off = runCli({"run", scene("cli_small.yaml"), "--steps", "50", "--set", "gravity.enabled=false",
+                                 "--stats", stats, "--every", "50", "--quiet"});
+        QCOMPARE(off.exitCode, 0);
+        QFile csv(stats);
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QStringList rows = QString::fromUtf8(csv.readAll()).trimmed().split('\n');
+        QCOMPARE(rows.size(), 3);
+        QVERIFY(qAbs(rows[2].split(',')[8].toDouble() + 1.0) < 1e-6);
         const auto range = runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "integrator.dt=-1"});
         QCOMPARE(range.exitCode, 2);
         QVERIFY2(range.err.contains("out of range"), qPrintable(range.err));

@@ -68,6 +68,7 @@ public:
     std::shared_ptr<Component> share(const Component& component) const;
 
     // `--set NAME.PARAM=VALUE`: parses and sets; throws ParameterError naming what is wrong.
+    // `NAME.enabled=false` switches a component off.
     void setFromAssignment(const std::string& assignment);
 
     // Problems that keep the scene from running: no integrator, duplicate component names,
