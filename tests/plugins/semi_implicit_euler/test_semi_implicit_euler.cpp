@@ -2,6 +2,7 @@
 // oscillator's period and its conserved quantity, the seed's viscosity and its terminal
 // velocity, the dt-independent damping rate, and pinned particles.
 
+#include "StepRig.h"
 #include "TestSupport.h"
 
 #include <weft/Cloth.h>
@@ -18,35 +19,7 @@ using namespace weft;
 
 namespace {
 
-// Forces and an integrator driven the way Simulation::step drives one substep.
-struct Rig {
-    Cloth cloth;
-    std::vector<std::shared_ptr<Force>> forces;
-    std::shared_ptr<Integrator> integrator;
-    std::int64_t steps = 0;
-
-    std::shared_ptr<Force> addForce(const std::string& type) {
-        auto force = std::dynamic_pointer_cast<Force>(test::plugins().create(type, ComponentKind::Force));
-        forces.push_back(force);
-        return force;
-    }
-    void useIntegrator(const std::string& type, double dt) {
-        integrator = std::dynamic_pointer_cast<Integrator>(
-            test::plugins().create(type, ComponentKind::Integrator));
-        integrator->params().set("dt", dt);
-    }
-    void step() {
-        std::vector<Force*> list;
-        for (const auto& f : forces) list.push_back(f.get());
-        StepContext context;
-        context.dt = Real(integrator->timeStep());
-        context.time = double(steps) * integrator->timeStep();
-        context.step = steps;
-        context.forces = list;
-        integrator->step(context, cloth);
-        ++steps;
-    }
-};
+using Rig = test::StepRig;
 
 // m = 1 kg on a spring of k = 100 N/m (w = 10 rad/s) to a pinned anchor one rest length
 // away, released from rest at displacement 0.1 m. The particle's x is the displacement.

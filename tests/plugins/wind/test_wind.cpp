@@ -1,6 +1,7 @@
 // The wind plugin: the same force on every free particle whatever its mass, the gust law
 // F(t) = force + A sin(2 pi f t) force / |force| by hand, its determinism and amplitude.
 
+#include "StepRig.h"
 #include "TestSupport.h"
 
 #include <weft/Cloth.h>
@@ -17,35 +18,7 @@ using namespace weft;
 
 namespace {
 
-// Forces and an integrator driven the way Simulation::step drives one substep.
-struct Rig {
-    Cloth cloth;
-    std::vector<std::shared_ptr<Force>> forces;
-    std::shared_ptr<Integrator> integrator;
-    std::int64_t steps = 0;
-
-    std::shared_ptr<Force> addForce(const std::string& type) {
-        auto force = std::dynamic_pointer_cast<Force>(test::plugins().create(type, ComponentKind::Force));
-        forces.push_back(force);
-        return force;
-    }
-    void useIntegrator(const std::string& type, double dt) {
-        integrator = std::dynamic_pointer_cast<Integrator>(
-            test::plugins().create(type, ComponentKind::Integrator));
-        integrator->params().set("dt", dt);
-    }
-    void step() {
-        std::vector<Force*> list;
-        for (const auto& f : forces) list.push_back(f.get());
-        StepContext context;
-        context.dt = Real(integrator->timeStep());
-        context.time = double(steps) * integrator->timeStep();
-        context.step = steps;
-        context.forces = list;
-        integrator->step(context, cloth);
-        ++steps;
-    }
-};
+using Rig = test::StepRig;
 
 std::shared_ptr<Force> createWind() {
     return std::dynamic_pointer_cast<Force>(test::plugins().create("wind", ComponentKind::Force));
