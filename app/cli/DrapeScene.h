@@ -1,0 +1,21 @@
+#pragma once
+// The benchmark's standard scene, drape-N: an N x N grid, 2 m x 2 m, lying in the xz plane
+// with vertex 0 at the origin, 1 kg in all, pinned at its corners 0 and N - 1 and released at
+// rest. A preset (scenes/bench/drape_<integrator>.yaml) supplies everything else: the
+// integrator and its settings, the forces, the spring constants.
+
+#include <weft/Scene.h>
+
+#include <string>
+
+namespace weft::cli {
+
+// "drape-64"
+std::string drapeSceneName(int n);
+
+// Turns a loaded preset into drape-N: replaces its cloth geometry and mass by drape-N's and
+// points its one `pins` constraint at vertices 0 and N - 1. Throws std::invalid_argument
+// naming what the preset lacks (no pins constraint, or more than one).
+void makeDrape(Scene& preset, int n);
+
+}  // namespace weft::cli

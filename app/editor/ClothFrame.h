@@ -1,0 +1,35 @@
+#pragma once
+// What the viewport draws: a copy of the cloth taken between two steps, so that rendering
+// never reads arrays that the simulation thread is writing.
+
+#include <weft/Collider.h>
+#include <weft/Types.h>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace weft::editor {
+
+struct ClothFrame {
+    std::vector<Vec3> positions;
+    std::vector<Vec2> uv;
+    std::vector<std::uint8_t> pinned;               // 1 where invMass is 0
+    std::vector<std::array<Index, 3>> triangles;
+    std::vector<std::array<Index, 2>> springs;
+    std::vector<Real> springStrain;                 // (l - L0) / L0, per spring
+    std::vector<ColliderShape> colliders;           // enabled colliders
+    // Changes whenever triangles or springs change (tearing, a new cloth): renderers
+    // re-upload index buffers only then.
+    std::uint64_t topologyVersion = 0;
+    double time = 0;
+    std::int64_t steps = 0;
+
+    bool empty() const { return positions.empty(); }
+};
+
+// Per-vertex strain for the heat map: the largest |strain| of the structural springs at
+// each vertex (0 where none).
+std::vector<Real> vertexStrain(const ClothFrame& frame, std::size_t vertexCount);
+
+}  // namespace weft::editor

@@ -1,0 +1,261 @@
+#include "EditorDocument.h"
+
+#include "ComponentListCommands.h"
+#include "PinVertexCommand.h"
+#include "SetParameterCommand.h"
+
+#include <weft/ClothBuilder.h>
+#include <weft/SceneIO.h>
+
+#include <QFileInfo>
+#include <algorithm>
+
+namespace weft::editor {
+
+EditorDocument::EditorDocument(Registry& registry, QObject* parent) : QObject(parent), registry_(registry) {
+    connect(&undoStack_, &QUndoStack::cleanChanged, this, [this] { Q_EMIT fileStateChanged(); });
+}
+
+EditorDocument::~EditorDocument() = default;
+
+QString EditorDocument::displayName() const {
+    return filePath_.isEmpty() ? QStringLiteral("Untitled") : QFileInfo(filePath_).fileName();
+}
+
+namespace {
+
+QString diagnosticsText(const SceneError& e) {
+    QStringList lines;
+    for (const Diagnostic& d : e.diagnostics()) lines << QString::fromStdString(d.toString());
+    return lines.join('\n');
+}
+
+std::shared_ptr<Scene> loadSceneFile(const QString& path, const Registry& registry, QString* error) {
+    try {
+        return std::make_shared<Scene>(loadScene(path.toStdString(), registry));
+    } catch (const SceneError& e) {
+        if (error) *error = diagnosticsText(e);
+    }
+    return nullptr;
+}
+
+// A path of the scene written relative to `from` (the old scene folder), rewritten relative to
+// `to`, so that a scene saved elsewhere still finds its mesh and texture.
+std::string rebase(const std::string& path, const std::filesystem::path& from, const std::filesystem::path& to) {
+    if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
+    const auto absolute = std::filesystem::weakly_canonical(from / path);
+    return std::filesystem::path(absolute).lexically_relative(std::filesystem::weakly_canonical(to)).string();
+}
+
+}  // namespace
+
+bool EditorDocument::replaceScene(std::shared_ptr<Scene> scene, const QString& path, QString* error) {
+    try {
+        controller_.setScene(scene);
+    } catch (const BuildError& e) {
+        if (error) *error = QString::fromStdString(scene->file.string() + ": cloth: " + e.what());
+        return false;
+    } catch (const ParameterError& e) {
+        if (error) *error = QString::fromStdString(scene->file.string() + ": " + e.what());
+        return false;
+    }
+    scene_ = std::move(scene);
+    filePath_ = path;
+    undoStack_.clear();
+    undoStack_.setClean();
+    Q_EMIT sceneReplaced();
+    Q_EMIT fileStateChanged();
+    return true;
+}
+
+bool EditorDocument::open(const QString& path, QString* error) {
+    auto scene = loadSceneFile(path, registry_, error);
+    return scene && replaceScene(std::move(scene), QFileInfo(path).absoluteFilePath(), error);
+}
+
+bool EditorDocument::newFromPreset(const QString& path, QString* error) {
+    auto scene = loadSceneFile(path, registry_, error);
+    // Untitled, but relative mesh and texture paths still resolve against the preset's folder
+    // (scene->file) until the scene is saved somewhere.
+    return scene && replaceScene(std::move(scene), QString(), error);
+}
+
+bool EditorDocument::save(QString* error) {
+    if (filePath_.isEmpty()) {
+        if (error) *error = "The scene has no file yet: use Save As.";
+        return false;
+    }
+    return saveAs(filePath_, error);
+}
+
+bool EditorDocument::saveAs(const QString& path, QString* error) {
+    if (!scene_) return false;
+    const std::filesystem::path target = QFileInfo(path).absoluteFilePath().toStdString();
+    try {
+        controller_.locked([&] {
+            const auto from = scene_->baseDirectory();
+            const auto to = target.parent_path();
+            ClothSpec cloth = scene_->cloth;
+            cloth.mesh = rebase(cloth.mesh, from, to);
+            cloth.texture = rebase(cloth.texture, from, to);
+            std::swap(scene_->cloth, cloth);
+            try {
+                saveScene(*scene_, target);
+            } catch (...) {
+                std::swap(scene_->cloth, cloth);
+                throw;
+            }
+            scene_->file = target;
+        });
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    filePath_ = QString::fromStdString(target.string());
+    undoStack_.setClean();
+    Q_EMIT fileStateChanged();
+    return true;
+}
+
+bool EditorDocument::setParameter(Component& component, const std::string& name, const ParamValue& value,
+                                  QString* error) {
+    ParamValue before;
+    try {
+        controller_.locked([&] {
+            before = component.params().get(name);
+            component.params().set(name, value);
+            try {
+                component.attach(controller_.simulation().cloth());
+            } catch (...) {
+                // The cloth refuses the value (a vertex out of range): put the old one back.
+                component.params().set(name, before);
+                component.attach(controller_.simulation().cloth());
+                throw;
+            }
+        });
+    } catch (const ParameterError& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        notifyParameterChanged(component, name);  // the views show the value kept
+        return false;
+    }
+    undoStack_.push(new SetParameterCommand(*this, component, name, before, value));
+    notifyParameterChanged(component, name);
+    return true;
+}
+
+Component* EditorDocument::addComponent(const std::string& type, QString* error) {
+    if (!scene_) return nullptr;
+    std::shared_ptr<Component> component;
+    try {
+        component = registry_.create(type);
+        // A name that no other component has, so that --set and events can tell them apart.
+        controller_.locked([&] {
+            std::string name = component->type();
+            for (int k = 2; scene_->find(name); ++k) name = component->type() + "_" + std::to_string(k);
+            if (name != component->type()) component->setName(name);
+            component->attach(controller_.simulation().cloth());
+        });
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return nullptr;
+    }
+    undoStack_.push(new AddComponentCommand(*this, component));
+    return component.get();
+}
+
+void EditorDocument::removeComponent(Component& component) {
+    if (component.kind() == ComponentKind::Integrator) return;  // a scene always has one
+    auto shared = controller_.locked([&] { return scene_->share(component); });
+    if (shared) undoStack_.push(new RemoveComponentCommand(*this, shared));
+}
+
+void EditorDocument::moveComponent(Component& component, int delta) {
+    int from = -1, to = -1;
+    std::shared_ptr<Component> shared;
+    controller_.locked([&] {
+        shared = scene_->share(component);
+        from = scene_->indexOf(component);
+        int count = 0;
+        switch (component.kind()) {
+        case ComponentKind::Integrator: count = 1; break;
+        case ComponentKind::Force: count = int(scene_->forces.size()); break;
+        case ComponentKind::Collider: count = int(scene_->colliders.size()); break;
+        case ComponentKind::Constraint: count = int(scene_->constraints.size()); break;
+        }
+        to = std::clamp(from + delta, 0, std::max(0, count - 1));
+    });
+    if (shared && from >= 0 && to != from) undoStack_.push(new MoveComponentCommand(*this, shared, from, to));
+}
+
+void EditorDocument::setEnabled(Component& component, bool enabled) {
+    const bool current = controller_.locked([&] { return component.enabled(); });
+    if (current != enabled) undoStack_.push(new SetEnabledCommand(*this, component, enabled));
+}
+
+bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) {
+    if (!scene_) return false;
+    // The drag holds the particle itself; end it first so that the pin edit is the last word.
+    if (controller_.draggedParticle() == vertex) controller_.endDrag();
+    bool isPinned = false;
+    std::vector<Component*> candidates;  // pins constraints, the one listing the vertex first
+    const bool inRange = controller_.locked([&] {
+        const Cloth& cloth = controller_.simulation().cloth();
+        if (vertex < 0 || std::size_t(vertex) >= cloth.particleCount()) return false;
+        isPinned = cloth.isPinned(vertex);
+        for (const auto& c : scene_->constraints) {
+            if (c->type() != "pins") continue;
+            const IntList listed = c->params().getIntList("vertices");
+            const bool lists = std::find(listed.begin(), listed.end(), vertex) != listed.end();
+            candidates.insert(lists ? candidates.begin() : candidates.end(), c.get());
+        }
+        return true;
+    });
+    if (!inRange) {
+        if (error) *error = QString("There is no vertex %1.").arg(vertex);
+        return false;
+    }
+    if (isPinned == pinned) return true;
+    const QString text = QString(pinned ? "Pin vertex %1" : "Unpin vertex %1").arg(vertex);
+    if (pinned) {
+        undoStack_.beginMacro(text);
+        Component* pins = candidates.empty() ? addComponent("pins", error) : candidates.front();
+        if (pins) undoStack_.push(new PinVertexCommand(*this, *pins, vertex, true));
+        undoStack_.endMacro();
+        return pins != nullptr;
+    }
+    // A vertex may be pinned by a constraint's list or by its selector (top corners): the
+    // constraint whose `unpin` accepts it is the one that holds it.
+    for (Component* pins : candidates) {
+        if (invokeAction(*pins, "unpin", {{"vertex", std::int64_t(vertex)}})) {
+            undoStack_.push(new PinVertexCommand(*this, *pins, vertex, false, true));
+            return true;
+        }
+    }
+    if (error) *error = QString("Vertex %1 is not held by a pins constraint.").arg(vertex);
+    return false;
+}
+
+bool EditorDocument::invokeAction(Component& component, const std::string& action, const ActionArgs& args,
+                                  QString* error) {
+    try {
+        controller_.locked([&] {
+            Simulation& simulation = controller_.simulation();
+            ActionContext context{simulation.cloth(), simulation.time()};
+            component.invoke(action, context, args);
+        });
+    } catch (const ParameterError& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    controller_.refresh();
+    notifyParameterChanged(component, std::string());
+    return true;
+}
+
+void EditorDocument::notifyParameterChanged(Component& component, const std::string& name) {
+    Q_EMIT parameterChanged(&component, QString::fromStdString(name));
+}
+
+void EditorDocument::notifyComponentsChanged() { Q_EMIT componentsChanged(); }
+
+}  // namespace weft::editor

@@ -1,0 +1,88 @@
+#pragma once
+// The scene being edited: its file, its undo history, and the simulation running it.
+//
+// Every change a user makes — a parameter, a component added, removed, moved, enabled, a
+// pin — goes through one of the edit functions below, which push a QUndoCommand; the
+// commands change the scene inside SimulationController::locked(), between two steps.
+// Opening or saving that fails returns the reason and leaves the current scene and files
+// as they were.
+
+#include "SimulationController.h"
+
+#include <weft/Registry.h>
+#include <weft/Scene.h>
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <memory>
+
+namespace weft::editor {
+
+class EditorDocument : public QObject {
+    Q_OBJECT
+public:
+    explicit EditorDocument(Registry& registry, QObject* parent = nullptr);
+    ~EditorDocument() override;
+
+    Registry& registry() const { return registry_; }
+    SimulationController& controller() { return controller_; }
+    QUndoStack& undoStack() { return undoStack_; }
+
+    // Files. On failure: false, *error says why (every diagnostic, file:line:column), and
+    // nothing changed.
+    bool open(const QString& path, QString* error);
+    // A preset from scenes/ as a new, untitled scene.
+    bool newFromPreset(const QString& path, QString* error);
+    bool save(QString* error);  // to filePath(); false with an error when untitled
+    bool saveAs(const QString& path, QString* error);
+    QString filePath() const { return filePath_; }   // empty while untitled
+    QString displayName() const;                     // file name, or "Untitled"
+    bool isModified() const { return !undoStack_.isClean(); }
+    bool hasScene() const { return scene_ != nullptr; }
+
+    // The scene; read and change it only inside controller().locked().
+    Scene& scene() const { return *scene_; }
+
+    // Edits, each one undoable.
+    // False (with *error) when the value is refused by the parameter or by the cloth
+    // (attach); the old value stays.
+    bool setParameter(Component& component, const std::string& name, const ParamValue& value,
+                      QString* error = nullptr);
+    // Adds a new component of that type (with its defaults) at the end of its kind's list;
+    // returns it, or nullptr with *error set when the type cannot be created or attached.
+    Component* addComponent(const std::string& type, QString* error = nullptr);
+    void removeComponent(Component& component);
+    // Moves a component within its kind's list by delta places (clamped).
+    void moveComponent(Component& component, int delta);
+    void setEnabled(Component& component, bool enabled);
+    // Pins or unpins a vertex through the scene's first `pins` constraint (one is added when
+    // pinning and there is none).
+    bool setVertexPinned(Index vertex, bool pinned, QString* error = nullptr);
+
+    // Runs an action now (not undoable: actions act on the running state, like the report's
+    // keys). Throws nothing; false with *error when the action refused.
+    bool invokeAction(Component& component, const std::string& action, const ActionArgs& args,
+                      QString* error = nullptr);
+
+    // Used by the undo commands: apply a change and tell the views.
+    void notifyParameterChanged(Component& component, const std::string& name);
+    void notifyComponentsChanged();
+
+Q_SIGNALS:
+    void sceneReplaced();  // a new scene: views rebuild everything
+    void componentsChanged();
+    void parameterChanged(weft::Component* component, const QString& name);
+    void fileStateChanged();  // path or modified flag
+
+private:
+    bool replaceScene(std::shared_ptr<Scene> scene, const QString& path, QString* error);
+
+    Registry& registry_;
+    SimulationController controller_;
+    QUndoStack undoStack_;
+    std::shared_ptr<Scene> scene_;
+    QString filePath_;
+};
+
+}  // namespace weft::editor

@@ -1,0 +1,293 @@
+#include "MainWindow.h"
+
+#include "EditorDocument.h"
+#include "ParameterPanel.h"
+#include "PluginsDialog.h"
+#include "SceneTreePanel.h"
+#include "Viewport.h"
+
+#include <weft/Registry.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+
+namespace weft::editor {
+
+namespace {
+constexpr int kMaxRecentFiles = 8;
+const char* kRecentKey = "recentFiles";
+const char* kSceneFilter = "Weft scenes (*.yaml *.yml);;All files (*)";
+}  // namespace
+
+MainWindow::MainWindow(Registry& registry, QWidget* parent)
+    : QMainWindow(parent), registry_(registry), document_(new EditorDocument(registry, this)) {
+    viewport_ = new Viewport(*document_, this);
+    setCentralWidget(viewport_);
+    createDocks();
+    createMenus();
+
+    statusLabel_ = new QLabel(this);
+    statusBar()->addPermanentWidget(statusLabel_);
+    auto* statusTimer = new QTimer(this);
+    connect(statusTimer, &QTimer::timeout, this, &MainWindow::updateStatus);
+    statusTimer->start(250);
+
+    connect(document_, &EditorDocument::fileStateChanged, this, &MainWindow::updateTitle);
+    connect(document_, &EditorDocument::sceneReplaced, this, &MainWindow::updateTitle);
+    connect(&document_->controller(), &SimulationController::simulationFailed, this,
+            &MainWindow::onSimulationFailed);
+    connect(&document_->controller(), &SimulationController::playingChanged, this,
+            [this](bool playing) { playAction_->setChecked(playing); });
+    connect(viewport_, &Viewport::statusMessage, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 4000); });
+
+    resize(1280, 800);
+    updateTitle();
+    updateRecentMenu();
+}
+
+MainWindow::~MainWindow() = default;
+
+QString MainWindow::presetDirectory() {
+    const QString installed = QCoreApplication::applicationDirPath() + "/../share/weft/scenes";
+    if (QDir(installed).exists()) return QDir(installed).canonicalPath();
+    return QStringLiteral(WEFT_SOURCE_SCENES_DIR);
+}
+
+void MainWindow::createDocks() {
+    sceneTree_ = new SceneTreePanel(*document_, this);
+    auto* treeDock = new QDockWidget(tr("Scene"), this);
+    treeDock->setObjectName("sceneDock");
+    treeDock->setWidget(sceneTree_);
+    addDockWidget(Qt::LeftDockWidgetArea, treeDock);
+
+    parameterPanel_ = new ParameterPanel(*document_, this);
+    auto* panelDock = new QDockWidget(tr("Parameters"), this);
+    panelDock->setObjectName("parameterDock");
+    panelDock->setWidget(parameterPanel_);
+    addDockWidget(Qt::RightDockWidgetArea, panelDock);
+
+    connect(sceneTree_, &SceneTreePanel::componentSelected, parameterPanel_, &ParameterPanel::setComponent);
+}
+
+
+void MainWindow::createMenus() {
+    SimulationController& controller = document_->controller();
+
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QMenu* presets = file->addMenu(tr("&New from Preset"));
+    const QDir presetDir(presetDirectory());
+    for (const QString& name : presetDir.entryList({"*.yaml"}, QDir::Files, QDir::Name)) {
+        const QString path = presetDir.filePath(name);
+        presets->addAction(QFileInfo(name).completeBaseName(), this, [this, path] {
+            if (maybeSave()) newFromPreset(path);
+        });
+    }
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+        if (maybeSave()) openDialog();
+    });
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveFile(); });
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAsDialog(); });
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = document_->undoStack().createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = document_->undoStack().createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+
+    QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
+    playAction_ = simulation->addAction(tr("&Play"));
+    playAction_->setCheckable(true);
+    playAction_->setShortcut(Qt::Key_Space);
+    connect(playAction_, &QAction::toggled, this, [&controller](bool on) { controller.setPlaying(on); });
+    QAction* step = simulation->addAction(tr("&Step"), QKeySequence(Qt::Key_Period), this,
+                                          [&controller] { controller.stepOnce(); });
+    QAction* reset = simulation->addAction(tr("&Reset"), QKeySequence(Qt::Key_R), this,
+                                           [&controller] { controller.reset(); });
+    QMenu* threads = simulation->addMenu(tr("&Threads"));
+    for (int count : {1, 2}) {
+        threads->addAction(tr("%n thread(s)", nullptr, count), this, [&controller, count] {
+            controller.setThreads(count);
+        });
+    }
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    ViewOptions& options = viewport_->options();
+    auto toggle = [this, view](const QString& text, bool& flag, const QKeySequence& key) {
+        QAction* action = view->addAction(text);
+        action->setCheckable(true);
+        action->setChecked(flag);
+        action->setShortcut(key);
+        connect(action, &QAction::toggled, this, [this, &flag](bool on) {
+            flag = on;
+            viewport_->update();
+        });
+    };
+    toggle(tr("&Wireframe"), options.wireframe, QKeySequence(Qt::Key_W));
+    toggle(tr("S&prings"), options.springs, QKeySequence(Qt::Key_S));
+    toggle(tr("P&articles"), options.particles, QKeySequence(Qt::Key_A));
+    toggle(tr("Strain &Heat Map"), options.strainHeatMap, QKeySequence(Qt::Key_H));
+    toggle(tr("&Colliders"), options.colliders, QKeySequence(Qt::Key_C));
+    view->addSeparator();
+    toggle(tr("&Keep Pinned After Drag"), options.keepPinnedAfterDrag, QKeySequence(Qt::Key_K));
+    view->addAction(tr("&Frame Cloth"), QKeySequence(Qt::Key_F), this, [this] { viewport_->frameCloth(); });
+
+    QMenu* plugins = menuBar()->addMenu(tr("&Plugins"));
+    plugins->addAction(tr("&Plugins…"), this, &MainWindow::showPlugins);
+
+    QToolBar* toolbar = addToolBar(tr("Simulation"));
+    toolbar->setObjectName("simulationToolbar");
+    toolbar->addAction(playAction_);
+    toolbar->addAction(step);
+    toolbar->addAction(reset);
+    toolbar->addSeparator();
+    toolbar->addAction(undo);
+    toolbar->addAction(redo);
+}
+
+void MainWindow::updateTitle() {
+    setWindowTitle(QString("%1[*] — Weft").arg(document_->displayName()));
+    setWindowModified(document_->isModified());
+}
+
+void MainWindow::updateStatus() {
+    const SimulationStats s = document_->controller().stats();
+    statusLabel_->setText(QString("t = %1 s   %2 steps/s   %3 ms/step   %4 particles   %5 springs   "
+                                  "%6 torn   max strain %7 %")
+                              .arg(s.time, 0, 'f', 3)
+                              .arg(s.stepsPerSecond, 0, 'f', 0)
+                              .arg(s.msPerStep, 0, 'f', 3)
+                              .arg(s.particles)
+                              .arg(s.springs)
+                              .arg(s.tornSprings)
+                              .arg(100.0 * s.maxStrain, 0, 'f', 2));
+}
+
+bool MainWindow::openFile(const QString& path, bool quiet) {
+    QString error;
+    if (!document_->open(path, &error)) {
+        if (!quiet) showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error);
+        return false;
+    }
+    addRecentFile(document_->filePath());
+    return true;
+}
+
+bool MainWindow::newFromPreset(const QString& path, bool quiet) {
+    QString error;
+    if (!document_->newFromPreset(path, &error)) {
+        if (!quiet) showError(tr("Cannot load preset %1").arg(QFileInfo(path).fileName()), error);
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::saveFile(bool quiet) {
+    if (document_->filePath().isEmpty()) return quiet ? false : saveAsDialog();
+    QString error;
+    if (!document_->save(&error)) {
+        if (!quiet) showError(tr("Cannot save"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(document_->filePath()), 3000);
+    return true;
+}
+
+bool MainWindow::saveFileAs(const QString& path, bool quiet) {
+    QString error;
+    if (!document_->saveAs(path, &error)) {
+        if (!quiet) showError(tr("Cannot save %1").arg(QFileInfo(path).fileName()), error);
+        return false;
+    }
+    addRecentFile(document_->filePath());
+    return true;
+}
+
+void MainWindow::openDialog() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), presetDirectory(), kSceneFilter);
+    if (!path.isEmpty()) openFile(path);
+}
+
+bool MainWindow::saveAsDialog() {
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Scene As"), document_->filePath(), kSceneFilter);
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".yaml";
+    return saveFileAs(path);
+}
+
+bool MainWindow::maybeSave() {
+    if (!document_->isModified()) return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) return saveFile();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (maybeSave()) {
+        document_->controller().setPlaying(false);
+        event->accept();
+    } else {
+        event->ignore();
+    }
+}
+
+void MainWindow::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value(kRecentKey).toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecentFiles) files.removeLast();
+    settings.setValue(kRecentKey, files);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = QSettings().value(kRecentKey).toStringList();
+    for (const QString& path : files)
+        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+            if (maybeSave()) openFile(path);
+        })->setToolTip(path);
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+    QMessageBox box(QMessageBox::Critical, title, title, QMessageBox::Ok, this);
+    box.setInformativeText(message.section('\n', 0, 5));
+    box.setDetailedText(message);
+    box.exec();
+}
+
+void MainWindow::onSimulationFailed(const QString& message) {
+    QMessageBox box(QMessageBox::Warning, tr("Simulation stopped"), tr("The simulation became unstable and was paused."),
+                    QMessageBox::Reset | QMessageBox::Close, this);
+    box.setInformativeText(message + tr("\n\nA smaller time step (integrator dt) or softer springs usually help."));
+    if (box.exec() == QMessageBox::Reset) document_->controller().reset();
+}
+
+void MainWindow::showPlugins() {
+    PluginsDialog dialog(registry_, this);
+    dialog.exec();
+}
+
+}  // namespace weft::editor

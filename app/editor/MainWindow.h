@@ -1,0 +1,71 @@
+#pragma once
+// The editor's window: the viewport in the middle, the scene tree and the parameter panel
+// docked beside it, menus for files, editing, the simulation and the view, and a status bar
+// with the simulation's figures.
+
+#include <QMainWindow>
+#include <QStringList>
+
+class QAction;
+class QLabel;
+class QMenu;
+
+namespace weft {
+class Component;
+class Registry;
+}  // namespace weft
+
+namespace weft::editor {
+
+class EditorDocument;
+class ParameterPanel;
+class SceneTreePanel;
+class Viewport;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(Registry& registry, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    EditorDocument& document() { return *document_; }
+    Viewport& viewport() { return *viewport_; }
+
+    // Opens a scene file; on failure shows the message in a dialog (unless quiet) and keeps
+    // the current scene. Returns whether it opened.
+    bool openFile(const QString& path, bool quiet = false);
+    bool newFromPreset(const QString& path, bool quiet = false);
+    bool saveFile(bool quiet = false);
+    bool saveFileAs(const QString& path, bool quiet = false);
+
+    // The folder of preset scenes: the installed share/weft/scenes, else the source tree's.
+    static QString presetDirectory();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createMenus();
+    void createDocks();
+    void updateTitle();
+    void updateStatus();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    void showError(const QString& title, const QString& message);
+    void onSimulationFailed(const QString& message);
+    bool maybeSave();  // asks before unsaved changes are lost; false to cancel
+    void openDialog();
+    bool saveAsDialog();
+    void showPlugins();
+
+    Registry& registry_;
+    EditorDocument* document_ = nullptr;
+    Viewport* viewport_ = nullptr;
+    SceneTreePanel* sceneTree_ = nullptr;
+    ParameterPanel* parameterPanel_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QAction* playAction_ = nullptr;
+    QLabel* statusLabel_ = nullptr;
+};
+
+}  // namespace weft::editor

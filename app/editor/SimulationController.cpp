@@ -1,0 +1,299 @@
+#include "SimulationController.h"
+
+#include <weft/Stats.h>
+
+#include <algorithm>
+#include <chrono>
+
+namespace weft::editor {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// A batch of steps holds the lock for at most this long, so that the interface never waits
+// longer; a cloth too large for real time then runs slower than real time instead.
+constexpr auto kBatchBudget = std::chrono::milliseconds(12);
+// Frames are published about this often.
+constexpr auto kFramePeriod = std::chrono::milliseconds(16);
+// Wall time beyond this per batch is not caught up (after a pause or a slow frame).
+constexpr double kMaxCatchUp = 0.1;
+
+}  // namespace
+
+std::vector<Real> vertexStrain(const ClothFrame& frame, std::size_t vertexCount) {
+    std::vector<Real> strain(vertexCount, Real(0));
+    for (std::size_t s = 0; s < frame.springs.size() && s < frame.springStrain.size(); ++s) {
+        const Real value = std::abs(frame.springStrain[s]);
+        for (Index v : frame.springs[s])
+            if (std::size_t(v) < vertexCount) strain[v] = std::max(strain[v], value);
+    }
+    return strain;
+}
+
+SimulationController::SimulationController(QObject* parent) : QObject(parent) {
+    worker_ = std::thread([this] { workerLoop(); });
+}
+
+SimulationController::~SimulationController() {
+    quit_ = true;
+    if (worker_.joinable()) worker_.join();
+}
+
+void SimulationController::setScene(std::shared_ptr<Scene> scene) {
+    // Built outside the lock: a large cloth takes a while, and a scene that does not build
+    // throws here, before anything of the current one changed.
+    auto simulation = std::make_unique<Simulation>(*scene);
+    setPlaying(false);
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        simulation_ = std::move(simulation);
+        scene_ = std::move(scene);
+        drag_.reset();
+        ++topologyVersion_;
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+}
+
+bool SimulationController::hasScene() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return simulation_ != nullptr;
+}
+
+void SimulationController::setPlaying(bool playing) {
+    if (playing_.exchange(playing) != playing) Q_EMIT playingChanged(playing);
+}
+
+void SimulationController::stepOnce() {
+    setPlaying(false);
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!simulation_) return;
+        try {
+            stepLocked();
+        } catch (const SimulationError& e) {
+            publishLocked();
+            Q_EMIT simulationFailed(QString::fromStdString(e.what()));
+            return;
+        }
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+}
+
+void SimulationController::reset() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!simulation_) return;
+        simulation_->reset();
+        drag_.reset();
+        ++topologyVersion_;
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+}
+
+void SimulationController::rebuild() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!simulation_) return;
+        simulation_->rebuild();
+        drag_.reset();
+        ++topologyVersion_;
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+}
+
+void SimulationController::reattach(Component& component) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!simulation_) return;
+        component.attach(simulation_->cloth());
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+}
+
+void SimulationController::refresh() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!simulation_) return;
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+}
+
+void SimulationController::beginDrag(Index particle) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!simulation_ || particle < 0 || std::size_t(particle) >= simulation_->cloth().particleCount()) return;
+    Cloth& cloth = simulation_->cloth();
+    drag_ = Drag{particle, cloth.x[particle], cloth.invMass[particle]};
+    cloth.invMass[particle] = 0;
+    cloth.v[particle].setZero();
+}
+
+void SimulationController::dragTo(const Vec3& target) {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!drag_ || !target.allFinite()) return;
+        drag_->target = target;
+        // While paused the particle follows at once, so the user sees the pull.
+        if (!playing_) {
+            applyDragLocked();
+            publishLocked();
+        }
+    }
+    Q_EMIT frameReady();
+}
+
+void SimulationController::endDrag() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!drag_ || !simulation_) return;
+    Cloth& cloth = simulation_->cloth();
+    // A pin edit made during the drag (keep pinned) wins over the state before it.
+    if (!cloth.isPinned(drag_->particle) || drag_->previousInvMass == 0) {
+        drag_.reset();
+        return;
+    }
+    cloth.invMass[drag_->particle] = drag_->previousInvMass;
+    drag_.reset();
+}
+
+std::optional<Index> SimulationController::draggedParticle() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!drag_) return std::nullopt;
+    return drag_->particle;
+}
+
+void SimulationController::applyDragLocked() {
+    if (!drag_ || !simulation_) return;
+    Cloth& cloth = simulation_->cloth();
+    const Index p = drag_->particle;
+    cloth.invMass[p] = 0;
+    cloth.x[p] = drag_->target;
+    cloth.v[p].setZero();
+}
+
+void SimulationController::stepLocked() {
+    applyDragLocked();
+    simulation_->step();
+}
+
+void SimulationController::publishLocked() {
+    const Cloth& cloth = simulation_->cloth();
+    const bool topologyChanged =
+        cloth.springs.size() != lastSpringCount_ || cloth.triangles.size() != lastTriangleCount_;
+    if (topologyChanged) ++topologyVersion_;
+    lastSpringCount_ = cloth.springs.size();
+    lastTriangleCount_ = cloth.triangles.size();
+
+    std::lock_guard<std::mutex> frameLock(frameMutex_);
+    ClothFrame& frame = frame_;
+    frame.positions = cloth.x;
+    frame.uv = cloth.uv;
+    frame.pinned.resize(cloth.particleCount());
+    for (std::size_t p = 0; p < cloth.particleCount(); ++p) frame.pinned[p] = cloth.invMass[p] == 0 ? 1 : 0;
+    if (frame.topologyVersion != topologyVersion_) {
+        frame.triangles = cloth.triangles.v;
+        frame.springs.resize(cloth.springs.size());
+        for (std::size_t s = 0; s < cloth.springs.size(); ++s) frame.springs[s] = {cloth.springs.i[s], cloth.springs.j[s]};
+        frame.topologyVersion = topologyVersion_;
+    }
+    frame.springStrain.resize(cloth.springs.size());
+    for (std::size_t s = 0; s < cloth.springs.size(); ++s)
+        frame.springStrain[s] = cloth.springs.kind[s] == SpringKind::Structural ? cloth.strain(s) : Real(0);
+    frame.colliders.clear();
+    for (const auto& collider : scene_->colliders)
+        if (collider->enabled()) frame.colliders.push_back(collider->shape());
+    frame.time = simulation_->time();
+    frame.steps = simulation_->steps();
+
+    const ClothStats measured = measure(cloth);
+    stats_.time = simulation_->time();
+    stats_.steps = simulation_->steps();
+    stats_.particles = cloth.particleCount();
+    stats_.springs = cloth.springs.size();
+    stats_.tornSprings = measured.tornSprings;
+    stats_.maxStrain = measured.maxStrain;
+}
+
+ClothFrame SimulationController::frame() const {
+    std::lock_guard<std::mutex> lock(frameMutex_);
+    return frame_;
+}
+
+SimulationStats SimulationController::stats() const {
+    std::lock_guard<std::mutex> lock(frameMutex_);
+    SimulationStats copy = stats_;
+    copy.playing = playing_;
+    return copy;
+}
+
+void SimulationController::setThreads(int threads) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (simulation_) simulation_->setThreads(threads);
+}
+
+void SimulationController::workerLoop() {
+    double carried = 0;           // simulated time owed to the wall clock
+    auto last = Clock::now();
+    auto windowStart = last;      // steps-per-second window
+    std::int64_t windowSteps = 0;
+    double windowBusy = 0;        // seconds spent stepping in the window
+    while (!quit_) {
+        const auto batchStart = Clock::now();
+        if (!playing_) {
+            last = batchStart;
+            carried = 0;
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            continue;
+        }
+        carried = std::min(carried + std::chrono::duration<double>(batchStart - last).count(), kMaxCatchUp);
+        last = batchStart;
+        int taken = 0;
+        QString failure;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            if (simulation_) {
+                const double dt = simulation_->timeStep();
+                try {
+                    while (carried >= dt && playing_) {
+                        stepLocked();
+                        carried -= dt;
+                        ++taken;
+                        if (Clock::now() - batchStart > kBatchBudget) {
+                            carried = 0;  // cannot keep up: run slower than real time
+                            break;
+                        }
+                    }
+                } catch (const SimulationError& e) {
+                    failure = QString::fromStdString(e.what());
+                }
+                publishLocked();
+            }
+        }
+        const auto batchEnd = Clock::now();
+        windowSteps += taken;
+        windowBusy += std::chrono::duration<double>(batchEnd - batchStart).count();
+        const double window = std::chrono::duration<double>(batchEnd - windowStart).count();
+        if (window >= 1.0) {
+            std::lock_guard<std::mutex> frameLock(frameMutex_);
+            stats_.stepsPerSecond = double(windowSteps) / window;
+            stats_.msPerStep = windowSteps ? 1000.0 * windowBusy / double(windowSteps) : 0.0;
+            windowStart = batchEnd;
+            windowSteps = 0;
+            windowBusy = 0;
+        }
+        if (!failure.isEmpty()) {
+            setPlaying(false);
+            Q_EMIT simulationFailed(failure);
+        }
+        Q_EMIT frameReady();
+        const auto elapsed = batchEnd - batchStart;
+        if (elapsed < kFramePeriod) std::this_thread::sleep_for(kFramePeriod - elapsed);
+    }
+}
+
+}  // namespace weft::editor

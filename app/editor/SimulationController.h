@@ -1,0 +1,116 @@
+#pragma once
+// Runs the document's simulation on a worker thread at its fixed step, in real time.
+//
+// The worker takes the lock for a batch of steps (at most a few milliseconds of work), then
+// publishes a ClothFrame and lets go. Everything else — panels reading parameters, undo
+// commands, picking — touches the scene, its components or the cloth only inside locked(),
+// that is between two steps. So edits reach the simulation between steps and the interface
+// never waits longer than one batch.
+
+#include "ClothFrame.h"
+
+#include <weft/Scene.h>
+#include <weft/Simulation.h>
+
+#include <QObject>
+#include <QString>
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+namespace weft::editor {
+
+struct SimulationStats {
+    double time = 0;            // simulated seconds
+    std::int64_t steps = 0;
+    double stepsPerSecond = 0;  // measured over the last second of wall time
+    double msPerStep = 0;       // wall time spent stepping, per step
+    std::size_t particles = 0;
+    std::size_t springs = 0;
+    std::size_t tornSprings = 0;
+    double maxStrain = 0;       // structural springs
+    bool playing = false;
+};
+
+class SimulationController : public QObject {
+    Q_OBJECT
+public:
+    explicit SimulationController(QObject* parent = nullptr);
+    ~SimulationController() override;  // stops and joins the worker
+
+    // Builds a simulation for the scene and makes it current. Throws BuildError or
+    // ParameterError and keeps the current scene when the new one does not build. Pauses.
+    void setScene(std::shared_ptr<Scene> scene);
+    bool hasScene() const;
+
+    // Runs f with the worker held between steps. The only way to touch the scene, its
+    // components, the simulation or the cloth from another thread.
+    template <class F>
+    decltype(auto) locked(F&& f) const {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return f();
+    }
+    // Inside locked() only.
+    Scene& scene() const { return *scene_; }
+    Simulation& simulation() const { return *simulation_; }
+
+    bool isPlaying() const { return playing_; }
+    void setPlaying(bool playing);
+    void stepOnce();   // one step (pauses first)
+    void reset();      // back to the initial cloth, time 0
+    void rebuild();    // after the cloth description changed; throws like setScene
+    // Re-attaches one component after a parameter that attach() reads changed (pins).
+    void reattach(Component& component);
+    // Publishes a new frame of the current state: after an edit made inside locked() (an
+    // action), so that a paused view shows it.
+    void refresh();
+
+    // Grabbing a particle with the mouse: it is held at the target (inverse mass 0, velocity
+    // from its motion) until endDrag(), which gives back its previous pinned state.
+    void beginDrag(Index particle);
+    void dragTo(const Vec3& target);
+    void endDrag();
+    std::optional<Index> draggedParticle() const;
+
+    // The latest frame (a copy) and figures; safe from any thread.
+    ClothFrame frame() const;
+    SimulationStats stats() const;
+
+    void setThreads(int threads);
+
+Q_SIGNALS:
+    void frameReady();                                // queued to the receiver's thread
+    void playingChanged(bool playing);
+    void simulationFailed(const QString& message);    // the state became non-finite: paused
+
+private:
+    void workerLoop();
+    void stepLocked();          // one step with the drag applied; mutex held
+    void publishLocked();       // copies the cloth into frame_; mutex held
+    void applyDragLocked();
+
+    mutable std::mutex mutex_;
+    std::shared_ptr<Scene> scene_;
+    std::unique_ptr<Simulation> simulation_;
+
+    mutable std::mutex frameMutex_;
+    ClothFrame frame_;
+    SimulationStats stats_;
+    std::uint64_t topologyVersion_ = 0;
+    std::size_t lastSpringCount_ = 0, lastTriangleCount_ = 0;
+
+    struct Drag {
+        Index particle = -1;
+        Vec3 target = Vec3::Zero();
+        Real previousInvMass = 0;
+    };
+    std::optional<Drag> drag_;
+
+    std::atomic<bool> playing_{false};
+    std::atomic<bool> quit_{false};
+    std::thread worker_;
+};
+
+}  // namespace weft::editor

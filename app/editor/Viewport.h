@@ -1,0 +1,121 @@
+#pragma once
+// The editor's 3D view of the running simulation.
+//
+// It draws the controller's latest ClothFrame — never the live cloth — whenever a frame is
+// published and at 60 Hz. Mouse: left-drag orbits, middle-drag or Shift+left-drag pans, the
+// wheel zooms; a left press on a particle grabs it and drags it on the plane through it
+// that faces the camera; Ctrl+click pins or unpins a particle (undoable). Keys: F frames the
+// cloth, P releases every pin, M selects the next pin, then the arrows move it in the
+// camera's right/up plane and Page Up/Down towards or away from the viewer.
+
+#include "ClothFrame.h"
+#include "GlShaders.h"
+#include "OrbitCamera.h"
+#include "Picking.h"
+#include "ViewOptions.h"
+
+#include <QImage>
+#include <QOpenGLWidget>
+#include <QPointF>
+#include <QTimer>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace weft {
+class Component;
+}
+
+namespace weft::editor {
+
+class ClothRenderer;
+class ColliderRenderer;
+class EditorDocument;
+
+class Viewport : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit Viewport(EditorDocument& document, QWidget* parent = nullptr);
+    ~Viewport() override;
+
+    // Read at every paint; call update() after changing them to see it at once.
+    ViewOptions& options() { return options_; }
+    OrbitCamera& camera() { return camera_; }
+    // Aims the camera at the cloth's current bounding box (at the next frame while the
+    // scene has none yet).
+    void frameCloth();
+    // Reads the scene's cloth texture again, after the cloth's description changed. Done by
+    // itself for every new scene.
+    void reloadTexture();
+
+    std::optional<Index> selectedPin() const { return selectedPin_; }
+    std::optional<Index> draggedParticle() const;
+
+    // How far a pin moves for one arrow or Page Up/Down press, m.
+    static constexpr float kPinStep = 0.05f;
+    // A press within this many pixels of a particle's projection grabs it.
+    static constexpr float kPickRadius = 10.0f;
+
+    QSize sizeHint() const override { return {800, 600}; }
+    QSize minimumSizeHint() const override { return {160, 120}; }
+
+Q_SIGNALS:
+    // A hint for the status bar: what a click did, what a key expects.
+    void statusMessage(const QString& message);
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int width, int height) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+private:
+    enum class Gesture { None, Orbit, Pan, Drag };
+
+    void releaseGl();
+    void onSceneReplaced();
+    void updateAspect();
+    Vec2 viewportSize() const;
+    std::optional<Index> particleAt(const QPointF& position, const ClothFrame& frame) const;
+
+    void grab(Index particle, const QPointF& position, const ClothFrame& frame);
+    void dragTo(const QPointF& position);
+    void finishDrag();
+    void togglePin(Index particle, const ClothFrame& frame);
+    void releaseAllPins();
+    void selectNextPin();
+    // The world direction an arrow or Page key moves the selected pin; zero for other keys.
+    Vec3 pinDirection(int key) const;
+    void moveSelectedPin(const Vec3& offset);
+    // The scene's `pins` constraints, those listing the particle first. Locks.
+    std::vector<Component*> pinsConstraints(std::optional<Index> listing) const;
+
+    EditorDocument& document_;
+    ViewOptions options_;
+    OrbitCamera camera_;
+    QTimer repaintTimer_;
+
+    GlFunctions gl_;
+    bool glReady_ = false;
+    std::unique_ptr<ClothRenderer> clothRenderer_;
+    std::unique_ptr<ColliderRenderer> colliderRenderer_;
+
+    QImage texture_;             // the scene's cloth texture; null when it has none
+    bool textureDirty_ = false;  // not yet on the GPU
+    bool frameOnNextPaint_ = false;
+
+    Gesture gesture_ = Gesture::None;
+    QPointF lastMouse_;
+    Index dragged_ = -1;
+    bool draggedWasPinned_ = false;
+    Plane dragPlane_;
+    Vec3 grabOffset_ = Vec3::Zero();  // particle minus the point under the cursor
+
+    std::optional<Index> selectedPin_;
+};
+
+}  // namespace weft::editor

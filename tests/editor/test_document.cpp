@@ -1,0 +1,258 @@
+// The editor's document without any window: files (open, save, a bad file keeps the current
+// scene), undoable edits (parameters, components, pins) and the simulation thread.
+
+#include "EditorDocument.h"
+#include "TestSupport.h"
+
+#include <weft/SceneIO.h>
+
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace weft;
+using namespace weft::editor;
+
+namespace {
+
+QString dataScene(const char* name) { return QString::fromStdString(test::dataPath(std::string("scenes/") + name)); }
+
+QString readAll(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
+}
+
+Component* findComponent(EditorDocument& doc, const std::string& name) {
+    return doc.controller().locked([&] { return doc.scene().find(name); });
+}
+
+}  // namespace
+
+class TestDocument : public QObject {
+    Q_OBJECT
+private Q_SLOTS:
+    void opensAndSavesTheSameScene() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(dataScene("cli_small.yaml"), &error), qPrintable(error));
+        QVERIFY(!doc.isModified());
+        QCOMPARE(doc.displayName(), QString("cli_small.yaml"));
+        QTemporaryDir dir;
+        const QString copy = dir.filePath("copy.yaml");
+        QVERIFY2(doc.saveAs(copy, &error), qPrintable(error));
+        QCOMPARE(doc.filePath(), copy);
+        // Reopened, the copy describes the same scene: saving it again gives the same text.
+        EditorDocument again(test::plugins());
+        QVERIFY2(again.open(copy, &error), qPrintable(error));
+        const QString second = dir.filePath("second.yaml");
+        QVERIFY(again.saveAs(second, &error));
+        QCOMPARE(readAll(second), readAll(copy));
+        const std::string original = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        QCOMPARE(readAll(copy).toStdString(), original);
+    }
+
+    void aBadSceneLeavesTheCurrentOneInPlace() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        Scene* before = &doc.scene();
+        QSignalSpy replaced(&doc, &EditorDocument::sceneReplaced);
+        QVERIFY(!doc.open(dataScene("cli_bad.yaml"), &error));
+        QVERIFY2(error.contains("cli_bad.yaml:5:"), qPrintable(error));
+        QVERIFY(!doc.open("no/such/file.yaml", &error));
+        QVERIFY(!error.isEmpty());
+        QCOMPARE(&doc.scene(), before);
+        QCOMPARE(replaced.count(), 0);
+        QVERIFY(doc.filePath().endsWith("cli_small.yaml"));
+        QCOMPARE(doc.controller().frame().positions.size(), std::size_t(30));
+    }
+
+    void aFailedSaveKeepsTheOldFileAndTheEdits() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        Component* gravity = findComponent(doc, "gravity");
+        QVERIFY(doc.setParameter(*gravity, "g", Vec3d(0, -1, 0)));
+        QVERIFY(doc.isModified());
+        QVERIFY(!doc.saveAs("/no/such/folder/scene.yaml", &error));
+        QVERIFY2(error.contains("scene.yaml"), qPrintable(error));
+        QVERIFY(doc.isModified());
+        QVERIFY(doc.filePath().endsWith("cli_small.yaml"));
+    }
+
+    void parameterEditsUndoAndRedo() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        Component* integrator = findComponent(doc, "integrator");
+        auto dt = [&] { return doc.controller().locked([&] { return integrator->params().getReal("dt"); }); };
+        QCOMPARE(dt(), 0.001);
+        QVERIFY(doc.setParameter(*integrator, "dt", 0.0005));
+        QVERIFY(doc.setParameter(*integrator, "dt", 0.0002));  // merges with the previous edit
+        QCOMPARE(dt(), 0.0002);
+        QCOMPARE(doc.undoStack().count(), 1);
+        doc.undoStack().undo();
+        QCOMPARE(dt(), 0.001);
+        QVERIFY(!doc.isModified());
+        doc.undoStack().redo();
+        QCOMPARE(dt(), 0.0002);
+        // Refused by the range: nothing changes, nothing is pushed.
+        QVERIFY(!doc.setParameter(*integrator, "dt", -1.0, &error));
+        QVERIFY2(error.contains("out of range"), qPrintable(error));
+        QCOMPARE(dt(), 0.0002);
+        QCOMPARE(doc.undoStack().count(), 1);
+    }
+
+    void aValueTheClothRefusesIsRolledBack() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        Component* pins = findComponent(doc, "pins");
+        QVERIFY(!doc.setParameter(*pins, "vertices", IntList{0, 300}, &error));
+        QVERIFY2(error.contains("300"), qPrintable(error));
+        const IntList kept = doc.controller().locked([&] { return pins->params().getIntList("vertices"); });
+        QCOMPARE(kept, (IntList{0, 4}));
+        QCOMPARE(doc.undoStack().count(), 0);
+    }
+
+    void componentsAddRemoveMoveEnableWithUndo() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        auto forceNames = [&] {
+            return doc.controller().locked([&] {
+                QStringList names;
+                for (const auto& f : doc.scene().forces) names << QString::fromStdString(f->name());
+                return names;
+            });
+        };
+        QCOMPARE(forceNames(), (QStringList{"springs", "gravity"}));
+        Component* wind = doc.addComponent("wind", &error);
+        QVERIFY2(wind, qPrintable(error));
+        Component* second = doc.addComponent("gravity", &error);
+        QVERIFY(second);
+        QCOMPARE(forceNames(), (QStringList{"springs", "gravity", "wind", "gravity_2"}));
+        doc.moveComponent(*wind, -2);
+        QCOMPARE(forceNames(), (QStringList{"wind", "springs", "gravity", "gravity_2"}));
+        doc.setEnabled(*wind, false);
+        QVERIFY(!doc.controller().locked([&] { return wind->enabled(); }));
+        Component* gravity = findComponent(doc, "gravity");
+        doc.removeComponent(*gravity);
+        QCOMPARE(forceNames(), (QStringList{"wind", "springs", "gravity_2"}));
+        QVERIFY(!doc.addComponent("no_such_type", &error));
+        QVERIFY2(error.contains("unknown component type"), qPrintable(error));
+
+        doc.undoStack().undo();  // remove
+        QCOMPARE(forceNames(), (QStringList{"wind", "springs", "gravity", "gravity_2"}));
+        doc.undoStack().undo();  // disable
+        QVERIFY(doc.controller().locked([&] { return wind->enabled(); }));
+        doc.undoStack().undo();  // move
+        doc.undoStack().undo();  // add gravity_2
+        doc.undoStack().undo();  // add wind
+        QCOMPARE(forceNames(), (QStringList{"springs", "gravity"}));
+        QVERIFY(!doc.isModified());
+        doc.undoStack().redo();
+        QCOMPARE(forceNames(), (QStringList{"springs", "gravity", "wind"}));
+    }
+
+    void replacingTheIntegratorIsUndoable() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        QVERIFY(doc.addComponent("explicit_euler", &error));
+        auto type = [&] { return doc.controller().locked([&] { return doc.scene().integrator->type(); }); };
+        QCOMPARE(type(), std::string("explicit_euler"));
+        doc.undoStack().undo();
+        QCOMPARE(type(), std::string("semi_implicit_euler"));
+        Component* integrator = findComponent(doc, "integrator");
+        doc.removeComponent(*integrator);  // refused: a scene always has an integrator
+        QCOMPARE(type(), std::string("semi_implicit_euler"));
+    }
+
+    void pinningThroughThePinsConstraint() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        auto pinned = [&](Index p) { return doc.controller().locked([&] { return doc.controller().simulation().cloth().isPinned(p); }); };
+        QVERIFY(pinned(0) && pinned(4) && !pinned(2));
+        QVERIFY2(doc.setVertexPinned(2, true, &error), qPrintable(error));
+        QVERIFY(pinned(2));
+        QVERIFY(doc.setVertexPinned(0, false, &error));
+        QVERIFY(!pinned(0));
+        doc.undoStack().undo();
+        QVERIFY(pinned(0));
+        doc.undoStack().undo();
+        QVERIFY(!pinned(2));
+    }
+
+    void pinningWithoutAPinsConstraintAddsOne() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("free.yaml");
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("weft: 1\ncloth:\n  grid: {rows: 3, cols: 3, width: 1, height: 1}\n"
+                   "integrator: {type: semi_implicit_euler, dt: 0.001}\nforces:\n  - {type: gravity}\n");
+        file.close();
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(path, &error), qPrintable(error));
+        QVERIFY2(doc.setVertexPinned(4, true, &error), qPrintable(error));
+        QCOMPARE(doc.controller().locked([&] { return doc.scene().constraints.size(); }), std::size_t(1));
+        QCOMPARE(doc.undoStack().count(), 1);  // one macro: add the constraint, pin
+        doc.undoStack().undo();
+        QCOMPARE(doc.controller().locked([&] { return doc.scene().constraints.size(); }), std::size_t(0));
+    }
+
+    void theSimulationRunsOnItsThreadAndSteps() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        SimulationController& controller = doc.controller();
+        controller.stepOnce();
+        QCOMPARE(controller.frame().steps, std::int64_t(1));
+        QSignalSpy frames(&controller, &SimulationController::frameReady);
+        controller.setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(controller.frame().time > 0.1, 5000);
+        controller.setPlaying(false);
+        QVERIFY(frames.count() > 0);
+        // Paused: time stands still.
+        QTest::qWait(50);
+        const double paused = controller.frame().time;
+        QTest::qWait(100);
+        QCOMPARE(controller.frame().time, paused);
+        controller.reset();
+        QCOMPARE(controller.frame().time, 0.0);
+        QCOMPARE(controller.frame().steps, std::int64_t(0));
+    }
+
+    void aDivergingSimulationPausesAndReports() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_explodes.yaml"), &error));
+        QSignalSpy failed(&doc.controller(), &SimulationController::simulationFailed);
+        doc.controller().setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(failed.count() == 1, 10000);
+        QVERIFY(!doc.controller().isPlaying());
+        QVERIFY(failed.front().front().toString().contains("non-finite"));
+        doc.controller().reset();
+        QCOMPARE(doc.controller().frame().steps, std::int64_t(0));
+    }
+
+    void draggingHoldsAParticleAndGivesItBack() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        SimulationController& controller = doc.controller();
+        controller.beginDrag(12);
+        controller.dragTo(Vec3(0.3f, 0.2f, 0.1f));
+        for (int k = 0; k < 20; ++k) controller.stepOnce();
+        QVERIFY(controller.frame().positions[12].isApprox(Vec3(0.3f, 0.2f, 0.1f)));
+        controller.endDrag();
+        const bool free = controller.locked([&] { return !controller.simulation().cloth().isPinned(12); });
+        QVERIFY(free);
+    }
+};
+
+QTEST_MAIN(TestDocument)
+#include "test_document.moc"
