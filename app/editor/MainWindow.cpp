@@ -23,6 +23,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <cstdio>
 
 namespace weft::editor {
 
@@ -55,6 +56,7 @@ MainWindow::MainWindow(Registry& registry, QWidget* parent)
             [this](const QString& message) { statusBar()->showMessage(message, 4000); });
 
     resize(1280, 800);
+    viewport_->setFocus();
     updateTitle();
     updateRecentMenu();
 }
@@ -63,8 +65,21 @@ MainWindow::~MainWindow() = default;
 
 QString MainWindow::presetDirectory() {
     const QString installed = QCoreApplication::applicationDirPath() + "/../share/weft/scenes";
-    if (QDir(installed).exists()) return QDir(installed).canonicalPath();
+    if (QFileInfo::exists(installed + "/default.yaml")) return QDir(installed).canonicalPath();
     return QStringLiteral(WEFT_SOURCE_SCENES_DIR);
+}
+
+void MainWindow::reportPluginProblems() {
+    int failed = 0;
+    for (const PluginFileInfo& file : registry_.files()) {
+        if (file.status == PluginStatus::Loaded) continue;
+        ++failed;
+        std::fprintf(stderr, "weft-editor: plugin %s: %s: %s\n", file.file.c_str(), pluginStatusName(file.status),
+                     file.message.c_str());
+    }
+    if (failed)
+        statusBar()->showMessage(tr("%n plugin file(s) failed to load: see Plugins > Plugins…", nullptr, failed),
+                                 10000);
 }
 
 void MainWindow::createDocks() {
@@ -122,6 +137,11 @@ void MainWindow::createMenus() {
                                           [&controller] { controller.stepOnce(); });
     QAction* reset = simulation->addAction(tr("&Reset"), QKeySequence(Qt::Key_R), this,
                                            [&controller] { controller.reset(); });
+    simulation->addSeparator();
+    simulation->addAction(tr("Release &Pins"), QKeySequence(Qt::Key_P), this, [this] { viewport_->releaseAllPins(); });
+    simulation->addAction(tr("Select Next Pin to &Move"), QKeySequence(Qt::Key_M), this,
+                          [this] { viewport_->selectNextPin(); });
+    simulation->addSeparator();
     QMenu* threads = simulation->addMenu(tr("&Threads"));
     for (int count : {1, 2}) {
         threads->addAction(tr("%n thread(s)", nullptr, count), this, [&controller, count] {
@@ -272,6 +292,8 @@ void MainWindow::updateRecentMenu() {
 }
 
 void MainWindow::showError(const QString& title, const QString& message) {
+    // Also on stderr, for a user who started the editor from a terminal.
+    std::fprintf(stderr, "weft-editor: %s\n%s\n", qPrintable(title), qPrintable(message));
     QMessageBox box(QMessageBox::Critical, title, title, QMessageBox::Ok, this);
     box.setInformativeText(message.section('\n', 0, 5));
     box.setDetailedText(message);

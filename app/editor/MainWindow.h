@@ -38,6 +38,10 @@ public:
     bool saveFile(bool quiet = false);
     bool saveFileAs(const QString& path, bool quiet = false);
 
+    // Says on stderr and in the status bar which plugin files failed to load (the Plugins
+    // window has the details).
+    void reportPluginProblems();
+
     // The folder of preset scenes: the installed share/weft/scenes, else the source tree's.
     static QString presetDirectory();
 

@@ -49,6 +49,10 @@ public:
     void reloadTexture();
 
     std::optional<Index> selectedPin() const { return selectedPin_; }
+    // The report's keys, also in the Simulation menu: P releases every pin, M selects the
+    // next pin for the arrows and Page Up/Down.
+    void releaseAllPins();
+    void selectNextPin();
     std::optional<Index> draggedParticle() const;
 
     // How far a pin moves for one arrow or Page Up/Down press, m.
@@ -86,8 +90,6 @@ private:
     void dragTo(const QPointF& position);
     void finishDrag();
     void togglePin(Index particle, const ClothFrame& frame);
-    void releaseAllPins();
-    void selectNextPin();
     // The world direction an arrow or Page key moves the selected pin; zero for other keys.
     Vec3 pinDirection(int key) const;
     void moveSelectedPin(const Vec3& offset);

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
 
     weft::editor::MainWindow window(registry);
     window.show();
+    window.reportPluginProblems();
     const QStringList positional = parser.positionalArguments();
     const bool opened =
         positional.isEmpty()
