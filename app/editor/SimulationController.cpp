@@ -267,6 +267,7 @@ void SimulationController::workerLoop() {
                             carried = 0;  // cannot keep up: run slower than real time
                             break;
                         }
+                        if (waiters_.load() > 0) break;  // the interface is waiting
                     }
                 } catch (const SimulationError& e) {
                     failure = QString::fromStdString(e.what());
@@ -293,6 +294,8 @@ void SimulationController::workerLoop() {
         Q_EMIT frameReady();
         const auto elapsed = batchEnd - batchStart;
         if (elapsed < kFramePeriod) std::this_thread::sleep_for(kFramePeriod - elapsed);
+        // Whoever waits for the lock gets it before the next batch.
+        while (waiters_.load() > 0 && !quit_) std::this_thread::yield();
     }
 }
 

@@ -49,7 +49,11 @@ public:
     // components, the simulation or the cloth from another thread.
     template <class F>
     decltype(auto) locked(F&& f) const {
+        // Announced first: the worker ends its batch and lets go when someone waits, so the
+        // interface is served between two steps even when the simulation runs behind.
+        waiters_.fetch_add(1);
         std::lock_guard<std::mutex> lock(mutex_);
+        waiters_.fetch_sub(1);
         return f();
     }
     // Inside locked() only.
@@ -92,6 +96,7 @@ private:
     void applyDragLocked();
 
     mutable std::mutex mutex_;
+    mutable std::atomic<int> waiters_{0};  // threads waiting in locked()
     std::shared_ptr<Scene> scene_;
     std::unique_ptr<Simulation> simulation_;
 

@@ -6,6 +6,7 @@
 
 #include <weft/SceneIO.h>
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -224,6 +225,29 @@ private Q_SLOTS:
         controller.reset();
         QCOMPARE(controller.frame().time, 0.0);
         QCOMPARE(controller.frame().steps, std::int64_t(0));
+    }
+
+    void theInterfaceIsServedWhileALargeClothRuns() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(dataScene("editor_large.yaml"), &error), qPrintable(error));
+        SimulationController& controller = doc.controller();
+        controller.setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(controller.frame().steps > 10, 10000);
+        // The worker lets go between two steps as soon as someone waits: each access waits
+        // at most a step or so (about a millisecond here), never a whole batch after batch.
+        // The bound is loose so that a loaded machine does not fail it; a worker that never
+        // yields keeps the lock for seconds.
+        QElapsedTimer clock;
+        qint64 worst = 0;
+        for (int k = 0; k < 30; ++k) {
+            clock.start();
+            controller.locked([] {});
+            worst = std::max(worst, clock.elapsed());
+            QTest::qWait(5);
+        }
+        controller.setPlaying(false);
+        QVERIFY2(worst < 500, qPrintable(QString("waited %1 ms").arg(worst)));
     }
 
     void aDivergingSimulationPausesAndReports() {
