@@ -15,6 +15,10 @@ target_link_libraries(weft
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp assimp::assimp ${CMAKE_DL_LIBS})
 target_compile_definitions(weft PUBLIC EIGEN_MPL2_ONLY)
+# parallelFor (Parallel.h) runs on a pool of std::threads inside libweft: plugins and front
+# ends call it and need no threading flags of their own.
+find_package(Threads REQUIRED)
+target_link_libraries(weft PRIVATE Threads::Threads)
 set_target_properties(weft PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 weft_set_warnings(weft)
 

@@ -1,15 +1,17 @@
 # The scene the README runs: the report's curtain in a light breeze, above the sphere and
 # the report's ground (y = -10), released after three seconds.
+# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the seed's
+# viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Curtain in the wind
 cloth:
   grid: {rows: 32, cols: 32, width: 2.0, height: 2.0, origin: [-1, 0, 0], plane: xy}
   mass: 1.0
   springs:
-    structural: {stiffness: 1000, damping: 0.5}
+    structural: {stiffness: 100000, damping: 0.5}
     shear: {stiffness: 500, damping: 0.5}
     bend: {stiffness: 50, damping: 0.1}
-integrator: {type: semi_implicit_euler, dt: 0.00025, viscosity: 0.9998}
+integrator: {type: xpbd, dt: 0.0166666666667, substeps: 10, damping_rate: 0.8}
 forces:
   - {type: springs}
   - {type: gravity, g: [0, -9.81, 0]}

@@ -1,14 +1,16 @@
 # A square cloth dropped onto a sphere: it drapes over it and slides into folds.
+# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 1 1/s is the seed's
+# viscosity, 0.9998 per step of 0.2 ms.
 weft: 1
 name: Drape over a sphere
 cloth:
   grid: {rows: 40, cols: 40, width: 2.0, height: 2.0, origin: [-1, 0.3, -1], plane: xz}
   mass: 0.8
   springs:
-    structural: {stiffness: 1000, damping: 0.05}
+    structural: {stiffness: 100000, damping: 0.05}
     shear: {stiffness: 500, damping: 0.05}
     bend: {stiffness: 50, damping: 0.01}
-integrator: {type: semi_implicit_euler, dt: 0.0002, viscosity: 0.9998}
+integrator: {type: xpbd, dt: 0.0166666666667, substeps: 10, damping_rate: 1.0}
 forces:
   - {type: springs}
   - {type: gravity}

@@ -1,6 +1,8 @@
 # The report's figure 2: the cloth hangs from its top row, held by two pin groups; the right
 # group is dragged away (the report's `m` + arrow keys, here as timed events) until the
 # springs between the groups pass the tearing ratio and the cloth rips from the top down.
+# xpbd at 60 Hz without tethers: tethers would hold each half within reach of its own pins
+# and split the cloth at once, where the springs should stretch and rip from the top.
 weft: 1
 name: Tearing
 cloth:
@@ -10,7 +12,7 @@ cloth:
     structural: {stiffness: 600, damping: 0.2}
     shear: {stiffness: 300, damping: 0.2}
     bend: {stiffness: 20, damping: 0.05}
-integrator: {type: semi_implicit_euler, dt: 0.00025, viscosity: 0.9998}
+integrator: {type: xpbd, dt: 0.0166666666667, substeps: 10, damping_rate: 0.8, tethers: false}
 forces:
   - {type: springs}
   - {type: gravity}

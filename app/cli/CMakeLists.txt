@@ -1,7 +1,17 @@
-# weft: the command line (run, validate, plugins).
+# weft: the command line (run, validate, plugins, bench).
 file(GLOB WEFT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_executable(weft_cli ${WEFT_CLI_SOURCES})
 set_target_properties(weft_cli PROPERTIES OUTPUT_NAME weft)
 target_link_libraries(weft_cli PRIVATE weft)
 weft_set_warnings(weft_cli)
 install(TARGETS weft_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# `weft bench` reads its presets from share/weft/scenes/bench beside bin/: the install puts
+# the scenes there, and this copy gives the build tree the same layout (refreshed on every
+# build, so an edited preset is what the next bench runs).
+add_custom_target(weft_bench_presets
+  COMMAND ${CMAKE_COMMAND} -E remove_directory ${CMAKE_BINARY_DIR}/share/weft/scenes/bench
+  COMMAND ${CMAKE_COMMAND} -E copy_directory ${PROJECT_SOURCE_DIR}/scenes/bench
+          ${CMAKE_BINARY_DIR}/share/weft/scenes/bench
+  COMMENT "Copying the bench presets")
+add_dependencies(weft_cli weft_bench_presets)

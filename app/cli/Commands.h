@@ -9,5 +9,6 @@ namespace weft::cli {
 int runCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
+int benchCommand(const std::vector<std::string>& args);
 
 }  // namespace weft::cli

@@ -1,4 +1,4 @@
-// weft: the command line. `weft run`, `weft validate`, `weft plugins`.
+// weft: the command line. `weft run`, `weft validate`, `weft plugins`, `weft bench`.
 
 #include "Commands.h"
 #include "ExitCodes.h"
@@ -20,6 +20,9 @@ const char* kUsage =
     "                 simulate a scene headless and print a summary\n"
     "  validate SCENE.yaml   check a scene and list every error with file:line:column\n"
     "  plugins [--json]      list plugin files, their status, and every component type\n"
+    "  bench [--sizes 32,64,128,256] [--integrators LIST] [--threads 1,2] [--seconds S]\n"
+    "        [--repeat R] [--presets DIR] [--quiet]\n"
+    "                 time the standard scene drape-N with each integrator's preset\n"
     "\n"
     "every command accepts --plugin-dir DIR (repeatable), searched before WEFT_PLUGIN_PATH\n"
     "and the standard plugin directory.\n"
@@ -39,6 +42,7 @@ int main(int argc, char** argv) {
     if (command == "run") return weft::cli::runCommand(args);
     if (command == "validate") return weft::cli::validateCommand(args);
     if (command == "plugins") return weft::cli::pluginsCommand(args);
+    if (command == "bench") return weft::cli::benchCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
         std::cout << kUsage;
         return weft::cli::kExitSuccess;

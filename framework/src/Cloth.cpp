@@ -1,6 +1,7 @@
 #include <weft/Cloth.h>
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -13,6 +14,15 @@ const char* springKindName(SpringKind kind) {
     case SpringKind::Bend: return "bend";
     }
     return "unknown";
+}
+
+namespace {
+// Process-wide, so that two different cloths never carry the same stamp.
+std::atomic<std::uint64_t> topologyStamps{0};
+}  // namespace
+
+void SpringArrays::touchTopology() {
+    topologyRevision_ = topologyStamps.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 
 void SpringArrays::reserve(std::size_t n) {
@@ -31,6 +41,7 @@ void SpringArrays::clear() {
     stiffness.clear();
     damping.clear();
     kind.clear();
+    touchTopology();
 }
 
 void SpringArrays::add(Index a, Index b, Real rest, Real k, Real c, SpringKind springKind) {
@@ -40,6 +51,7 @@ void SpringArrays::add(Index a, Index b, Real rest, Real k, Real c, SpringKind s
     stiffness.push_back(k);
     damping.push_back(c);
     kind.push_back(springKind);
+    touchTopology();
 }
 
 namespace {
@@ -57,6 +69,7 @@ void SpringArrays::remove(std::size_t s) {
     swapRemove(stiffness, s);
     swapRemove(damping, s);
     swapRemove(kind, s);
+    touchTopology();
 }
 
 void TriangleArrays::remove(std::size_t t) { swapRemove(v, t); }

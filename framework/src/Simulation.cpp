@@ -1,7 +1,9 @@
 #include <weft/ClothBuilder.h>
+#include <weft/Parallel.h>
 #include <weft/Simulation.h>
 #include <weft/Stats.h>
 
+#include <atomic>
 #include <cmath>
 
 namespace weft {
@@ -54,8 +56,17 @@ void Simulation::fireEvents() {
 }
 
 void Simulation::checkFinite(const char* phase, const Component* last) {
+    // Checked on the step's threads, each the particles it integrated; only a failure takes
+    // the serial search that names the first offending particle.
+    std::atomic<bool> finite{true};
+    parallelFor(
+        threads_, cloth_.particleCount(),
+        [&](std::size_t begin, std::size_t end) {
+            if (!isFiniteRange(cloth_, begin, end)) finite.store(false, std::memory_order_relaxed);
+        },
+        kParticleLoopGrain);
     std::string where;
-    if (isFinite(cloth_, &where)) return;
+    if (finite.load() || isFinite(cloth_, &where)) return;
     std::string message = "step " + std::to_string(steps_) + " (t = " + std::to_string(time_) +
                           " s): the cloth became non-finite after " + phase;
     if (last) message += " " + last->name() + " (" + last->type() + ")";

@@ -1,1 +1,9 @@
-weft_add_plugin(springs SpringForce.cpp Plugin.cpp)
+weft_add_plugin(springs SpringForce.cpp SpringLayout.cpp SpringJacobians.cpp Plugin.cpp)
+# std::sqrt without errno lets the spring loop use vector square roots; the results are the
+# same correctly rounded values (a squared length is never negative). No contraction into
+# fused multiply-adds, even where -march allows them: a spring's force is computed by vector
+# loops and by scalar code, and both must round alike for the results not to depend on the
+# thread count.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(springs PRIVATE -fno-math-errno -ffp-contract=off)
+endif()

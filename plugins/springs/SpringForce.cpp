@@ -1,8 +1,155 @@
 #include "SpringForce.h"
 
 #include <weft/Cloth.h>
+#include <weft/Parallel.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
 
 namespace weft {
+
+namespace {
+
+// Springs are computed in blocks: the scattered loads of the ends go to small contiguous
+// arrays first, so that the arithmetic (square root and divisions included) runs as one
+// vector loop over the block.
+constexpr std::size_t kBlock = 256;
+
+// An AVX2 version of the spring blocks beside the baseline one, picked when the library
+// loads: twice the lanes for the square roots and divisions. Neither uses FMA, and the
+// vector and scalar forms of each operation round alike, so every version gives the same
+// bits.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define WEFT_SPRING_BLOCK_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define WEFT_SPRING_BLOCK_CLONES
+#endif
+
+using ParticleState = SpringForce::ParticleState;
+using Lanes = SpringForce::Lanes;
+
+// The cloth's x and v side by side in four-lane records, so that each end of a spring is two
+// aligned loads and its differences two vector subtractions.
+void packParticles(const Vec3* x, const Vec3* v, std::size_t first, std::size_t last,
+                   ParticleState* state) {
+    for (std::size_t p = first; p < last; ++p) {
+        state[p].x = Lanes{x[p].x(), x[p].y(), x[p].z(), Real(0)};
+        state[p].v = Lanes{v[p].x(), v[p].y(), v[p].z(), Real(0)};
+    }
+}
+
+// The seed's formula for one spring, from the differences of its ends' positions (dx, dy,
+// dz) and velocities (ux, uy, uz): the force on its i end. The operations and their order
+// are those of the formula written with Eigen vectors (d = delta / |delta| per component,
+// (kScale k) (l - L0) + (cScale c) (dv . d)), so are the results, bit for bit; and they are
+// the same whether the compiler makes a vector loop of this or not.
+inline void springForce(Real dx, Real dy, Real dz, Real ux, Real uy, Real uz, Real rest, Real k,
+                        Real c, Real kScale, Real cScale, Real& fx, Real& fy, Real& fz) {
+    // Three-term sums grouped a + (b + c), as Eigen's norm() and dot() of a Vec3 add.
+    const Real length = std::sqrt(dx * dx + (dy * dy + dz * dz));
+    const Real nx = dx / length, ny = dy / length, nz = dz / length;
+    const Real magnitude = kScale * k * (length - rest) + cScale * c * (ux * nx + (uy * ny + uz * nz));
+    // Coincident ends give no direction to push along; the spring waits until they part.
+    // A bit mask rather than a branch, which would keep the loop from vectorising.
+    const std::uint32_t keep = length > Real(0) ? ~0u : 0u;
+    fx = std::bit_cast<Real>(std::bit_cast<std::uint32_t>(magnitude * nx) & keep);
+    fy = std::bit_cast<Real>(std::bit_cast<std::uint32_t>(magnitude * ny) & keep);
+    fz = std::bit_cast<Real>(std::bit_cast<std::uint32_t>(magnitude * nz) & keep);
+}
+
+// Springs [first, last), at most kBlock of them: f into out[2 t] and -f into out[2 t + 1]
+// for spring first + t.
+WEFT_SPRING_BLOCK_CLONES
+void springBlock(const SpringArrays& s, const ParticleState* state, Real kScale, Real cScale,
+                 std::size_t first, std::size_t last, Lanes* out) {
+    alignas(64) ParticleState delta[kBlock];  // xj - xi and vj - vi
+    const std::size_t count = last - first;
+    const Index* ei = s.i.data() + first;
+    const Index* ej = s.j.data() + first;
+    for (std::size_t t = 0; t < count; ++t) {
+        const ParticleState& a = state[ei[t]];
+        const ParticleState& b = state[ej[t]];
+        delta[t].x = b.x - a.x;
+        delta[t].v = b.v - a.v;
+    }
+    const Real* rest = s.restLength.data() + first;
+    const Real* k = s.stiffness.data() + first;
+    const Real* c = s.damping.data() + first;
+    alignas(64) Real fx[kBlock], fy[kBlock], fz[kBlock];
+    for (std::size_t t = 0; t < count; ++t)
+        springForce(delta[t].x[0], delta[t].x[1], delta[t].x[2], delta[t].v[0], delta[t].v[1],
+                    delta[t].v[2], rest[t], k[t], c[t], kScale, cScale, fx[t], fy[t], fz[t]);
+    for (std::size_t t = 0; t < count; ++t) {
+        const Lanes f = {fx[t], fy[t], fz[t], Real(0)};
+        out[2 * t] = f;
+        // Negation only flips the sign bit: adding -f is exactly subtracting f.
+        out[2 * t + 1] = -f;
+    }
+}
+
+// Inner springs one by one, at most kBlock of them: as springBlock, each spring's f and -f
+// into its two slots.
+WEFT_SPRING_BLOCK_CLONES
+void singleBlock(const SpringArrays& s, const ParticleState* state, Real kScale, Real cScale,
+                 const SpringLayout::Single* singles, std::size_t count, Lanes* slots) {
+    alignas(64) ParticleState delta[kBlock];
+    alignas(64) Real rest[kBlock], k[kBlock], c[kBlock];
+    for (std::size_t t = 0; t < count; ++t) {
+        const std::uint32_t spring = singles[t].spring;
+        const ParticleState& a = state[s.i[spring]];
+        const ParticleState& b = state[s.j[spring]];
+        delta[t].x = b.x - a.x;
+        delta[t].v = b.v - a.v;
+        rest[t] = s.restLength[spring];
+        k[t] = s.stiffness[spring];
+        c[t] = s.damping[spring];
+    }
+    alignas(64) Real fx[kBlock], fy[kBlock], fz[kBlock];
+    for (std::size_t t = 0; t < count; ++t)
+        springForce(delta[t].x[0], delta[t].x[1], delta[t].x[2], delta[t].v[0], delta[t].v[1],
+                    delta[t].v[2], rest[t], k[t], c[t], kScale, cScale, fx[t], fy[t], fz[t]);
+    for (std::size_t t = 0; t < count; ++t) {
+        const Lanes f = {fx[t], fy[t], fz[t], Real(0)};
+        slots[singles[t].slot] = f;
+        slots[singles[t].slot + 1] = -f;
+    }
+}
+
+// The ends of springs across parts that this part owns, from the cloth's own arrays: the
+// other end's particle may not be packed yet, and nothing writes positions or velocities
+// while forces are computed.
+void crossingEnds(const SpringArrays& s, const Cloth& cloth, const SpringLayout::CrossingEnd* ends,
+                  std::size_t count, Real kScale, Real cScale, Lanes* slots) {
+    for (std::size_t e = 0; e < count; ++e) {
+        const std::uint32_t spring = ends[e].spring;
+        const Vec3& xa = cloth.x[s.i[spring]];
+        const Vec3& xb = cloth.x[s.j[spring]];
+        const Vec3& va = cloth.v[s.i[spring]];
+        const Vec3& vb = cloth.v[s.j[spring]];
+        Real fx, fy, fz;
+        springForce(xb.x() - xa.x(), xb.y() - xa.y(), xb.z() - xa.z(), vb.x() - va.x(),
+                    vb.y() - va.y(), vb.z() - va.z(), s.restLength[spring], s.stiffness[spring],
+                    s.damping[spring], kScale, cScale, fx, fy, fz);
+        const Lanes f = {fx, fy, fz, Real(0)};
+        slots[ends[e].slot] = ends[e].jEnd ? -f : f;
+    }
+}
+
+// force[p] += each of p's slots, in the layout's (increasing spring) order.
+void gatherParticles(const SpringLayout& layout, const Lanes* slots, std::size_t first,
+                     std::size_t last, Vec3* force) {
+    const std::uint32_t* offsets = layout.offsets().data();
+    const std::uint32_t* entries = layout.entries().data();
+    for (std::size_t p = first; p < last; ++p) {
+        Lanes sum = {force[p].x(), force[p].y(), force[p].z(), Real(0)};
+        for (std::uint32_t e = offsets[p]; e < offsets[p + 1]; ++e) sum += slots[entries[e]];
+        force[p] = Vec3(sum[0], sum[1], sum[2]);
+    }
+}
+
+}  // namespace
 
 SpringForce::SpringForce() {
     params().real("stiffness_scale", stiffnessScale_, 1.0).range(0.0, 1e6).group("Springs")
@@ -11,28 +158,49 @@ SpringForce::SpringForce() {
         .help("Factor applied to every spring's own damping c.");
 }
 
-void SpringForce::addForces(const StepContext&, Cloth& cloth) {
+void SpringForce::attach(Cloth& cloth) { layout_.build(cloth, 1); }
+
+void SpringForce::addForces(const StepContext& context, Cloth& cloth) {
     const SpringArrays& s = cloth.springs;
+    const std::size_t n = cloth.particleCount();
+    if (s.empty()) return;
+    // Tearing removes springs between steps, the thread count may change, and a cloth may
+    // reach addForces without an attach (a test, a tool): the check is O(1) and rebuilds
+    // only for a new topology or a new number of parts.
+    layout_.update(cloth, partCount(context.threads, n, kParticleLoopGrain));
+    slots_.resize(layout_.slotCount());
+    state_.resize(n);
     const Real kScale = static_cast<Real>(stiffnessScale_);
     const Real cScale = static_cast<Real>(dampingScale_);
-    const std::vector<Vec3>& x = cloth.x;
-    const std::vector<Vec3>& v = cloth.v;
-    std::vector<Vec3>& force = cloth.force;
-    const std::size_t count = s.size();
-    for (std::size_t e = 0; e < count; ++e) {
-        const Index a = s.i[e];
-        const Index b = s.j[e];
-        const Vec3 delta = x[b] - x[a];
-        const Real length = delta.norm();
-        // Coincident ends give no direction to push along; the spring waits until they part.
-        if (!(length > Real(0))) continue;
-        const Vec3 d = delta / length;
-        const Real magnitude = kScale * s.stiffness[e] * (length - s.restLength[e]) +
-                               cScale * s.damping[e] * (v[b] - v[a]).dot(d);
-        const Vec3 f = magnitude * d;
-        force[a] += f;
-        force[b] -= f;
-    }
+    ParticleState* state = state_.data();
+    Lanes* slots = slots_.data();
+    // One parallel loop: each part packs its particles, computes its springs and sums its
+    // particles' forces, touching no other part's data but the positions and velocities at
+    // the far ends of its crossing springs; no thread waits for another in between.
+    parallelFor(
+        context.threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            const int part = layout_.partStartingAt(begin);
+            packParticles(cloth.x.data(), cloth.v.data(), begin, end, state);
+            const auto& runs = layout_.runs();
+            for (std::size_t r = layout_.partRun(part); r < layout_.partRun(part + 1); ++r) {
+                const SpringLayout::Run run = runs[r];
+                for (std::size_t first = run.begin; first < run.end; first += kBlock)
+                    springBlock(s, state, kScale, cScale, first,
+                                std::min<std::size_t>(first + kBlock, run.end),
+                                slots + run.slot + 2 * (first - run.begin));
+            }
+            const SpringLayout::Single* singles = layout_.singles().data();
+            for (std::size_t first = layout_.partSingle(part); first < layout_.partSingle(part + 1);
+                 first += kBlock)
+                singleBlock(s, state, kScale, cScale, singles + first,
+                            std::min(kBlock, layout_.partSingle(part + 1) - first), slots);
+            const std::size_t crossing = layout_.partCrossing(part);
+            crossingEnds(s, cloth, layout_.crossings().data() + crossing,
+                         layout_.partCrossing(part + 1) - crossing, kScale, cScale, slots);
+            gatherParticles(layout_, slots, begin, end, cloth.force.data());
+        },
+        kParticleLoopGrain);
 }
 
 std::optional<double> SpringForce::potentialEnergy(const Cloth& cloth) const {

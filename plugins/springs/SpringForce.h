@@ -3,8 +3,20 @@
 // projected on it. For spring (i, j) with d = (xj - xi) / |xj - xi|,
 //     f = (k (|xj - xi| - L0) + c ((vj - vi) . d)) d   on i,   -f on j,
 // with k, c and L0 taken per spring from the cloth and scaled by the two parameters.
+//
+// Computed in one parallel loop over the particles, each thread working on its own part as a
+// SpringLayout says: the particles' x and v packed in four-lane records; the springs in
+// blocks whose arithmetic the compiler vectorises (with an AVX2 version chosen at run time
+// where the processor has it), each end's force into its slot; each particle's sum over its
+// slots, in increasing spring order. Each value is written by one thread and summed in a
+// fixed order, so the forces are bit-identical for any thread count, and identical to adding
+// f and -f spring after spring in one loop.
+
+#include "SpringLayout.h"
 
 #include <weft/Force.h>
+
+#include <vector>
 
 namespace weft {
 
@@ -12,13 +24,28 @@ class SpringForce : public Force {
 public:
     SpringForce();
 
+    void attach(Cloth& cloth) override;
     void addForces(const StepContext& context, Cloth& cloth) override;
     // Sum of 1/2 k (l - L0)^2 with the scaled stiffness, J.
     std::optional<double> potentialEnergy(const Cloth& cloth) const override;
+    // One pair block per spring (SpringJacobians.cpp).
+    bool addJacobians(const StepContext& context, const Cloth& cloth,
+                      ForceJacobian& jacobian) const override;
+
+    // Four single-precision lanes; arithmetic on them is lane by lane, the same additions
+    // and subtractions as on three scalars.
+    using Lanes = Real __attribute__((vector_size(16)));
+    // A particle's position and velocity, each padded to four lanes.
+    struct alignas(32) ParticleState {
+        Lanes x, v;
+    };
 
 private:
     double stiffnessScale_ = 1;
     double dampingScale_ = 1;
+    SpringLayout layout_;
+    std::vector<ParticleState> state_;
+    std::vector<Lanes> slots_;  // each spring end's force, as SpringLayout places them
 };
 
 }  // namespace weft

@@ -61,8 +61,8 @@ private slots:
         Registry registry;
         const PluginFileInfo& info = registry.loadFile(fakePlugin("fake_wrong_abi"));
         QCOMPARE(info.status, PluginStatus::AbiMismatch);
-        QVERIFY2(contains(info.message, "ABI version 42"), info.message.c_str());
-        QVERIFY2(contains(info.message, "expects 1"), info.message.c_str());
+        QVERIFY2(contains(info.message, "ABI version 43"), info.message.c_str());
+        QVERIFY2(contains(info.message, "expects 2"), info.message.c_str());
         QVERIFY(registry.components().empty());
     }
 

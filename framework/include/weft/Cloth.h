@@ -33,6 +33,18 @@ struct SpringArrays {
     void clear();
     void add(Index a, Index b, Real rest, Real k, Real c, SpringKind springKind);
     void remove(std::size_t s);
+
+    // A stamp of the topology (which particles each spring joins, in which order), for
+    // components that cache something derived from it (a per-particle spring adjacency).
+    // add(), remove() and clear() give it a value never used before in this process, and a
+    // copy keeps it along with the springs, so a cache built for (size(), topologyRevision())
+    // is valid exactly while both still match. Code that writes `i` or `j` directly calls
+    // touchTopology(). Rest lengths, stiffness and damping may change without it.
+    std::uint64_t topologyRevision() const { return topologyRevision_; }
+    void touchTopology();
+
+private:
+    std::uint64_t topologyRevision_ = 0;
 };
 
 // Triangles by vertex index, counter-clockwise seen from the front. Same removal rule.

@@ -9,6 +9,8 @@
 
 namespace weft {
 
+struct ForceJacobian;
+
 class Force : public Component {
 public:
     ~Force() override;
@@ -19,6 +21,12 @@ public:
     // Potential energy stored by a conservative force (J), for statistics and tests;
     // nullopt for forces that have none (damping, wind).
     virtual std::optional<double> potentialEnergy(const Cloth& cloth) const;
+
+    // For implicit integrators: adds this force's derivatives df/dx and df/dv at the cloth's
+    // current state to `jacobian` (see ForceJacobian.h) and returns true. The default adds
+    // nothing and returns false: the force is then taken as constant over a step.
+    virtual bool addJacobians(const StepContext& context, const Cloth& cloth,
+                              ForceJacobian& jacobian) const;
 };
 
 }  // namespace weft

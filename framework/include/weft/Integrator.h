@@ -24,8 +24,9 @@ public:
     virtual bool resolvesConstraints() const { return false; }
 
 protected:
-    // Declares `dt` (default defaultDt, at most maxDt) and `substeps` in group "Time".
-    Integrator(double defaultDt, double maxDt);
+    // Declares `dt` (default defaultDt, at most maxDt) and `substeps` (default
+    // defaultSubsteps) in group "Time".
+    Integrator(double defaultDt, double maxDt, int defaultSubsteps = 1);
 
 private:
     double dt_ = 0;

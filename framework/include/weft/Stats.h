@@ -20,5 +20,8 @@ ClothStats measure(const Cloth& cloth);
 // True when every position and velocity is finite; otherwise `where` gets the first
 // offending particle and quantity ("position of particle 12 = (nan, 0, 0)").
 bool isFinite(const Cloth& cloth, std::string* where = nullptr);
+// The same test for particles [begin, end) only, without the description: for a check split
+// between threads.
+bool isFiniteRange(const Cloth& cloth, std::size_t begin, std::size_t end);
 
 }  // namespace weft

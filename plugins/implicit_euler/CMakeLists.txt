@@ -1,0 +1,1 @@
+weft_add_plugin(implicit_euler ImplicitEuler.cpp BlockSystem.cpp Plugin.cpp)

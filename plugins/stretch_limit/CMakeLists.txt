@@ -1,0 +1,1 @@
+weft_add_plugin(stretch_limit StretchLimit.cpp Plugin.cpp)

@@ -1,0 +1,138 @@
+#include "ChainSolver.h"
+
+#include <cmath>
+#include <limits>
+
+namespace weft {
+
+namespace {
+
+constexpr std::size_t L = ChainSolver::L;
+constexpr Real kInfinity = std::numeric_limits<Real>::infinity();
+
+// The system's rows, one per spring entry. Restrict-qualified parameters (rather than
+// locals) are what lets GCC vectorise this loop.
+void assemble(std::size_t springs, const Real* __restrict px, const Real* __restrict py,
+              const Real* __restrict pz, const Real* __restrict mx, const Real* __restrict my,
+              const Real* __restrict mz, const Real* __restrict w,
+              const Real* __restrict compliance, const Real* __restrict damping,
+              const Real* __restrict rest, const Real* __restrict lambda, Real* __restrict nx,
+              Real* __restrict ny, Real* __restrict nz, Real* __restrict lower,
+              Real* __restrict diagonal, Real* __restrict upper, Real* __restrict rhs,
+              Real invH) {
+    const Real invH2 = invH * invH;
+    for (std::size_t e = 0; e < springs; ++e) {
+        const Real dx = px[e + L] - px[e], dy = py[e + L] - py[e], dz = pz[e + L] - pz[e];
+        const Real length = std::sqrt(dx * dx + dy * dy + dz * dz);
+        const Real wSum = w[e] + w[e + L];
+        // Padding, no direction, both ends pinned or no stiffness: the row keeps dl = 0.
+        const bool active = (length > 0) & (wSum > 0) & (compliance[e] < kInfinity);
+        const Real inverse = Real(1) / (active ? length : Real(1));
+        const Real ux = active ? dx * inverse : Real(0);
+        const Real uy = active ? dy * inverse : Real(0);
+        const Real uz = active ? dz * inverse : Real(0);
+        nx[e] = ux;
+        ny[e] = uy;
+        nz[e] = uz;
+        const Real alpha = active ? compliance[e] : Real(0);
+        const Real alphaTilde = alpha * invH2;
+        const Real gamma = alpha * damping[e] * invH;
+        const Real rate =
+            ux * (mx[e + L] - mx[e]) + uy * (my[e + L] - my[e]) + uz * (mz[e + L] - mz[e]);
+        const Real scale = Real(1) + gamma;
+        diagonal[e] = active ? scale * wSum + alphaTilde : Real(1);
+        // The off-diagonal entries -(1 + gamma) w n_k . n_(k-+1) of the shared particles; the
+        // dot products follow once every direction is known.
+        lower[e] = -scale * w[e];
+        upper[e] = -scale * w[e + L];
+        const Real residual = -(length - rest[e]) - alphaTilde * lambda[e] - gamma * rate;
+        rhs[e] = active ? residual : Real(0);
+    }
+}
+
+// The L lanes of one row as one vector (GCC and Clang vector extensions; may_alias because
+// the rows live in Real arrays). Operations act lane by lane.
+using Row = Real __attribute__((vector_size(L * sizeof(Real)), may_alias));
+static_assert(L * sizeof(Real) == 16, "a row of lanes is one 16-byte vector");
+
+// Thomas, the L lanes side by side: eliminates below the diagonal (upper becomes c', rhs
+// becomes d'), then substitutes back; on return rhs holds the solution.
+void eliminate(std::size_t m, const Real* lowerEntries, const Real* diagonalEntries,
+               Real* upperEntries, Real* rhsEntries) {
+    const Row* lower = reinterpret_cast<const Row*>(lowerEntries);
+    const Row* diagonal = reinterpret_cast<const Row*>(diagonalEntries);
+    Row* upper = reinterpret_cast<Row*>(upperEntries);
+    Row* rhs = reinterpret_cast<Row*>(rhsEntries);
+    const Row one = {1, 1, 1, 1};
+    Row inverse = one / diagonal[0];
+    Row c = upper[0] * inverse, d = rhs[0] * inverse;
+    upper[0] = c;
+    rhs[0] = d;
+    for (std::size_t k = 1; k < m; ++k) {
+        inverse = one / (diagonal[k] - lower[k] * c);
+        c = upper[k] * inverse;
+        d = (rhs[k] - lower[k] * d) * inverse;
+        upper[k] = c;
+        rhs[k] = d;
+    }
+    for (std::size_t k = m - 1; k-- > 0;) {
+        d = rhs[k] - upper[k] * d;
+        rhs[k] = d;
+    }
+}
+
+// One axis of the displacements dx_k = w_k (n_(k-1) dl_(k-1) - n_k dl_k).
+void displace(std::size_t m, const Real* __restrict w, const Real* __restrict n,
+              const Real* __restrict dl, Real* __restrict out) {
+    const std::size_t springs = m * L;
+    for (std::size_t e = 0; e < L; ++e) out[e] = -w[e] * (dl[e] * n[e]);
+    for (std::size_t e = L; e < springs; ++e)
+        out[e] = w[e] * (dl[e - L] * n[e - L] - dl[e] * n[e]);
+    for (std::size_t e = springs; e < springs + L; ++e) out[e] = w[e] * (dl[e - L] * n[e - L]);
+}
+
+}  // namespace
+
+void ChainSolver::begin(std::size_t length) {
+    length_ = length;
+    for (std::vector<Real>& a : particle_)
+        if (a.size() < (length + 1) * L) a.resize((length + 1) * L);
+    for (std::vector<Real>& a : spring_)
+        if (a.size() < length * L) a.resize(length * L);
+}
+
+void ChainSolver::solve(const Real* compliance, const Real* damping, const Real* rest,
+                        Real* lambda, Real h) {
+    const std::size_t m = length_;
+    const std::size_t springs = m * L;
+    Real* px = particle_[0].data();
+    Real* py = particle_[1].data();
+    Real* pz = particle_[2].data();
+    Real* mx = particle_[3].data();
+    Real* my = particle_[4].data();
+    Real* mz = particle_[5].data();
+    const Real* w = particle_[6].data();
+    Real* nx = spring_[0].data();
+    Real* ny = spring_[1].data();
+    Real* nz = spring_[2].data();
+    Real* lower = spring_[3].data();
+    Real* diagonal = spring_[4].data();
+    Real* upper = spring_[5].data();
+    Real* rhs = spring_[6].data();
+
+    assemble(springs, px, py, pz, mx, my, mz, w, compliance, damping, rest, lambda, nx, ny, nz,
+             lower, diagonal, upper, rhs, Real(1) / h);
+    for (std::size_t e = 0; e < L; ++e) lower[e] = 0;
+    for (std::size_t e = L; e < springs; ++e)
+        lower[e] *= nx[e] * nx[e - L] + ny[e] * ny[e - L] + nz[e] * nz[e - L];
+    for (std::size_t e = 0; e + L < springs; ++e)
+        upper[e] *= nx[e] * nx[e + L] + ny[e] * ny[e + L] + nz[e] * nz[e + L];
+    for (std::size_t e = springs - L; e < springs; ++e) upper[e] = 0;
+    eliminate(m, lower, diagonal, upper, rhs);
+    for (std::size_t e = 0; e < springs; ++e) lambda[e] += rhs[e];
+    displace(m, w, nx, rhs, mx);
+    displace(m, w, ny, rhs, my);
+    displace(m, w, nz, rhs, mz);
+}
+
+}  // namespace weft

@@ -1,0 +1,180 @@
+#include "SpringChains.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <deque>
+
+namespace weft {
+
+namespace {
+
+// A chain goes on through a particle only along a spring within about 45 degrees of its
+// direction there (in the rest shape): chains follow the threads of the weave.
+constexpr Real kMinAlignment = Real(0.7);
+
+struct Chain {
+    std::deque<Index> particles;
+    std::deque<std::size_t> springs;
+};
+
+// Springs of one kind per particle, in increasing spring order.
+struct Adjacency {
+    std::vector<std::size_t> offsets, entries;
+
+    Adjacency(const SpringArrays& springs, const std::vector<std::size_t>& group,
+              std::size_t particleCount)
+        : offsets(particleCount + 1, 0), entries(2 * group.size()) {
+        for (std::size_t s : group) {
+            ++offsets[std::size_t(springs.i[s]) + 1];
+            ++offsets[std::size_t(springs.j[s]) + 1];
+        }
+        for (std::size_t p = 0; p < particleCount; ++p) offsets[p + 1] += offsets[p];
+        std::vector<std::size_t> next(offsets.begin(), offsets.end() - 1);
+        for (std::size_t s : group) {
+            entries[next[std::size_t(springs.i[s])]++] = s;
+            entries[next[std::size_t(springs.j[s])]++] = s;
+        }
+    }
+};
+
+Index otherEnd(const SpringArrays& springs, std::size_t s, Index p) {
+    return springs.i[s] == p ? springs.j[s] : springs.i[s];
+}
+
+// The chains of one kind: from each spring not yet taken, a path grown at both ends.
+std::vector<Chain> chainGroup(const Cloth& cloth, const std::vector<std::size_t>& group) {
+    const SpringArrays& springs = cloth.springs;
+    const std::size_t n = cloth.particleCount();
+    const Adjacency adjacency(springs, group, n);
+    std::vector<char> taken(springs.size(), 0);
+    std::vector<std::size_t> stamp(n, 0);  // chain number + 1 of the chain holding a particle
+    std::vector<Chain> chains;
+
+    // The untaken spring at `end` that continues the direction from `before` best, or none.
+    const auto continuation = [&](Index before, Index end, std::size_t id, std::size_t& best) {
+        const Vec3 incoming = cloth.restX[end] - cloth.restX[before];
+        Real bestAlignment = kMinAlignment;
+        bool found = false;
+        for (std::size_t e = adjacency.offsets[end]; e < adjacency.offsets[end + 1]; ++e) {
+            const std::size_t s = adjacency.entries[e];
+            const Index next = otherEnd(springs, s, end);
+            if (taken[s] || stamp[next] == id) continue;
+            const Vec3 outgoing = cloth.restX[next] - cloth.restX[end];
+            const Real norms = incoming.norm() * outgoing.norm();
+            if (!(norms > Real(0))) continue;
+            const Real alignment = incoming.dot(outgoing) / norms;
+            if (alignment > bestAlignment) {
+                bestAlignment = alignment;
+                best = s;
+                found = true;
+            }
+        }
+        return found;
+    };
+
+    for (std::size_t first : group) {
+        if (taken[first]) continue;
+        const std::size_t id = chains.size() + 1;
+        Chain chain;
+        chain.particles = {springs.i[first], springs.j[first]};
+        chain.springs = {first};
+        taken[first] = 1;
+        stamp[springs.i[first]] = stamp[springs.j[first]] = id;
+        for (std::size_t s = 0; continuation(chain.particles[chain.particles.size() - 2],
+                                         chain.particles.back(), id, s);) {
+            const Index next = otherEnd(springs, s, chain.particles.back());
+            chain.particles.push_back(next);
+            chain.springs.push_back(s);
+            taken[s] = 1;
+            stamp[next] = id;
+        }
+        for (std::size_t s = 0; continuation(chain.particles[1], chain.particles.front(), id, s);) {
+            const Index next = otherEnd(springs, s, chain.particles.front());
+            chain.particles.push_front(next);
+            chain.springs.push_front(s);
+            taken[s] = 1;
+            stamp[next] = id;
+        }
+        chains.push_back(std::move(chain));
+    }
+    return chains;
+}
+
+// Greedy colouring of chains: each takes the lowest colour that none of its particles has.
+std::vector<std::size_t> colourChains(const std::vector<Chain>& chains, std::size_t n,
+                                      std::size_t& colours) {
+    std::vector<std::size_t> colour(chains.size(), 0);
+    // Colours taken at each particle, as `words` 64-bit words; grows if a particle lies on
+    // more than 64 chains' worth of colours.
+    for (std::size_t words = 1;; ++words) {
+        std::vector<std::uint64_t> used(n * words, 0);
+        colours = 0;
+        bool complete = true;
+        for (std::size_t c = 0; c < chains.size() && complete; ++c) {
+            std::vector<std::uint64_t> taken(words, 0);
+            for (Index p : chains[c].particles)
+                for (std::size_t w = 0; w < words; ++w)
+                    taken[w] |= used[std::size_t(p) * words + w];
+            std::size_t w = 0;
+            while (w < words && taken[w] == ~std::uint64_t(0)) ++w;
+            if (w == words) {
+                complete = false;
+                break;
+            }
+            const std::size_t k = 64 * w + std::size_t(std::countr_one(taken[w]));
+            colour[c] = k;
+            for (Index p : chains[c].particles)
+                used[std::size_t(p) * words + k / 64] |= std::uint64_t(1) << (k % 64);
+            colours = std::max(colours, k + 1);
+        }
+        if (complete) return colour;
+    }
+}
+
+}  // namespace
+
+void SpringChains::build(const Cloth& cloth) {
+    groupBegin_.assign(1, 0);
+    batches_.clear();
+    particles_.clear();
+    springs_.clear();
+    chains_ = 0;
+    const SpringArrays& springs = cloth.springs;
+    for (SpringKind kind : {SpringKind::Bend, SpringKind::Shear, SpringKind::Structural}) {
+        std::vector<std::size_t> group;
+        for (std::size_t s = 0; s < springs.size(); ++s)
+            if (springs.kind[s] == kind && springs.stiffness[s] > 0) group.push_back(s);
+        const std::vector<Chain> chains = chainGroup(cloth, group);
+        chains_ += chains.size();
+        std::size_t colours = 0;
+        const std::vector<std::size_t> colour =
+            colourChains(chains, cloth.particleCount(), colours);
+        for (std::size_t k = 0; k < colours; ++k) {
+            std::vector<const Chain*> members;
+            for (std::size_t c = 0; c < chains.size(); ++c)
+                if (colour[c] == k) members.push_back(&chains[c]);
+            // Longest first, so that the chains of a batch have about the same length.
+            std::stable_sort(members.begin(), members.end(), [](const Chain* a, const Chain* b) {
+                return a->springs.size() > b->springs.size();
+            });
+            for (std::size_t first = 0; first < members.size(); first += kLanes) {
+                const std::size_t lanes = std::min(kLanes, members.size() - first);
+                Batch batch{members[first]->springs.size(), particles_.size(), springs_.size()};
+                particles_.resize(particles_.size() + (batch.length + 1) * kLanes, kNone);
+                springs_.resize(springs_.size() + batch.length * kLanes, kNone);
+                for (std::size_t l = 0; l < lanes; ++l) {
+                    const Chain& chain = *members[first + l];
+                    for (std::size_t q = 0; q < chain.particles.size(); ++q)
+                        particles_[batch.particle + q * kLanes + l] = chain.particles[q];
+                    for (std::size_t q = 0; q < chain.springs.size(); ++q)
+                        springs_[batch.slot + q * kLanes + l] = std::int32_t(chain.springs[q]);
+                }
+                batches_.push_back(batch);
+            }
+            groupBegin_.push_back(batches_.size());
+        }
+    }
+}
+
+}  // namespace weft

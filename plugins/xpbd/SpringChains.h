@@ -1,0 +1,64 @@
+#pragma once
+// The cloth's springs cut into chains, sorted into groups of chains that share no particle,
+// and packed side by side in batches of kLanes chains.
+//
+// A chain is a path of springs of one kind, p0 - p1 - ... - pm, that goes on as straight as
+// the rest shape allows: on a grid, the structural springs give one chain per row and one
+// per column, the shear springs one per diagonal, the bending springs two per row and two
+// per column. The solver satisfies the constraints of a whole chain at once (one
+// tridiagonal system), so that a tension travels the length of a row within one iteration
+// instead of one spring per iteration.
+//
+// The chains of one group are disjoint, so a group's chains can be solved in any order, by
+// any number of threads, with the same result; solving group after group is a block
+// Gauss-Seidel sweep whose outcome does not depend on the thread count. A batch holds
+// kLanes chains of one group, longest first, so that their systems are solved together,
+// lane by lane: the solver's long chains of dependent divisions then overlap.
+
+#include <weft/Cloth.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace weft {
+
+class SpringChains {
+public:
+    static constexpr std::size_t kLanes = 4;
+    // A padding entry of a batch: no particle, no spring.
+    static constexpr std::int32_t kNone = -1;
+
+    // Chains the springs of positive stiffness, kind by kind in the order bend, shear,
+    // structural (their groups in that order: a sweep leaves its last groups the most
+    // exactly satisfied, and stretch along the weave is the one that shows).
+    void build(const Cloth& cloth);
+
+    std::size_t groupCount() const { return groupBegin_.size() - 1; }
+    // Group g is batches groupBegin(g) .. groupBegin(g + 1) - 1.
+    std::size_t groupBegin(std::size_t g) const { return groupBegin_[g]; }
+    std::size_t batchCount() const { return batches_.size(); }
+    std::size_t chainCount() const { return chains_; }
+
+    struct Batch {
+        std::size_t length;    // springs of its longest chain
+        std::size_t particle;  // its first entry in particles()
+        std::size_t slot;      // its first entry in springs()
+    };
+    const Batch& batch(std::size_t b) const { return batches_[b]; }
+    // Particle k of lane l of batch b is particles()[batch(b).particle + k * kLanes + l],
+    // k = 0 .. length; spring k of the lane, between its particles k and k + 1, is
+    // springs()[batch(b).slot + k * kLanes + l], k = 0 .. length - 1. Lanes of shorter chains
+    // are padded with kNone.
+    const std::vector<std::int32_t>& particles() const { return particles_; }
+    const std::vector<std::int32_t>& springs() const { return springs_; }
+
+private:
+    std::vector<std::size_t> groupBegin_{0};
+    std::vector<Batch> batches_;
+    std::vector<std::int32_t> particles_;
+    std::vector<std::int32_t> springs_;
+    std::size_t chains_ = 0;
+};
+
+}  // namespace weft

@@ -1,0 +1,195 @@
+#include "Tethers.h"
+
+#include <weft/Parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <queue>
+#include <tuple>
+
+namespace weft {
+
+namespace {
+
+// 1 / cos(22.5 deg): the most a path along a grid's springs (rows, columns, diagonals) is
+// longer than the straight line between its ends.
+constexpr double kGridDetour = 1.0823922002923940;
+
+// The nearest point to p within |x - a| <= r, given d2 = |p - a|^2 > r^2.
+Vec3 ontoSphere(const Vec3& p, const Vec3& a, Real r, Real d2) {
+    return a + (p - a) * (r / std::sqrt(d2));
+}
+
+using Axis = Tethers::Axis;
+
+// The nearest point to p within both balls |x - a| <= ra and |x - b| <= rb, which meet
+// (|a - b| <= ra + rb); da2 and db2 are p's squared distances to a and b, not both inside.
+// For convex sets it is one ball's projection when that lies in the other ball, and
+// otherwise a point of the circle where the two spheres meet.
+Vec3 intoLens(const Vec3& p, const Vec3& a, Real ra, Real da2, const Vec3& b, Real rb, Real db2,
+              const Axis& axis) {
+    if (da2 > ra * ra) {
+        const Vec3 q = ontoSphere(p, a, ra, da2);
+        if ((q - b).squaredNorm() <= rb * rb) return q;
+    } else if (db2 <= rb * rb) {
+        return p;
+    }
+    if (db2 > rb * rb) {
+        const Vec3 q = ontoSphere(p, b, rb, db2);
+        if ((q - a).squaredNorm() <= ra * ra) return q;
+    }
+    if (!(axis.span > Real(0))) return ontoSphere(p, a, ra, da2);
+    // The circle: centre a + t u in the plane normal to u, radius rho.
+    const Real t = (axis.span2 + ra * ra - rb * rb) * axis.halfInverse;
+    const Real rho2 = ra * ra - t * t;
+    const Vec3 centre = a + t * axis.u;
+    Vec3 radial = p - centre;
+    radial -= radial.dot(axis.u) * axis.u;
+    const Real l2 = radial.squaredNorm();
+    // On the axis every point of the circle is as near; a pair of tangent balls (a taut
+    // edge between two pins) has the circle's centre as its only point.
+    if (!(l2 > Real(0)) || !(rho2 > Real(0))) return centre;
+    return centre + radial * std::sqrt(rho2 / l2);
+}
+
+}  // namespace
+
+std::size_t Tethers::count() const {
+    return static_cast<std::size_t>(
+        std::count_if(anchor_.begin(), anchor_.end(), [](Index a) { return a >= 0; }));
+}
+
+void Tethers::update(const Cloth& cloth) {
+    bool same = built_ && particles_ == cloth.particleCount() && springs_ == cloth.springs.size() &&
+                topology_ == cloth.springs.topologyRevision();
+    std::size_t k = 0;
+    for (std::size_t p = 0; same && p < cloth.particleCount(); ++p) {
+        if (cloth.invMass[p] != Real(0)) continue;
+        same = k < pinned_.size() && pinned_[k] == Index(p);
+        ++k;
+    }
+    if (same && k == pinned_.size()) return;
+    build(cloth);
+}
+
+void Tethers::build(const Cloth& cloth) {
+    const std::size_t n = cloth.particleCount();
+    const SpringArrays& springs = cloth.springs;
+    built_ = true;
+    particles_ = n;
+    springs_ = springs.size();
+    topology_ = springs.topologyRevision();
+    pinned_.clear();
+    for (std::size_t p = 0; p < n; ++p)
+        if (cloth.invMass[p] == Real(0)) pinned_.push_back(Index(p));
+    anchor_.assign(2 * n, -1);
+    length_.assign(2 * n, 0);
+    if (pinned_.empty()) return;
+
+    // Springs per particle (any kind of positive stiffness), for the paths.
+    std::vector<std::size_t> offsets(n + 1, 0);
+    for (std::size_t s = 0; s < springs.size(); ++s) {
+        if (!(springs.stiffness[s] > 0)) continue;
+        ++offsets[std::size_t(springs.i[s]) + 1];
+        ++offsets[std::size_t(springs.j[s]) + 1];
+    }
+    for (std::size_t p = 0; p < n; ++p) offsets[p + 1] += offsets[p];
+    std::vector<std::pair<Index, double>> neighbours(offsets[n]);
+    {
+        std::vector<std::size_t> next(offsets.begin(), offsets.end() - 1);
+        for (std::size_t s = 0; s < springs.size(); ++s) {
+            if (!(springs.stiffness[s] > 0)) continue;
+            const Index a = springs.i[s], b = springs.j[s];
+            neighbours[next[std::size_t(a)]++] = {b, double(springs.restLength[s])};
+            neighbours[next[std::size_t(b)]++] = {a, double(springs.restLength[s])};
+        }
+    }
+
+    // Dijkstra from all pins at once, where each particle is settled by at most two
+    // different pins: the two nearest along the springs, with their path lengths.
+    using Entry = std::tuple<double, Index, Index>;  // path length, particle, pin
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    std::vector<double> path(2 * n, std::numeric_limits<double>::infinity());
+    std::vector<Index> source(2 * n, -1);
+    std::vector<unsigned char> settled(n, 0);
+    for (Index pin : pinned_) queue.emplace(0.0, pin, pin);
+    while (!queue.empty()) {
+        const auto [d, p, pin] = queue.top();
+        queue.pop();
+        const std::size_t q = std::size_t(p);
+        if (settled[q] == 2 || (settled[q] == 1 && source[2 * q] == pin)) continue;
+        path[2 * q + settled[q]] = d;
+        source[2 * q + settled[q]] = pin;
+        ++settled[q];
+        for (std::size_t e = offsets[q]; e < offsets[q + 1]; ++e) {
+            const auto [next, length] = neighbours[e];
+            const std::size_t r = std::size_t(next);
+            if (settled[r] == 2 || (settled[r] == 1 && source[2 * r] == pin)) continue;
+            queue.emplace(d + length, next, pin);
+        }
+    }
+
+    pairs_.clear();
+    pair_.assign(n, -1);
+    std::map<std::pair<Index, Index>, Index> pairIndex;
+    for (std::size_t p = 0; p < n; ++p) {
+        if (cloth.invMass[p] == Real(0)) continue;
+        if (settled[p] == 2) {
+            const std::pair<Index, Index> key(source[2 * p], source[2 * p + 1]);
+            const auto [at, added] = pairIndex.emplace(key, Index(pairs_.size()));
+            if (added) pairs_.push_back(key);
+            pair_[p] = at->second;
+        }
+        for (int k = 0; k < settled[p]; ++k) {
+            const Index pin = source[2 * p + k];
+            const double straight = double((cloth.restX[p] - cloth.restX[pin]).norm());
+            anchor_[2 * p + k] = pin;
+            length_[2 * p + k] =
+                static_cast<Real>(std::max(straight, path[2 * p + k] / kGridDetour));
+        }
+    }
+}
+
+void Tethers::project(Cloth& cloth, int threads) {
+    if (pinned_.empty()) return;
+    std::vector<Vec3>& x = cloth.x;
+    // The anchors' axes, once per pair of anchors (particles share a few pairs).
+    axes_.resize(pairs_.size());
+    for (std::size_t k = 0; k < pairs_.size(); ++k) {
+        const Vec3 ab = x[pairs_[k].second] - x[pairs_[k].first];
+        Axis& axis = axes_[k];
+        axis.span2 = ab.squaredNorm();
+        axis.span = std::sqrt(axis.span2);
+        axis.u = axis.span > Real(0) ? Vec3(ab / axis.span) : Vec3(Vec3::Zero());
+        axis.halfInverse = axis.span > Real(0) ? Real(0.5) / axis.span : Real(0);
+    }
+    parallelFor(threads, cloth.particleCount(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p) {
+            const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
+            if (a < 0) continue;
+            const Real ra = length_[2 * p];
+            const Real da2 = (x[p] - x[a]).squaredNorm();
+            if (b < 0) {
+                if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+                continue;
+            }
+            const Real rb = length_[2 * p + 1];
+            const Real db2 = (x[p] - x[b]).squaredNorm();
+            // Most particles are within their tethers.
+            if (da2 <= ra * ra && db2 <= rb * rb) continue;
+            const Axis& axis = axes_[std::size_t(pair_[p])];
+            // Pins moved further apart than the cloth between them reaches: both tethers
+            // cannot hold, and the nearer one does.
+            if (axis.span > ra + rb) {
+                if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+                continue;
+            }
+            x[p] = intoLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
+        }
+    }, 2048);
+}
+
+}  // namespace weft

@@ -1,0 +1,65 @@
+#pragma once
+// Long-range attachments (Kim, Chentanez, Müller 2012, "Long range attachments: a method to
+// simulate inextensible clothing in computer games"): every free particle is kept within
+// its rest distance of the two pinned particles nearest to it along the cloth.
+//
+// A cloth hanging from pins carries its whole weight through the few springs around each
+// pin. Spring projections move that load one spring, or one chain, per iteration, so the
+// springs at the pins stretch until enough iterations have passed; a tether from each
+// particle straight to the pin holds it at once. Tethers are unilateral (|x - anchor| <= d):
+// they never pull a particle that is closer than its rest distance, so folds, swinging and
+// compression are left to the springs.
+//
+// The rest distance d to an anchor is the straight distance in the rest shape, exact for
+// cloth that is flat where it lies between the two, and never less than the shortest path
+// along the springs divided by 1/cos(22.5 deg) = 1.0824: paths along a grid's springs are
+// at most that much longer than the straight line, so on a grid d is the straight distance,
+// while around a slit or over a curved rest shape the path's length takes over. A particle
+// that no spring path joins to any pin (a piece torn off) has no tether.
+
+#include <weft/Cloth.h>
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace weft {
+
+class Tethers {
+public:
+    // The line through two anchors: its direction and length, for the circles where the
+    // spheres around them meet.
+    struct Axis {
+        Vec3 u;
+        Real span, span2, halfInverse;  // |b - a|, its square, 1 / (2 |b - a|)
+    };
+
+    // Rebuilds the tethers when the pinned particles or the spring topology changed since
+    // the last build; cheap otherwise (one pass over the inverse masses).
+    void update(const Cloth& cloth);
+    // Puts every particle back within its tethers, each particle independently (the anchors
+    // do not move), split between `threads` threads.
+    void project(Cloth& cloth, int threads);
+
+    std::size_t count() const;
+    // Anchor and rest distance of particle p's first (nearest) and second tether; anchor -1
+    // where it has none.
+    Index anchor(std::size_t p, int which) const { return anchor_[2 * p + which]; }
+    Real length(std::size_t p, int which) const { return length_[2 * p + which]; }
+
+private:
+    void build(const Cloth& cloth);
+
+    std::vector<Index> pinned_;  // the anchors of the last build, increasing
+    std::uint64_t topology_ = 0;
+    std::size_t particles_ = 0, springs_ = 0;
+    bool built_ = false;
+    std::vector<Index> anchor_;  // two per particle
+    std::vector<Real> length_;
+    // The distinct pairs of anchors, and each particle's pair (-1: fewer than two tethers).
+    std::vector<std::pair<Index, Index>> pairs_;
+    std::vector<Index> pair_;
+    std::vector<Axis> axes_;  // per pair, as of the current projection
+};
+
+}  // namespace weft

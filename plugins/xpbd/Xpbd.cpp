@@ -1,0 +1,200 @@
+#include "Xpbd.h"
+
+#include <weft/Collider.h>
+#include <weft/Constraint.h>
+#include <weft/Force.h>
+#include <weft/Parallel.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace weft {
+
+namespace {
+
+// The force that xpbd replaces by its distance constraints.
+constexpr const char* kSpringsType = "springs";
+constexpr std::size_t L = SpringChains::kLanes;
+// Parts no smaller than this many particles, or batches of chains: waking a thread costs
+// about as much as a few thousand cheap particle updates, and a substep has a dozen loops.
+constexpr std::size_t kParticleGrain = 4096;
+constexpr std::size_t kBatchGrain = 8;
+
+}  // namespace
+
+Xpbd::Xpbd() : Integrator(1.0 / 60.0, 0.1, 10) {
+    params().integer("iterations", iterations_, 1).range(1, 1000).group("Solver")
+        .help("Constraint iterations per substep. More substeps converge better than more "
+              "iterations at the same cost (small steps).");
+    params().real("damping_rate", dampingRate_, 0.0).range(0.0, 1e6).unit("1/s").group("Damping")
+        .help("Velocities decay as exp(-damping_rate t), as in still air; the springs' own "
+              "damping acts along each spring besides.");
+    params().boolean("tethers", useTethers_, true).group("Solver")
+        .help("Keeps every particle within its rest distance of the two nearest pins (long-range "
+              "attachments), so that a hanging cloth does not stretch at its pins.");
+}
+
+void Xpbd::attach(Cloth& cloth) {
+    builtFor_ = std::numeric_limits<std::uint64_t>::max();
+    prepare(cloth, 1.0, 1.0, true);
+    previous_.assign(cloth.particleCount(), Vec3::Zero());
+}
+
+void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScale,
+                   bool checkValues) {
+    const SpringArrays& springs = cloth.springs;
+    bool changed = false;
+    if (builtFor_ != springs.topologyRevision() || builtParticles_ != cloth.particleCount() ||
+        builtSprings_ != springs.size()) {
+        chains_.build(cloth);
+        builtFor_ = springs.topologyRevision();
+        builtParticles_ = cloth.particleCount();
+        builtSprings_ = springs.size();
+        changed = true;
+    }
+    // Rest lengths, stiffness and damping may change without a new topology, and the scales
+    // between any two steps (never within one): compared at each step's first substep with
+    // the values the constraints were made from.
+    const auto same = [](const std::vector<Real>& a, const std::vector<Real>& b) {
+        return a.size() == b.size() &&
+               std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
+    };
+    if (!changed && !(checkValues && (stiffnessScale != stiffnessScale_ ||
+                                      dampingScale != dampingScale_ ||
+                                      !same(springs.restLength, restSource_) ||
+                                      !same(springs.stiffness, stiffnessSource_) ||
+                                      !same(springs.damping, dampingSource_))))
+        return;
+    stiffnessScale_ = stiffnessScale;
+    dampingScale_ = dampingScale;
+    restSource_ = springs.restLength;
+    stiffnessSource_ = springs.stiffness;
+    dampingSource_ = springs.damping;
+    const std::vector<std::int32_t>& slots = chains_.springs();
+    const std::size_t count = slots.size();
+    rest_.resize(count);
+    compliance_.resize(count);
+    damping_.resize(count);
+    lambda_.resize(count);
+    for (std::size_t k = 0; k < count; ++k) {
+        const std::int32_t s = slots[k];
+        const double stiffness =
+            s == SpringChains::kNone ? 0.0 : stiffnessScale * double(springs.stiffness[s]);
+        // No spring, or one scaled to zero stiffness: no constraint, infinite compliance.
+        if (!(stiffness > 0)) {
+            rest_[k] = 0;
+            compliance_[k] = std::numeric_limits<Real>::infinity();
+            damping_[k] = 0;
+            continue;
+        }
+        rest_[k] = springs.restLength[s];
+        compliance_[k] = static_cast<Real>(1.0 / stiffness);
+        damping_[k] = static_cast<Real>(dampingScale * double(springs.damping[s]));
+    }
+}
+
+void Xpbd::projectSprings(const StepContext& context, Cloth& cloth) {
+    const Real h = context.dt;
+    std::vector<Vec3>& x = cloth.x;
+    const std::vector<Real>& w = cloth.invMass;
+    const std::vector<std::int32_t>& particles = chains_.particles();
+    const auto solve = [&](std::size_t b, ChainSolver& solver) {
+        const SpringChains::Batch& batch = chains_.batch(b);
+        const std::int32_t* p = &particles[batch.particle];
+        const std::size_t entries = (batch.length + 1) * L;
+        solver.begin(batch.length);
+        Real* position[3] = {solver.position(0), solver.position(1), solver.position(2)};
+        Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
+        Real* inverseMass = solver.inverseMass();
+        for (std::size_t e = 0; e < entries; ++e) {
+            const std::int32_t q = p[e];
+            if (q == SpringChains::kNone) {
+                for (int a = 0; a < 3; ++a) position[a][e] = motion[a][e] = 0;
+                inverseMass[e] = 0;
+                continue;
+            }
+            for (int a = 0; a < 3; ++a) {
+                position[a][e] = x[q][a];
+                motion[a][e] = x[q][a] - previous_[q][a];
+            }
+            inverseMass[e] = w[q];
+        }
+        solver.solve(&compliance_[batch.slot], &damping_[batch.slot], &rest_[batch.slot],
+                     &lambda_[batch.slot], h);
+        for (std::size_t e = 0; e < entries; ++e) {
+            const std::int32_t q = p[e];
+            if (q != SpringChains::kNone && inverseMass[e] != 0)
+                x[q] += Vec3(motion[0][e], motion[1][e], motion[2][e]);
+        }
+    };
+
+    for (std::size_t g = 0; g < chains_.groupCount(); ++g) {
+        const std::size_t begin = chains_.groupBegin(g);
+        const std::size_t count = chains_.groupBegin(g + 1) - begin;
+        parallelFor(context.threads, count, [&](std::size_t from, std::size_t to) {
+            // One solver per worker thread, kept: its arrays are sized once.
+            thread_local ChainSolver solver;
+            for (std::size_t b = from; b < to; ++b) solve(begin + b, solver);
+        }, kBatchGrain);
+    }
+}
+
+void Xpbd::step(const StepContext& context, Cloth& cloth) {
+    // The springs force is replaced by the constraints, with its scales; every other force
+    // is applied as it is.
+    forces_.clear();
+    double stiffnessScale = 0, dampingScale = 0;
+    for (Force* force : context.forces) {
+        if (force->type() == kSpringsType) {
+            stiffnessScale += force->params().getReal("stiffness_scale");
+            dampingScale += force->params().getReal("damping_scale");
+        } else {
+            forces_.push_back(force);
+        }
+    }
+    prepare(cloth, stiffnessScale, dampingScale, context.substep == 0);
+    if (previous_.size() != cloth.particleCount()) previous_.resize(cloth.particleCount());
+
+    StepContext external = context;
+    external.forces = forces_;
+    external.computeForces(cloth);
+
+    const Real h = context.dt;
+    const Vec3 g = cloth.acceleration;
+    const std::vector<Real>& w = cloth.invMass;
+    const std::size_t n = cloth.particleCount();
+    parallelFor(context.threads, n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p) {
+            previous_[p] = cloth.x[p];
+            // A pinned particle has no motion of its own; pins move it in project().
+            if (w[p] == Real(0)) {
+                cloth.v[p].setZero();
+                continue;
+            }
+            cloth.v[p] += h * (w[p] * cloth.force[p] + g);
+            cloth.x[p] += h * cloth.v[p];
+        }
+    }, kParticleGrain);
+
+    if (useTethers_) tethers_.update(cloth);
+    std::fill(lambda_.begin(), lambda_.end(), Real(0));
+    for (int it = 0; it < iterations_; ++it) {
+        if (useTethers_) tethers_.project(cloth, context.threads);
+        projectSprings(context, cloth);
+        for (Constraint* constraint : context.constraints) constraint->project(context, cloth);
+    }
+
+    // In double: exp(-r h) differs from 1 by less than float epsilon for small substeps.
+    const Real keep = static_cast<Real>(std::exp(-dampingRate_ * double(h)));
+    const Real invH = Real(1) / h;
+    parallelFor(context.threads, n, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p)
+            if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
+    }, kParticleGrain);
+
+    for (Collider* collider : context.colliders) collider->resolve(context, cloth);
+}
+
+}  // namespace weft

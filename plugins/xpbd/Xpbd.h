@@ -1,0 +1,80 @@
+#pragma once
+// Extended position-based dynamics with small steps (Macklin, Müller, Chentanez 2016, "XPBD";
+// Macklin et al. 2019, "Small Steps in Physics Simulation").
+//
+// Each substep of h = dt / substeps:
+//  1. the forces other than `springs` are evaluated and positions predicted,
+//     v += h (f / m + a), x* = x + h v;
+//  2. `iterations` times: the tethers pull particles back within reach of the pins (see
+//     Tethers.h), every spring of the cloth is satisfied as a distance constraint
+//     C = |xj - xi| - L0 with compliance alpha = 1 / k and the spring's damping, a whole
+//     chain of springs at a time (SpringChains.h, ChainSolver.h), then the constraints'
+//     project() runs (pins move their particles, stretch limits);
+//  3. velocities follow from the positions, v = (x - x_prev) / h, times exp(-damping_rate h);
+//  4. the colliders resolve contacts on the new positions and velocities (they need both:
+//     their response sets velocities, which step 3 would otherwise overwrite).
+//
+// The springs are constraints here, not forces: xpbd skips every force of type `springs`
+// and applies its stiffness_scale and damping_scale to the constraints instead (a scene
+// without an enabled `springs` force has no distance constraints). Because the integrator
+// runs the constraints and colliders itself, resolvesConstraints() is true.
+//
+// With compliance alpha = 1 / k a constraint acts as a spring of stiffness k whatever the
+// step and the iteration count (a hanging chain settles at its springs' statics); its
+// damping is XPBD's Rayleigh damping with beta = c, the spring's own damping. Tethers are
+// not compliant: with them on, a cloth cannot stretch away from its pins at all, which is
+// what stiff cloth needs and what a soft one (or one meant to tear apart between pin
+// groups) does not; turn them off there.
+//
+// Every loop writes each particle from one thread in a fixed order (chains of one group
+// share no particle, tethers move only their own particle): the result is the same for any
+// thread count.
+
+#include "ChainSolver.h"
+#include "SpringChains.h"
+#include "Tethers.h"
+
+#include <weft/Cloth.h>
+#include <weft/Integrator.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace weft {
+
+class Force;
+
+class Xpbd final : public Integrator {
+public:
+    Xpbd();
+
+    void attach(Cloth& cloth) override;
+    void step(const StepContext& context, Cloth& cloth) override;
+    bool resolvesConstraints() const override { return true; }
+
+private:
+    // Rebuilds the chains when the springs' topology changed, and gathers their constants
+    // when those or the scales changed (checked when checkValues is set).
+    void prepare(const Cloth& cloth, double stiffnessScale, double dampingScale, bool checkValues);
+    void projectSprings(const StepContext& context, Cloth& cloth);
+
+    bool useTethers_ = true;
+    int iterations_ = 1;
+    double dampingRate_ = 0;
+
+    SpringChains chains_;
+    Tethers tethers_;
+    // The topology the chains were built for, to notice tearing or a new cloth.
+    std::uint64_t builtFor_ = 0;
+    std::size_t builtParticles_ = 0, builtSprings_ = 0;
+    // The spring constants and scales the per-entry values were made from.
+    std::vector<Real> restSource_, stiffnessSource_, dampingSource_;
+    double stiffnessScale_ = 1, dampingScale_ = 1;
+
+    // Per entry of the chains' batches (SpringChains::springs()).
+    std::vector<Real> rest_, compliance_, damping_, lambda_;
+    std::vector<Vec3> previous_;     // positions at the start of the substep
+    std::vector<Force*> forces_;     // the forces applied as forces (all but springs)
+};
+
+}  // namespace weft

@@ -1,0 +1,181 @@
+// weft bench as a user runs it: one `bench key=value ...` line per case, parsed here with a
+// regular expression and checked against what the case must be (drape-8 has 64 particles and
+// 306 springs, the step count follows from the preset's dt), identical strains for 1 and 2
+// threads, a table, and clear errors for bad input and unusable presets.
+
+#include "TestSupport.h"
+
+#include <weft/SceneIO.h>
+
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <cmath>
+#include <map>
+
+using weft::test::runCli;
+
+namespace {
+
+struct Line {
+    QString scene, integrator, simS, maxStrain, meanStrain;
+    int threads = 0;
+    long long particles = 0, springs = 0, steps = 0;
+    double wall = 0, msPerStep = 0, particleStepsPerSecond = 0, max = 0, mean = 0;
+};
+
+const QRegularExpression kLine(
+    R"(^bench scene=(drape-\d+) integrator=([a-z0-9_]+) threads=(\d+) particles=(\d+) springs=(\d+) )"
+    R"(steps=(\d+) sim_s=(\S+) wall_s=(\d+\.\d{3}) ms_per_step=(\S+) particle_steps_per_s=(\d\.\d+e\d+) )"
+    R"(max_strain=(\S+) mean_abs_strain=(\S+)$)");
+
+QList<Line> benchLines(const QString& out) {
+    QList<Line> lines;
+    for (const QString& text : out.split('\n')) {
+        if (!text.startsWith("bench ")) continue;
+        const auto m = kLine.match(text);
+        if (!m.hasMatch()) {
+            qWarning("not in the bench format: %s", qPrintable(text));
+            lines.append(Line{});
+            continue;
+        }
+        Line l;
+        l.scene = m.captured(1);
+        l.integrator = m.captured(2);
+        l.threads = m.captured(3).toInt();
+        l.particles = m.captured(4).toLongLong();
+        l.springs = m.captured(5).toLongLong();
+        l.steps = m.captured(6).toLongLong();
+        l.simS = m.captured(7);
+        l.wall = m.captured(8).toDouble();
+        l.msPerStep = m.captured(9).toDouble();
+        l.particleStepsPerSecond = m.captured(10).toDouble();
+        l.maxStrain = m.captured(11);
+        l.meanStrain = m.captured(12);
+        l.max = l.maxStrain.toDouble();
+        l.mean = l.meanStrain.toDouble();
+        lines.append(l);
+    }
+    return lines;
+}
+
+// Integrator type -> dt of the presets in the source tree whose integrator is loaded.
+std::map<std::string, double> loadablePresets() {
+    std::map<std::string, double> presets;
+    const QDir dir(QString::fromStdString(weft::test::scenePath("bench")));
+    for (const QString& name : dir.entryList({"drape_*.yaml"}, QDir::Files)) {
+        const std::string type = name.mid(6, name.size() - 6 - 5).toStdString();
+        const weft::ComponentInfo* info = weft::test::plugins().find(type);
+        if (!info || info->kind != weft::ComponentKind::Integrator) continue;
+        const weft::Scene scene = weft::loadScene(dir.filePath(name).toStdString(), weft::test::plugins());
+        presets[type] = scene.integrator->timeStep();
+    }
+    return presets;
+}
+
+QString sourcePreset(const char* name) {
+    return QString::fromStdString(weft::test::scenePath(std::string("bench/") + name));
+}
+
+}  // namespace
+
+class TestBench : public QObject {
+    Q_OBJECT
+private slots:
+    void printsOneLinePerCase() {
+        const auto presets = loadablePresets();
+        QVERIFY(presets.count("semi_implicit_euler"));
+        QVERIFY(presets.count("explicit_euler"));
+        const auto r = runCli({"bench", "--sizes", "8", "--seconds", "0.01", "--repeat", "1"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QList<Line> lines = benchLines(r.out);
+        // Every loadable preset, on 1 and on 2 threads.
+        QCOMPARE(lines.size(), int(2 * presets.size()));
+        std::map<std::string, std::map<int, Line>> byCase;
+        for (const Line& l : lines) {
+            QVERIFY(!l.scene.isEmpty());
+            QCOMPARE(l.scene, QString("drape-8"));
+            QVERIFY(l.threads == 1 || l.threads == 2);
+            // 8 x 8 vertices; structural 2 * 8 * 7 = 112, shear 2 * 7 * 7 = 98, bend 2 * 8 * 6 = 96.
+            QCOMPARE(l.particles, 64LL);
+            QCOMPARE(l.springs, 306LL);
+            const double dt = presets.at(l.integrator.toStdString());
+            QCOMPARE(l.steps, (long long)std::ceil(0.01 / dt - 1e-9));
+            QVERIFY(std::abs(l.simS.toDouble() - double(l.steps) * dt) <= 1e-6);
+            QVERIFY(l.wall > 0 || l.msPerStep > 0);
+            // Both rates come from the same wall time: their product is the particle count,
+            // to the three significant figures each is printed with.
+            QVERIFY2(std::abs(l.particleStepsPerSecond * l.msPerStep / 1000.0 / 64.0 - 1.0) < 0.01,
+                     qPrintable(QString("%1 * %2").arg(l.particleStepsPerSecond).arg(l.msPerStep)));
+            // A drape that hangs, not one that blew apart.
+            QVERIFY(l.mean >= 0 && l.mean <= l.max && l.max < 0.5);
+            byCase[l.integrator.toStdString()][l.threads] = l;
+        }
+        QCOMPARE(byCase.size(), presets.size());
+        for (auto& [integrator, threads] : byCase) {
+            QCOMPARE(int(threads.size()), 2);
+            // Bit-identical runs print identical strains.
+            QCOMPARE(threads[1].maxStrain, threads[2].maxStrain);
+            QCOMPARE(threads[1].meanStrain, threads[2].meanStrain);
+        }
+        QVERIFY(r.out.contains(QRegularExpression(R"(\nscene +integrator +threads +particles)")));
+    }
+
+    void rejectsBadInput() {
+        auto check = [](const QStringList& args, const QString& message) {
+            const auto r = runCli(QStringList{"bench"} + args);
+            QCOMPARE(r.exitCode, 2);
+            QVERIFY2(r.err.contains(message), qPrintable(r.err));
+            QVERIFY(!r.out.contains("bench scene="));
+        };
+        check({"--sizes", "1"}, "--sizes");
+        check({"--sizes", "8,,16"}, "comma-separated");
+        check({"--threads", "0"}, "--threads");
+        check({"--seconds", "-1"}, "--seconds");
+        check({"--repeat", "0"}, "--repeat");
+        check({"--integrators", "no_such_integrator"}, "drape_no_such_integrator.yaml");
+        check({"scene.yaml"}, "no scene file");
+    }
+
+    // A preset whose integrator no plugin provides is skipped with a note; the others run.
+    void skipsPresetsOfMissingIntegrators() {
+        QTemporaryDir dir;
+        QVERIFY(QFile::copy(sourcePreset("drape_semi_implicit_euler.yaml"), dir.filePath("drape_semi_implicit_euler.yaml")));
+        QFile orphan(dir.filePath("drape_no_such_integrator.yaml"));
+        QVERIFY(orphan.open(QIODevice::WriteOnly));
+        orphan.write("weft: 1\ncloth: {grid: {}}\nintegrator: {type: no_such_integrator}\n");
+        orphan.close();
+        const auto r = runCli({"bench", "--presets", dir.path(), "--sizes", "8", "--threads", "1", "--seconds",
+                               "0.005", "--repeat", "1"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY2(r.err.contains("skipping") && r.err.contains("no_such_integrator"), qPrintable(r.err));
+        const QList<Line> lines = benchLines(r.out);
+        QCOMPARE(lines.size(), 1);
+        QCOMPARE(lines[0].integrator, QString("semi_implicit_euler"));
+        QCOMPARE(lines[0].threads, 1);
+    }
+
+    // drape-N is pinned through the preset's pins constraint; a preset without one is bad
+    // input, named in the message. So is a folder without any preset.
+    void presetsNeedPins() {
+        QTemporaryDir dir;
+        QFile preset(dir.filePath("drape_semi_implicit_euler.yaml"));
+        QVERIFY(preset.open(QIODevice::WriteOnly));
+        preset.write("weft: 1\ncloth: {grid: {}}\nintegrator: {type: semi_implicit_euler, dt: 0.0001}\n"
+                     "forces: [{type: springs}, {type: gravity}]\n");
+        preset.close();
+        auto r = runCli({"bench", "--presets", dir.path(), "--sizes", "8", "--seconds", "0.001", "--repeat", "1"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("drape_semi_implicit_euler.yaml") && r.err.contains("no pins constraint"),
+                 qPrintable(r.err));
+        QTemporaryDir empty;
+        r = runCli({"bench", "--presets", empty.path()});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("no preset to run"), qPrintable(r.err));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestBench)
+#include "test_bench.moc"

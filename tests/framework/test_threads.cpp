@@ -1,0 +1,93 @@
+// The same scene on 1, 2 and 3 threads gives bit-identical states, for every integrator the
+// standard plugins register: a 64 x 64 drape (4096 particles and 23938 springs, enough for
+// the particle and spring loops to be split in two) stepped 200 times, positions and
+// velocities compared byte for byte.
+
+#include "TestSupport.h"
+
+#include <weft/Registry.h>
+#include <weft/Scene.h>
+#include <weft/Simulation.h>
+
+#include <QtTest>
+#include <cstring>
+#include <memory>
+
+using namespace weft;
+
+namespace {
+
+constexpr int kSize = 64;
+constexpr int kSteps = 200;
+// The bench presets' step with the bench presets' springs: stable for the explicit methods
+// (see scenes/bench/README.md).
+constexpr double kDt = 2.5e-5;
+
+Scene drapeScene(const std::string& integrator) {
+    Scene scene;
+    GridSpec grid;
+    grid.rows = grid.cols = kSize;
+    grid.origin = Vec3d(0, 0, 0);
+    grid.plane = GridSpec::Plane::XZ;
+    scene.cloth.grid = grid;
+    scene.cloth.structural = {true, 1000, 0.05};
+    scene.cloth.shear = {true, 500, 0.05};
+    scene.cloth.bend = {true, 50, 0.01};
+    scene.integrator =
+        std::dynamic_pointer_cast<Integrator>(test::plugins().create(integrator, ComponentKind::Integrator));
+    scene.integrator->params().set("dt", kDt);
+    scene.forces.push_back(std::dynamic_pointer_cast<Force>(test::plugins().create("springs", ComponentKind::Force)));
+    scene.forces.push_back(std::dynamic_pointer_cast<Force>(test::plugins().create("gravity", ComponentKind::Force)));
+    auto pins = std::dynamic_pointer_cast<Constraint>(test::plugins().create("pins", ComponentKind::Constraint));
+    pins->params().set("vertices", IntList{0, kSize - 1});
+    scene.constraints.push_back(pins);
+    return scene;
+}
+
+Cloth run(const std::string& integrator, int threads) {
+    Scene scene = drapeScene(integrator);
+    Simulation simulation(scene);
+    simulation.setThreads(threads);
+    for (int s = 0; s < kSteps; ++s) simulation.step();
+    return simulation.cloth();
+}
+
+bool sameBytes(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+}  // namespace
+
+class TestThreads : public QObject {
+    Q_OBJECT
+private slots:
+    void everyIntegratorIsBitIdentical_data() {
+        QTest::addColumn<QString>("integrator");
+        const auto integrators = test::plugins().components(ComponentKind::Integrator);
+        // At least the seed's two methods; any integrator a plugin adds is covered as well.
+        QVERIFY(integrators.size() >= 2);
+        for (const ComponentInfo* info : integrators)
+            QTest::newRow(info->type.c_str()) << QString::fromStdString(info->type);
+    }
+
+    void everyIntegratorIsBitIdentical() {
+        QFETCH(QString, integrator);
+        const std::string type = integrator.toStdString();
+        const Cloth one = run(type, 1);
+        // The run did something: after 200 steps of 25 us a free particle has fallen
+        // g t^2 / 2 = 9.81 * (0.005 s)^2 / 2 = 0.12 mm, so a comparison of unmoved cloths
+        // cannot pass by accident.
+        double moved = 0;
+        for (std::size_t p = 0; p < one.particleCount(); ++p)
+            moved = std::max(moved, double((one.x[p] - one.restX[p]).norm()));
+        QVERIFY2(moved > 5e-5, qPrintable(QString("largest displacement %1 m").arg(moved)));
+        for (int threads : {2, 3}) {
+            const Cloth other = run(type, threads);
+            QVERIFY2(sameBytes(one.x, other.x), qPrintable(QString("positions, %1 threads").arg(threads)));
+            QVERIFY2(sameBytes(one.v, other.v), qPrintable(QString("velocities, %1 threads").arg(threads)));
+        }
+    }
+};
+
+QTEST_GUILESS_MAIN(TestThreads)
+#include "test_threads.moc"
