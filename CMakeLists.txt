@@ -12,6 +12,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(WEFT_BUILD_TESTS "Build the QtTest suite" ON)
+option(WEFT_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (Clang only)" OFF)
+# Sanitizers for every target, plugins included, so that a report can point into any of them
+# (presets asan, tsan and fuzz; see docs/reliability.md).
+set(WEFT_SANITIZE "" CACHE STRING "-fsanitize= list for every target, e.g. address,undefined")
+if(WEFT_SANITIZE)
+  add_compile_options(-fsanitize=${WEFT_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${WEFT_SANITIZE})
+endif()
 
 # One layout for the build tree and the install tree: binaries in bin/, libweft in lib/,
 # plugins in lib/weft/plugins/. libweft finds the standard plugins relative to itself.
@@ -30,13 +39,20 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WeftWarnings)
 include(WeftPlugin)
 
+# Before the subdirectories: plugin folders register their own tests (plugins/tutorial).
+if(WEFT_BUILD_TESTS)
+  enable_testing()
+endif()
+
 add_subdirectory(framework)
 add_subdirectory(plugins)
 add_subdirectory(app)
 
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/weft/scenes)
+include(WeftPackage)
 
 if(WEFT_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  add_subdirectory(tests)  # with tests/fuzz
+elseif(WEFT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()

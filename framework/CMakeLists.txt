@@ -15,6 +15,8 @@ target_link_libraries(weft
   PUBLIC Eigen3::Eigen
   PRIVATE yaml-cpp assimp::assimp ${CMAKE_DL_LIBS})
 target_compile_definitions(weft PUBLIC EIGEN_MPL2_ONLY)
+# The public headers are C++20: a plugin built against the installed weft::weft gets it too.
+target_compile_features(weft PUBLIC cxx_std_20)
 # parallelFor (Parallel.h) runs on a pool of std::threads inside libweft: plugins and front
 # ends call it and need no threading flags of their own.
 find_package(Threads REQUIRED)
@@ -22,8 +24,8 @@ target_link_libraries(weft PRIVATE Threads::Threads)
 set_target_properties(weft PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 weft_set_warnings(weft)
 
+# The include directory of the exported target comes from its INSTALL_INTERFACE above.
 install(TARGETS weft EXPORT WeftTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES ${WEFT_FRAMEWORK_HEADERS} ${CMAKE_CURRENT_BINARY_DIR}/include/weft/Version.h
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/weft)

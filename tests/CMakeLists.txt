@@ -6,6 +6,9 @@ find_package(Qt6 REQUIRED COMPONENTS Core Test Widgets)
 # that no default search ever finds them.
 set(WEFT_TEST_PLUGIN_DIR ${CMAKE_BINARY_DIR}/tests/fakeplugins)
 add_subdirectory(fakeplugins)
+# The fuzzers' code paths, which test_fuzz_regressions replays (and the fuzzers themselves
+# with WEFT_BUILD_FUZZERS=ON).
+add_subdirectory(fuzz)
 
 file(GLOB WEFT_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(weft_test_support STATIC ${WEFT_TEST_SUPPORT_SOURCES})
@@ -55,3 +58,14 @@ foreach(source IN LISTS WEFT_TEST_SOURCES)
   string(REGEX REPLACE "^test_" "" name ${name})
   weft_add_test(${area} ${name} ${source})
 endforeach()
+target_link_libraries(weft_test_framework_fuzz_regressions PRIVATE weft_fuzz_inputs)
+# The long runs take minutes (docs/reliability.md): a timeout of their own, and a high cost
+# so that CTest starts them first and runs the other tests beside them.
+set_tests_properties(longrun.long_runs PROPERTIES TIMEOUT 3600 COST 1000 LABELS longrun)
+# Each scene is one QtTest data row, which QtTest would stop after its default 300 s.
+set_property(TEST longrun.long_runs APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_TIMEOUT=3600000)
+# The SDK test installs this build tree, so everything installed must be built first (the
+# editor too); it then builds several plugin projects: minutes, so a timeout of its own and a
+# high cost, so that CTest starts it early.
+add_dependencies(weft_test_sdk_sdk weft_editor)
+set_tests_properties(sdk.sdk PROPERTIES TIMEOUT 900 COST 500 LABELS sdk)

@@ -1,4 +1,4 @@
-# weft: the command line (run, validate, plugins, bench).
+# weft: the command line (run, validate, plugins, bench, new-plugin).
 file(GLOB WEFT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_executable(weft_cli ${WEFT_CLI_SOURCES})
 set_target_properties(weft_cli PROPERTIES OUTPUT_NAME weft)

@@ -10,5 +10,6 @@ int runCommand(const std::vector<std::string>& args);
 int validateCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
+int newPluginCommand(const std::vector<std::string>& args);
 
 }  // namespace weft::cli

@@ -76,6 +76,20 @@ std::string specLine(const ParamSpec& spec) {
     return line;
 }
 
+// A component to describe, with its defaults. A constructor that throws is reported with the
+// type and the plugin file it came from, so that the author knows where to look.
+std::shared_ptr<Component> createForListing(const Registry& registry, const ComponentInfo& info) {
+    const std::string what = "creating a '" + info.type + "' (from " +
+                             registry.originOf(info.type) + ") failed: its constructor threw: ";
+    try {
+        return registry.create(info.type);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(what + e.what());
+    } catch (...) {
+        throw std::runtime_error(what + "an exception that is not a std::exception");
+    }
+}
+
 void printText(const Registry& registry) {
     std::cout << "Plugin files:\n";
     if (registry.files().empty()) std::cout << "  (none found)\n";
@@ -94,7 +108,7 @@ void printText(const Registry& registry) {
     for (const ComponentInfo* info : registry.components()) {
         std::cout << "\n  " << info->type << " [" << componentKindName(info->kind) << "] " << info->description
                   << "\n";
-        const auto component = registry.create(info->type);
+        const auto component = createForListing(registry, *info);
         for (const Parameter& p : component->params().all()) std::cout << "    " << specLine(p.spec) << "\n";
         for (const Action& a : component->actions()) {
             std::cout << "    action " << a.name;
@@ -134,7 +148,7 @@ void printJson(const Registry& registry) {
     json.key("components");
     json.beginArray();
     for (const ComponentInfo* info : registry.components()) {
-        const auto component = registry.create(info->type);
+        const auto component = createForListing(registry, *info);
         json.beginObject();
         json.key("type");
         json.value(info->type);

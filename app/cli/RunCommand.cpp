@@ -10,6 +10,7 @@
 
 #include <weft/ObjWriter.h>
 #include <weft/Simulation.h>
+#include <weft/StepFailureText.h>
 #include <weft/Stats.h>
 
 #include <chrono>
@@ -113,12 +114,17 @@ int runCommand(const std::vector<std::string>& rawArgs) {
         }
     } catch (const SimulationError& e) {
         progress.finish();
-        std::cerr << "weft run: " << sceneFile << ": simulation failed: " << e.what() << "\n";
+        std::cerr << "weft run: " << sceneFile
+                  << ": simulation failed: " << stepFailureText(e, *registry) << "\n";
         exitCode = kExitSimulationFailed;
     } catch (const std::runtime_error& e) {  // an export that could not be written
         progress.finish();
         std::cerr << "weft run: " << e.what() << "\n";
         return kExitBadInput;
+    } catch (const std::exception& e) {  // anything else stops the run, never the process
+        progress.finish();
+        std::cerr << "weft run: " << sceneFile << ": simulation failed: " << e.what() << "\n";
+        exitCode = kExitSimulationFailed;
     }
     progress.finish();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

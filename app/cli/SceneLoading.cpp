@@ -4,6 +4,7 @@
 #include <weft/SceneIO.h>
 
 #include <iostream>
+#include <new>
 
 namespace weft::cli {
 
@@ -14,6 +15,9 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
         loaded->scene = loadScene(file, registry);
     } catch (const SceneError& e) {
         for (const Diagnostic& d : e.diagnostics()) std::cerr << d.toString() << "\n";
+        return nullptr;
+    } catch (const std::exception& e) {  // a plugin's code threw while the scene was read
+        std::cerr << file << ": " << e.what() << "\n";
         return nullptr;
     }
     bool ok = true;
@@ -35,6 +39,21 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
     } catch (const ParameterError& e) {
         std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
         return nullptr;
+    } catch (const std::bad_alloc&) {
+        std::cerr << locateProblem(loaded->scene, "cloth: not enough memory to build the cloth")
+                         .toString()
+                  << "\n";
+        return nullptr;
+    } catch (const std::exception& e) {
+        std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
+        return nullptr;
+    }
+    // Loaded, with what the builder worked around (degenerate triangles dropped, ...).
+    const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
+    for (const std::string& note : loaded->simulation->buildNotes()) {
+        Diagnostic d = locateProblem(loaded->scene, note, part);
+        d.message = "warning: " + d.message;
+        std::cerr << d.toString() << "\n";
     }
     return loaded;
 }

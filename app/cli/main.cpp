@@ -1,4 +1,5 @@
-// weft: the command line. `weft run`, `weft validate`, `weft plugins`, `weft bench`.
+// weft: the command line. `weft run`, `weft validate`, `weft plugins`, `weft bench`,
+// `weft new-plugin`.
 
 #include "Commands.h"
 #include "ExitCodes.h"
@@ -23,6 +24,9 @@ const char* kUsage =
     "  bench [--sizes 32,64,128,256] [--integrators LIST] [--threads 1,2] [--seconds S]\n"
     "        [--repeat R] [--presets DIR] [--quiet]\n"
     "                 time the standard scene drape-N with each integrator's preset\n"
+    "  new-plugin NAME --kind force|integrator|collider|constraint [DIR]\n"
+    "                 write DIR/NAME (default ./NAME): a plugin project with one component\n"
+    "                 of that kind and its test, to build against an installed Weft\n"
     "\n"
     "every command accepts --plugin-dir DIR (repeatable), searched before WEFT_PLUGIN_PATH\n"
     "and the standard plugin directory.\n"
@@ -43,6 +47,7 @@ int main(int argc, char** argv) {
     if (command == "validate") return weft::cli::validateCommand(args);
     if (command == "plugins") return weft::cli::pluginsCommand(args);
     if (command == "bench") return weft::cli::benchCommand(args);
+    if (command == "new-plugin") return weft::cli::newPluginCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
         std::cout << kUsage;
         return weft::cli::kExitSuccess;

@@ -2,13 +2,16 @@
 
 #include "ComponentListCommands.h"
 #include "PinVertexCommand.h"
+#include "ReloadComponentsCommand.h"
 #include "SetParameterCommand.h"
 
 #include <weft/ClothBuilder.h>
+#include <weft/RecreateComponent.h>
 #include <weft/SceneIO.h>
 
 #include <QFileInfo>
 #include <algorithm>
+#include <new>
 
 namespace weft::editor {
 
@@ -35,6 +38,8 @@ std::shared_ptr<Scene> loadSceneFile(const QString& path, const Registry& regist
         return std::make_shared<Scene>(loadScene(path.toStdString(), registry));
     } catch (const SceneError& e) {
         if (error) *error = diagnosticsText(e);
+    } catch (const std::exception& e) {  // a plugin's code threw while the scene was read
+        if (error) *error = path + ": " + QString::fromStdString(e.what());
     }
     return nullptr;
 }
@@ -50,14 +55,21 @@ std::string rebase(const std::string& path, const std::filesystem::path& from, c
 }  // namespace
 
 bool EditorDocument::replaceScene(std::shared_ptr<Scene> scene, const QString& path, QString* error) {
+    // Located in the file as `weft validate` locates them (file:line:column: message).
+    auto report = [&](const std::string& message, const char* part) {
+        if (error) *error = QString::fromStdString(locateProblem(*scene, message, part).toString());
+        return false;
+    };
     try {
         controller_.setScene(scene);
     } catch (const BuildError& e) {
-        if (error) *error = QString::fromStdString(scene->file.string() + ": cloth: " + e.what());
-        return false;
+        return report(e.what(), scene->cloth.mesh.empty() ? "cloth" : "cloth.mesh");
     } catch (const ParameterError& e) {
-        if (error) *error = QString::fromStdString(scene->file.string() + ": " + e.what());
-        return false;
+        return report(e.what(), "cloth");
+    } catch (const std::bad_alloc&) {
+        return report("cloth: not enough memory to build the cloth", "cloth");
+    } catch (const std::exception& e) {
+        return report(e.what(), "cloth");
     }
     scene_ = std::move(scene);
     filePath_ = path;
@@ -66,6 +78,17 @@ bool EditorDocument::replaceScene(std::shared_ptr<Scene> scene, const QString& p
     Q_EMIT sceneReplaced();
     Q_EMIT fileStateChanged();
     return true;
+}
+
+QStringList EditorDocument::buildNotes() const {
+    if (!scene_) return {};
+    return controller_.locked([&] {
+        QStringList notes;
+        const char* part = scene_->cloth.mesh.empty() ? "cloth" : "cloth.mesh";
+        for (const std::string& note : controller_.simulation().buildNotes())
+            notes << QString::fromStdString(locateProblem(*scene_, note, part).toString());
+        return notes;
+    });
 }
 
 bool EditorDocument::open(const QString& path, QString* error) {
@@ -257,5 +280,67 @@ void EditorDocument::notifyParameterChanged(Component& component, const std::str
 }
 
 void EditorDocument::notifyComponentsChanged() { Q_EMIT componentsChanged(); }
+
+void EditorDocument::notifyComponentReplaced(Component& before, Component& after) {
+    Q_EMIT componentReplaced(&before, &after);
+}
+
+PluginReloadReport EditorDocument::reloadPlugin(const QString& file) {
+    PluginReloadReport report;
+    const QString fileName = QFileInfo(file).fileName();
+    // Outside the lock: the simulation runs the old build meanwhile, which stays loaded.
+    const PluginReloadResult result = registry_.reloadFile(file.toStdString());
+    if (!result.loaded()) {
+        report.message = QString("Cannot reload %1: %2: %3. The running build stays in use.")
+                             .arg(fileName, QString::fromLatin1(pluginStatusName(result.status)),
+                                  QString::fromStdString(result.message));
+        return report;
+    }
+    report.loaded = true;
+
+    std::vector<ReloadComponentsCommand::Swap> swaps;
+    if (scene_) {
+        controller_.locked([&] {
+            const std::string origin = result.file.string();
+            Cloth& cloth = controller_.simulation().cloth();
+            for (Component* c : scene_->components()) {
+                const QString name = QString::fromStdString(c->name());
+                const auto& removed = result.removedTypes;
+                if (std::find(removed.begin(), removed.end(), c->type()) != removed.end()) {
+                    report.notes << QString("%1: the new build has no type %2; the old build's "
+                                            "instance keeps running.")
+                                        .arg(name, QString::fromStdString(c->type()));
+                    continue;
+                }
+                if (registry_.originOf(c->type()) != origin) continue;
+                try {
+                    RecreatedComponent made = recreateComponent(registry_, *c);
+                    // A trial on the running cloth, so that a refusal keeps the old instance.
+                    attachKeepingParticles(*made.component, cloth);
+                    for (const std::string& note : made.notes)
+                        report.notes << QString::fromStdString(note);
+                    swaps.push_back({scene_->share(*c), std::move(made.component)});
+                } catch (const std::exception& e) {
+                    report.notes << QString("%1: the new build refuses it (%2); the old build's "
+                                            "instance keeps running.")
+                                        .arg(name, QString::fromStdString(e.what()));
+                }
+            }
+        });
+    }
+    report.replaced = static_cast<int>(swaps.size());
+    if (!swaps.empty())
+        undoStack_.push(new ReloadComponentsCommand(*this, fileName, std::move(swaps)));
+
+    QString version;
+    for (const PluginFileInfo& info : registry_.files())
+        if (info.file == result.file) version = QString::fromStdString(info.version);
+    report.message = QString("Reloaded %1%2: %3 component(s) replaced")
+                         .arg(fileName, version.isEmpty() ? QString() : " " + version)
+                         .arg(report.replaced);
+    report.message += report.notes.isEmpty() ? QString(".")
+                                             : QString("; %1 note(s).").arg(report.notes.size());
+    return report;
+}
 
 }  // namespace weft::editor

@@ -14,10 +14,19 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QUndoStack>
 #include <memory>
 
 namespace weft::editor {
+
+// What EditorDocument::reloadPlugin() did, for the status bar and the Plugins window.
+struct PluginReloadReport {
+    bool loaded = false;  // the registry took the new build; false: the old one stays in use
+    QString message;      // one sentence: what was replaced, or why the build was refused
+    int replaced = 0;     // components of the scene that now run the new build
+    QStringList notes;    // values that did not carry over, components left on the old build
+};
 
 class EditorDocument : public QObject {
     Q_OBJECT
@@ -39,6 +48,10 @@ public:
     QString filePath() const { return filePath_; }   // empty while untitled
     QString displayName() const;                     // file name, or "Untitled"
     bool isModified() const { return !undoStack_.isClean(); }
+    // Warnings about the current cloth: what the builder worked around (triangles without
+    // area dropped, non-manifold edges), each as file:line:column: message. A scene that
+    // opens with notes is sound; the window shows them.
+    QStringList buildNotes() const;
     bool hasScene() const { return scene_ != nullptr; }
 
     // The scene; read and change it only inside controller().locked().
@@ -65,14 +78,26 @@ public:
     bool invokeAction(Component& component, const std::string& action, const ActionArgs& args,
                       QString* error = nullptr);
 
+    // Live reload: loads the current build of a plugin file (Registry::reloadFile) and puts
+    // new instances of it in place of the scene's components from that file, between two
+    // steps, at the same places, with their names, enabled states and parameter values
+    // (recreateComponent). The cloth goes on from where it was: positions, velocities, pins
+    // and time are those before the reload. A refused build changes nothing; the report
+    // says why. The swap is one undoable command (ReloadComponentsCommand says why).
+    PluginReloadReport reloadPlugin(const QString& file);
+
     // Used by the undo commands: apply a change and tell the views.
     void notifyParameterChanged(Component& component, const std::string& name);
     void notifyComponentsChanged();
+    void notifyComponentReplaced(Component& before, Component& after);
 
 Q_SIGNALS:
     void sceneReplaced();  // a new scene: views rebuild everything
     void componentsChanged();
     void parameterChanged(weft::Component* component, const QString& name);
+    // `after` took the place of `before` (a reload); sent before componentsChanged, so that
+    // a view can follow its selection to the new instance.
+    void componentReplaced(weft::Component* before, weft::Component* after);
     void fileStateChanged();  // path or modified flag
 
 private:
@@ -86,3 +111,5 @@ private:
 };
 
 }  // namespace weft::editor
+
+Q_DECLARE_METATYPE(weft::editor::PluginReloadReport)

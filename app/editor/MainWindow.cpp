@@ -2,11 +2,13 @@
 
 #include "EditorDocument.h"
 #include "ParameterPanel.h"
+#include "PluginWatcher.h"
 #include "PluginsDialog.h"
 #include "SceneTreePanel.h"
 #include "Viewport.h"
 
 #include <weft/Registry.h>
+#include <weft/StepFailureText.h>
 
 #include <QAction>
 #include <QApplication>
@@ -24,6 +26,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <cstdio>
+#include <utility>
 
 namespace weft::editor {
 
@@ -54,6 +57,18 @@ MainWindow::MainWindow(Registry& registry, QWidget* parent)
             [this](bool playing) { playAction_->setChecked(playing); });
     connect(viewport_, &Viewport::statusMessage, this,
             [this](const QString& message) { statusBar()->showMessage(message, 4000); });
+
+    watcher_ = new PluginWatcher(*document_, this);
+    connect(watcher_, &PluginWatcher::reloaded, this, &MainWindow::onPluginReloaded);
+    // A reload replaces components; the selection follows to the new instance once the tree
+    // (connected first) has its new rows.
+    connect(document_, &EditorDocument::componentReplaced, this,
+            [this](Component* before, Component* after) {
+                if (sceneTree_->selectedComponent() == before) reselect_ = after;
+            });
+    connect(document_, &EditorDocument::componentsChanged, this, [this] {
+        if (reselect_) sceneTree_->selectComponent(std::exchange(reselect_, nullptr));
+    });
 
     resize(1280, 800);
     viewport_->setFocus();
@@ -300,16 +315,47 @@ void MainWindow::showError(const QString& title, const QString& message) {
     box.exec();
 }
 
-void MainWindow::onSimulationFailed(const QString& message) {
-    QMessageBox box(QMessageBox::Warning, tr("Simulation stopped"), tr("The simulation became unstable and was paused."),
+void MainWindow::onSimulationFailed(const QString& message, const QString& componentType) {
+    // A component to blame (it threw, or its force was not finite) is a plugin's fault and
+    // names its file; otherwise the state diverged, which the step size usually explains.
+    const bool blamed = !componentType.isEmpty();
+    const SimulationError error(message.toStdString(), componentType.toStdString());
+    QMessageBox box(QMessageBox::Warning, tr("Simulation stopped"),
+                    blamed ? tr("A component failed and the simulation was paused.")
+                           : tr("The simulation became unstable and was paused."),
                     QMessageBox::Reset | QMessageBox::Close, this);
-    box.setInformativeText(message + tr("\n\nA smaller time step (integrator dt) or softer springs usually help."));
+    box.setInformativeText(
+        QString::fromStdString(stepFailureText(error, document_->registry())) +
+        (blamed ? QString()
+                : tr("\n\nA smaller time step (integrator dt) or softer springs usually help.")));
     if (box.exec() == QMessageBox::Reset) document_->controller().reset();
 }
 
 void MainWindow::showPlugins() {
-    PluginsDialog dialog(registry_, this);
+    PluginsDialog dialog(*document_, *watcher_, this);
+    connect(&dialog, &PluginsDialog::pluginReloaded, this, &MainWindow::onPluginReloaded);
+    pluginsDialog_ = &dialog;
     dialog.exec();
+    pluginsDialog_ = nullptr;
+}
+
+void MainWindow::onPluginReloaded(const QString& file, const PluginReloadReport& report) {
+    std::fprintf(stderr, "weft-editor: %s\n", qPrintable(report.message));
+    for (const QString& note : report.notes) std::fprintf(stderr, "  %s\n", qPrintable(note));
+    const QString line =
+        report.notes.isEmpty() ? report.message : report.message + " " + report.notes.front();
+    statusBar()->showMessage(line, report.loaded ? 6000 : 15000);
+    if (report.loaded || pluginsDialog_) return;
+    // Not modal: the scene keeps running its old build behind it, and a watched rebuild
+    // that fails again updates the same box.
+    if (!reloadFailure_) {
+        reloadFailure_ = new QMessageBox(QMessageBox::Warning, tr("Plugin not reloaded"),
+                                         QString(), QMessageBox::Ok, this);
+        reloadFailure_->setModal(false);
+    }
+    reloadFailure_->setText(tr("%1 was not reloaded.").arg(QFileInfo(file).fileName()));
+    reloadFailure_->setInformativeText(report.message);
+    reloadFailure_->show();
 }
 
 }  // namespace weft::editor

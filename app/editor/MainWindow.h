@@ -9,6 +9,7 @@
 class QAction;
 class QLabel;
 class QMenu;
+class QMessageBox;
 
 namespace weft {
 class Component;
@@ -19,6 +20,9 @@ namespace weft::editor {
 
 class EditorDocument;
 class ParameterPanel;
+class PluginsDialog;
+class PluginWatcher;
+struct PluginReloadReport;
 class SceneTreePanel;
 class Viewport;
 
@@ -29,6 +33,7 @@ public:
     ~MainWindow() override;
 
     EditorDocument& document() { return *document_; }
+    PluginWatcher& pluginWatcher() { return *watcher_; }
     Viewport& viewport() { return *viewport_; }
 
     // Opens a scene file; on failure shows the message in a dialog (unless quiet) and keeps
@@ -56,11 +61,14 @@ private:
     void updateRecentMenu();
     void addRecentFile(const QString& path);
     void showError(const QString& title, const QString& message);
-    void onSimulationFailed(const QString& message);
+    void onSimulationFailed(const QString& message, const QString& componentType);
     bool maybeSave();  // asks before unsaved changes are lost; false to cancel
     void openDialog();
     bool saveAsDialog();
     void showPlugins();
+    // The outcome of a reload (the Plugins window's or the watcher's) in the status bar; a
+    // refused build that the Plugins window does not show gets a message box as well.
+    void onPluginReloaded(const QString& file, const PluginReloadReport& report);
 
     Registry& registry_;
     EditorDocument* document_ = nullptr;
@@ -70,6 +78,10 @@ private:
     QMenu* recentMenu_ = nullptr;
     QAction* playAction_ = nullptr;
     QLabel* statusLabel_ = nullptr;
+    PluginWatcher* watcher_ = nullptr;
+    PluginsDialog* pluginsDialog_ = nullptr;  // while it is open
+    QMessageBox* reloadFailure_ = nullptr;
+    Component* reselect_ = nullptr;           // the new instance of the selected component
 };
 
 }  // namespace weft::editor

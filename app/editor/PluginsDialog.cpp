@@ -1,13 +1,19 @@
 #include "PluginsDialog.h"
 
+#include "EditorDocument.h"
+#include "PluginWatcher.h"
+
 #include <QBrush>
+#include <QCheckBox>
 #include <QColor>
 #include <QDialogButtonBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QStringList>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -60,14 +66,93 @@ PluginsDialog::PluginsDialog(Registry& registry, QWidget* parent)
     connect(load, &QPushButton::clicked, this, &PluginsDialog::browse);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
 
+    // Shown when the dialog has a document to reload into (the second constructor).
+    reload_ = new QPushButton(tr("Reload"), this);
+    reload_->setToolTip(tr("Load the selected file's current build and put its components in the "
+                           "running scene in place of the old ones, with their values"));
+    watch_ = new QCheckBox(tr("Watch for rebuilds"), this);
+    watch_->setToolTip(tr("Reload the selected file whenever a build replaces it"));
+    reloadStatus_ = new QLabel(this);
+    reloadStatus_->setWordWrap(true);
+    reloadStatus_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* reloadRow = new QHBoxLayout;
+    reloadRow->addWidget(reload_);
+    reloadRow->addWidget(watch_);
+    reloadRow->addStretch(1);
+    for (QWidget* w : {static_cast<QWidget*>(reload_), static_cast<QWidget*>(watch_),
+                       static_cast<QWidget*>(reloadStatus_)})
+        w->hide();
+
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(new QLabel(tr("Plugin files"), this));
     layout->addWidget(files_, 1);
+    layout->addLayout(reloadRow);
+    layout->addWidget(reloadStatus_);
     layout->addWidget(new QLabel(tr("Component types"), this));
     layout->addWidget(types_, 2);
     layout->addWidget(buttons);
 
     refresh();
+}
+
+PluginsDialog::PluginsDialog(EditorDocument& document, PluginWatcher& watcher, QWidget* parent)
+    : PluginsDialog(document.registry(), parent) {
+    document_ = &document;
+    watcher_ = &watcher;
+    reload_->show();
+    watch_->show();
+    connect(reload_, &QPushButton::clicked, this, [this] {
+        const QString file = selectedFile();
+        if (!file.isEmpty()) reloadPluginFile(file);
+    });
+    connect(watch_, &QCheckBox::toggled, this, [this](bool on) {
+        const QString file = selectedFile();
+        if (!file.isEmpty()) watcher_->setWatched(file, on);
+    });
+    connect(files_, &QTableWidget::itemSelectionChanged, this,
+            &PluginsDialog::updateReloadControls);
+    connect(watcher_, &PluginWatcher::reloaded, this,
+            [this](const QString& file, const PluginReloadReport& report) {
+                refresh();
+                showReload(file, report);
+            });
+    updateReloadControls();
+}
+
+QString PluginsDialog::selectedFile() const {
+    const QList<QTableWidgetItem*> selected = files_->selectedItems();
+    if (selected.isEmpty()) return {};
+    const int row = selected.front()->row();
+    const std::vector<PluginFileInfo>& files = registry_.files();
+    if (row < 0 || static_cast<std::size_t>(row) >= files.size()) return {};
+    return QString::fromStdString(files[static_cast<std::size_t>(row)].file.string());
+}
+
+void PluginsDialog::updateReloadControls() {
+    const QString file = selectedFile();
+    reload_->setEnabled(document_ && !file.isEmpty());
+    watch_->setEnabled(watcher_ && !file.isEmpty());
+    const QSignalBlocker quiet(watch_);
+    watch_->setChecked(watcher_ && !file.isEmpty() && watcher_->isWatched(file));
+}
+
+PluginReloadReport PluginsDialog::reloadPluginFile(const QString& path) {
+    if (!document_) return {};
+    const PluginReloadReport report = document_->reloadPlugin(path);
+    refresh();
+    showReload(path, report);
+    Q_EMIT pluginReloaded(path, report);
+    Q_EMIT pluginsChanged();
+    return report;
+}
+
+void PluginsDialog::showReload(const QString& file, const PluginReloadReport& report) {
+    selectFile(QFileInfo(file).absoluteFilePath().toStdString());
+    QStringList lines{report.message};
+    lines << report.notes;
+    reloadStatus_->setText(lines.join('\n'));
+    reloadStatus_->setStyleSheet(report.loaded ? QString() : QStringLiteral("color: #b00020;"));
+    reloadStatus_->show();
 }
 
 void PluginsDialog::refresh() {
@@ -115,15 +200,21 @@ PluginStatus PluginsDialog::loadPluginFile(const QString& path) {
     const PluginStatus status = info.status;
     const std::filesystem::path file = info.file;
     refresh();
+    selectFile(file);
+    Q_EMIT pluginsChanged();
+    return status;
+}
+
+void PluginsDialog::selectFile(const std::filesystem::path& file) {
+    std::error_code error;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, error);
     const std::vector<PluginFileInfo>& files = registry_.files();
     for (std::size_t row = 0; row < files.size(); ++row) {
-        if (files[row].file != file) continue;
+        if (files[row].file != file && (error || files[row].file != canonical)) continue;
         files_->selectRow(static_cast<int>(row));
         files_->scrollToItem(files_->item(static_cast<int>(row), FileColumn));
         break;
     }
-    Q_EMIT pluginsChanged();
-    return status;
 }
 
 void PluginsDialog::browse() {

@@ -74,7 +74,8 @@ void SimulationController::stepOnce() {
             stepLocked();
         } catch (const SimulationError& e) {
             publishLocked();
-            Q_EMIT simulationFailed(QString::fromStdString(e.what()));
+            Q_EMIT simulationFailed(QString::fromStdString(e.what()),
+                                    QString::fromStdString(e.componentType()));
             return;
         }
         publishLocked();
@@ -253,7 +254,7 @@ void SimulationController::workerLoop() {
         carried = std::min(carried + std::chrono::duration<double>(batchStart - last).count(), kMaxCatchUp);
         last = batchStart;
         int taken = 0;
-        QString failure;
+        QString failure, failedType;
         {
             std::lock_guard<std::mutex> lock(mutex_);
             if (simulation_) {
@@ -271,6 +272,7 @@ void SimulationController::workerLoop() {
                     }
                 } catch (const SimulationError& e) {
                     failure = QString::fromStdString(e.what());
+                    failedType = QString::fromStdString(e.componentType());
                 }
                 publishLocked();
             }
@@ -289,7 +291,7 @@ void SimulationController::workerLoop() {
         }
         if (!failure.isEmpty()) {
             setPlaying(false);
-            Q_EMIT simulationFailed(failure);
+            Q_EMIT simulationFailed(failure, failedType);
         }
         Q_EMIT frameReady();
         const auto elapsed = batchEnd - batchStart;

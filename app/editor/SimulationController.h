@@ -87,7 +87,9 @@ public:
 Q_SIGNALS:
     void frameReady();                                // queued to the receiver's thread
     void playingChanged(bool playing);
-    void simulationFailed(const QString& message);    // the state became non-finite: paused
+    // A step failed (the state became non-finite, or a component threw) and the simulation
+    // paused; componentType names the component to blame, when there is one.
+    void simulationFailed(const QString& message, const QString& componentType);
 
 private:
     void workerLoop();

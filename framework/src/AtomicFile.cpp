@@ -32,7 +32,11 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& c
     }
     // mkstemp creates the file 0600; a saved scene or export is an ordinary file.
     ::fchmod(fd, 0644);
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    // Closed whether or not the flush worked: a failed fsync must not leak the descriptor.
+    const int flushErrno = ::fsync(fd) == 0 ? 0 : errno;
+    const int closeErrno = ::close(fd) == 0 ? 0 : errno;
+    if (flushErrno != 0 || closeErrno != 0) {
+        errno = flushErrno != 0 ? flushErrno : closeErrno;
         const auto error = failure("flush failed");
         ::unlink(pattern.c_str());
         throw error;

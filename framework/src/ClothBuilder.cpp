@@ -6,6 +6,7 @@
 #include <weft/ClothBuilder.h>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 namespace weft {
@@ -51,9 +52,69 @@ void addAuthoredSprings(Cloth& cloth, const std::vector<AuthoredSpring>& list) {
     }
 }
 
+// Refused before anything is allocated, with what it would take: a grid of a few billion
+// vertices passes every other check, then takes the machine down while it is filled in.
+void checkGridFits(const GridSpec& grid, const ClothSpec& spec) {
+    const double needed = gridClothBytes(grid, spec);
+    const double available = availableMemoryBytes();
+    if (needed <= available) return;
+    std::ostringstream text;
+    text << "cloth.grid: " << grid.rows << " x " << grid.cols << " = "
+         << std::int64_t(grid.rows) * std::int64_t(grid.cols) << " vertices would need about "
+         << formatBytes(needed) << " of memory (" << std::fixed << std::setprecision(0) << needed
+         << " bytes); this machine has " << formatBytes(available);
+    throw BuildError(text.str());
+}
+
+std::string pointText(const Vec3& p) {
+    std::ostringstream text;
+    text << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+    return text.str();
+}
+
+// The cloth runs in single precision: a value that is finite in the scene's double can
+// round to infinity or zero on the way in (a mesh coordinate past 3.4e38, an edge whose
+// length overflows, a density that gives a particle 1e-40 kg). Such a cloth would be
+// non-finite before its first step; it is refused here, naming what rounded badly.
+void checkSinglePrecision(const Cloth& cloth) {
+    for (std::size_t p = 0; p < cloth.particleCount(); ++p)
+        if (!cloth.x[p].allFinite())
+            throw BuildError("cloth: vertex " + std::to_string(p) + " is at " +
+                             pointText(cloth.x[p]) +
+                             " in single precision; sizes, origins and mesh coordinates must "
+                             "stay within +-3.4e38 m");
+    const SpringArrays& s = cloth.springs;
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        if (std::isfinite(s.restLength[k]) && s.restLength[k] > 0 &&
+            std::isfinite(s.stiffness[k]) && std::isfinite(s.damping[k]))
+            continue;
+        std::ostringstream text;
+        text << "cloth: the spring between vertices " << s.i[k] << " " << pointText(cloth.x[s.i[k]])
+             << " and " << s.j[k] << " " << pointText(cloth.x[s.j[k]]) << " has rest length "
+             << s.restLength[k] << " m, stiffness " << s.stiffness[k] << " N/m and damping "
+             << s.damping[k]
+             << " N s/m in single precision; each must be finite and the rest length > 0";
+        throw BuildError(text.str());
+    }
+    for (std::size_t p = 0; p < cloth.particleCount(); ++p) {
+        if (std::isnormal(cloth.mass[p]) && cloth.mass[p] > 0 && std::isfinite(cloth.invMass[p]))
+            continue;
+        std::ostringstream text;
+        text << "cloth: vertex " << p << " gets a mass of " << cloth.mass[p]
+             << " kg in single precision; the cloth's mass, density or vertex_mass must give "
+                "every particle between 1.2e-38 and 3.4e38 kg";
+        throw BuildError(text.str());
+    }
+}
+
 }  // namespace
 
 Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirectory) {
+    return buildCloth(spec, baseDirectory, nullptr);
+}
+
+Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirectory,
+                 BuildNotes* notes) {
     const bool hasGrid = spec.grid.has_value();
     const bool hasMesh = !spec.mesh.empty();
     if (hasGrid == hasMesh)
@@ -65,12 +126,13 @@ Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirecto
 
     Cloth cloth;
     if (hasGrid) {
+        checkGridFits(*spec.grid, spec);
         cloth = buildGridGeometry(*spec.grid);
         addGridSprings(cloth, *spec.grid, spec);
     } else {
         std::filesystem::path file(spec.mesh);
         if (file.is_relative()) file = baseDirectory / file;
-        cloth = loadMeshGeometry(file);
+        cloth = loadMeshGeometry(file, notes);
         addMeshSprings(cloth, spec);
     }
     addAuthoredSprings(cloth, spec.springList);
@@ -78,6 +140,7 @@ Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirecto
 
     const std::string problem = cloth.checkConsistency();
     if (!problem.empty()) throw BuildError("cloth: the built cloth is inconsistent: " + problem);
+    checkSinglePrecision(cloth);
     return cloth;
 }
 

@@ -1,10 +1,13 @@
 #include <weft/Registry.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <dlfcn.h>
 #include <map>
 #include <set>
+#include <unistd.h>
 
 namespace weft {
 
@@ -99,30 +102,90 @@ void Registry::loadDirectories(const std::vector<std::filesystem::path>& directo
     }
 }
 
-const PluginFileInfo& Registry::loadFile(const std::filesystem::path& file) {
+namespace {
+
+std::filesystem::path canonicalPluginPath(const std::filesystem::path& file) {
     std::error_code error;
     std::filesystem::path canonical = std::filesystem::weakly_canonical(file, error);
-    if (error) canonical = file;
-    for (const PluginFileInfo& known : files_)
-        if (known.file == canonical) return known;
+    return error ? file : canonical;
+}
 
+// The loader's text names the file it opened; a private copy is named as the plugin file.
+std::string replaceAll(std::string text, const std::string& from, const std::string& to) {
+    if (from.empty() || from == to) return text;
+    std::size_t at = text.find(from);
+    while (at != std::string::npos) {
+        text.replace(at, from.size(), to);
+        at = text.find(from, at + to.size());
+    }
+    return text;
+}
+
+// A copy of a plugin file under a name of its own in the temporary folder, removed when this
+// goes away: once dlopen has mapped it, the library no longer needs its file.
+class PrivateCopy {
+public:
+    explicit PrivateCopy(const std::filesystem::path& source) {
+        const std::string suffix = "-" + source.filename().string();
+        std::error_code error;
+        const std::filesystem::path folder = std::filesystem::temp_directory_path(error);
+        if (error) {
+            error_ = "no temporary folder for a copy: " + error.message();
+            return;
+        }
+        std::string name = (folder / ("weft-reload-XXXXXX" + suffix)).string();
+        const int fd = mkstemps(name.data(), static_cast<int>(suffix.size()));
+        if (fd < 0) {
+            error_ = "cannot create a copy in " + folder.string() + ": " + std::strerror(errno);
+            return;
+        }
+        close(fd);
+        path_ = name;
+        std::filesystem::copy_file(source, path_,
+                                   std::filesystem::copy_options::overwrite_existing, error);
+        if (error)
+            error_ = "cannot copy " + source.string() + " to " + path_.string() + ": " +
+                     error.message();
+    }
+    ~PrivateCopy() {
+        std::error_code ignored;
+        if (!path_.empty()) std::filesystem::remove(path_, ignored);
+    }
+    PrivateCopy(const PrivateCopy&) = delete;
+    PrivateCopy& operator=(const PrivateCopy&) = delete;
+
+    const std::filesystem::path& path() const { return path_; }
+    const std::string& error() const { return error_; }  // empty when the copy is there
+
+private:
+    std::filesystem::path path_;
+    std::string error_;
+};
+
+}  // namespace
+
+PluginFileInfo Registry::stage(const std::filesystem::path& file,
+                               const std::filesystem::path& openPath,
+                               const std::vector<std::string>& ownTypes,
+                               std::shared_ptr<Library>& library,
+                               std::vector<ComponentInfo>& infos) const {
     PluginFileInfo record;
-    record.file = canonical;
-    auto finish = [this, &record](PluginStatus status, std::string message) -> const PluginFileInfo& {
+    record.file = file;
+    auto finish = [&record](PluginStatus status, std::string message) {
         record.status = status;
         record.message = std::move(message);
-        files_.push_back(std::move(record));
-        return files_.back();
+        return record;
     };
 
     dlerror();
-    void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
+    void* handle = dlopen(openPath.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (!handle) {
         const char* text = dlerror();
-        return finish(PluginStatus::LoadError, text ? text : "dlopen failed");
+        return finish(PluginStatus::LoadError,
+                      text ? replaceAll(text, openPath.string(), file.string()) : "dlopen failed");
     }
-    auto library = std::make_shared<Library>();
-    library->handle = handle;
+    auto opened = std::make_shared<Library>();
+    opened->handle = handle;
 
     auto entry = reinterpret_cast<PluginEntryFunction>(dlsym(handle, kPluginEntrySymbol));
     if (!entry)
@@ -160,15 +223,80 @@ const PluginFileInfo& Registry::loadFile(const std::filesystem::path& file) {
             return finish(PluginStatus::RegistrationError, "type '" + info.type + "' has no factory");
         if (!seen.insert(info.type).second)
             return finish(PluginStatus::DuplicateType, "declares type '" + info.type + "' twice");
-        if (find(info.type))
+        const bool own = std::find(ownTypes.begin(), ownTypes.end(), info.type) != ownTypes.end();
+        if (!own && find(info.type))
             return finish(PluginStatus::DuplicateType,
                           "type '" + info.type + "' is already provided by " + originOf(info.type));
     }
-    for (ComponentInfo& info : staging.infos) {
-        record.types.push_back(info.type);
-        entries_.push_back(std::make_unique<Entry>(Entry{library, std::move(info), canonical.string()}));
-    }
+    for (const ComponentInfo& info : staging.infos) record.types.push_back(info.type);
+    infos = std::move(staging.infos);
+    library = std::move(opened);
     return finish(PluginStatus::Loaded, "");
+}
+
+const PluginFileInfo& Registry::loadFile(const std::filesystem::path& file) {
+    const std::filesystem::path canonical = canonicalPluginPath(file);
+    for (const PluginFileInfo& known : files_)
+        if (known.file == canonical) return known;
+
+    std::shared_ptr<Library> library;
+    std::vector<ComponentInfo> infos;
+    PluginFileInfo record = stage(canonical, canonical, {}, library, infos);
+    for (ComponentInfo& info : infos)
+        entries_.push_back(std::make_unique<Entry>(Entry{library, std::move(info), canonical.string()}));
+    files_.push_back(std::move(record));
+    return files_.back();
+}
+
+PluginReloadResult Registry::reloadFile(const std::filesystem::path& file) {
+    PluginReloadResult result;
+    result.file = canonicalPluginPath(file);
+    auto known = std::find_if(files_.begin(), files_.end(),
+                              [&](const PluginFileInfo& f) { return f.file == result.file; });
+    if (known == files_.end()) {
+        const PluginFileInfo& loaded = loadFile(result.file);
+        result.status = loaded.status;
+        result.message = loaded.message;
+        result.types = loaded.types;
+        return result;
+    }
+
+    // The types of a build that is running may be declared again; a build that was refused
+    // registered nothing.
+    const bool running = known->status == PluginStatus::Loaded;
+    const std::vector<std::string> before = running ? known->types : std::vector<std::string>{};
+    std::shared_ptr<Library> library;
+    std::vector<ComponentInfo> infos;
+    PluginFileInfo record;
+    {
+        const PrivateCopy copy(result.file);
+        if (!copy.error().empty()) {
+            result.message = copy.error();
+            return result;
+        }
+        record = stage(result.file, copy.path(), before, library, infos);
+    }
+    result.status = record.status;
+    result.message = record.message;
+    if (record.status != PluginStatus::Loaded) {
+        // Nothing of a refused build ran: its record now says why this one is refused too.
+        if (!running) *known = std::move(record);
+        result.types = known->types;
+        return result;
+    }
+
+    const std::string origin = result.file.string();
+    std::erase_if(entries_, [&](const std::unique_ptr<Entry>& e) {
+        return e->library && e->origin == origin;
+    });
+    for (ComponentInfo& info : infos)
+        entries_.push_back(std::make_unique<Entry>(Entry{library, std::move(info), origin}));
+    for (const std::string& type : before)
+        if (std::find(record.types.begin(), record.types.end(), type) == record.types.end())
+            result.removedTypes.push_back(type);
+    result.types = record.types;
+    *known = std::move(record);
+    return result;
 }
 
 void Registry::addBuiltin(ComponentInfo info, const std::string& origin) {

@@ -142,9 +142,14 @@ std::vector<std::string> Scene::problems() const {
         if (!target)
             found.push_back("event at " + std::to_string(event.at) + " s names no component '" +
                             event.component + "'; the scene has " + componentNames(*this));
-        else if (!target->findAction(event.action))
+        else if (!target->findAction(event.action)) {
+            std::string actions;
+            for (const Action& a : target->actions()) actions += (actions.empty() ? "" : ", ") + a.name;
             found.push_back("event at " + std::to_string(event.at) + " s: " + event.component +
-                            " has no action '" + event.action + "'");
+                            " has no action '" + event.action + "'; " +
+                            (actions.empty() ? std::string("it has no actions")
+                                             : "its actions are " + actions));
+        }
     }
     return found;
 }

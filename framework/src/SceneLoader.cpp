@@ -2,8 +2,10 @@
 // the file it can still make sense of and reports all problems at once, each at the place
 // in the file that causes it, so that an author fixes a scene in one pass.
 
+#include <weft/ClothBuilder.h>
 #include <weft/SceneIO.h>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -59,6 +61,41 @@ Where whereOf(const YAML::Mark& mark) {
 Where whereOf(const YAML::Node& node) {
     if (!node.IsDefined()) return {};
     return whereOf(node.Mark());
+}
+
+// Where each document of a YAML text starts; nothing else of the events is kept.
+class DocumentStarts : public YAML::EventHandler {
+public:
+    std::vector<YAML::Mark> marks;
+
+    void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+};
+
+// YAML::LoadAll, except that it returns. yaml-cpp 0.7 leaves a ',' outside any [ ] or { }
+// (a text that is just `,`, or `[a]` then `,`) in place and starts an empty document at it
+// again and again until memory runs out. A document that starts where the one before it
+// started is that token: reported as a syntax error, before LoadAll sees the text.
+std::vector<YAML::Node> loadDocuments(const std::string& text) {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentStarts starts;
+    while (parser.HandleNextDocument(starts)) {
+        const auto& m = starts.marks;
+        if (m.size() >= 2 && m[m.size() - 1].pos == m[m.size() - 2].pos)
+            throw YAML::ParserException(m.back(), "a ',' outside a [list] or a {map}");
+    }
+    return YAML::LoadAll(text);
 }
 
 // One `key: value` of a map. An empty value (`key:` and nothing) is a null node whose mark
@@ -203,6 +240,10 @@ private:
     std::optional<Vec3d> vector3(const Field& f, const std::string& what, bool finite);
     std::optional<ParamValue> paramValue(const ParamSpec& spec, const Field& f,
                                          const std::string& owner);
+
+    // The parser's message, with what usually causes it: a tab in the indentation, a bracket
+    // never closed (reported where it opens), a line indented differently from its siblings.
+    void reportSyntaxError(const std::string& text, const YAML::ParserException& e);
 
     // Sections.
     void parseVersion(const Fields& root, Where rootWhere);
@@ -416,6 +457,125 @@ std::optional<ParamValue> Parser::paramValue(const ParamSpec& spec, const Field&
     return std::nullopt;
 }
 
+namespace {
+
+// The first tab in the leading whitespace of a line: YAML indents with spaces only.
+std::optional<Where> tabInIndentation(const std::string& text) {
+    int line = 1, column = 1;
+    bool leading = true;
+    for (char c : text) {
+        if (c == '\n') {
+            ++line;
+            column = 1;
+            leading = true;
+            continue;
+        }
+        if (leading && c == '\t') return Where{line, column};
+        if (c != ' ') leading = false;
+        ++column;
+    }
+    return std::nullopt;
+}
+
+// Brackets outside quotes and comments: the first '}' or ']' that closes the wrong kind or
+// none, and the innermost '{' or '[' left open at the end.
+struct Brackets {
+    std::optional<std::pair<Where, char>> stray;
+    std::optional<std::pair<Where, char>> unclosed;
+};
+
+Brackets scanBrackets(const std::string& text) {
+    Brackets result;
+    std::vector<std::pair<Where, char>> open;
+    int line = 1, column = 0;
+    char quote = 0;        // the quote character of the scalar being read, or 0
+    bool comment = false;
+    char previous = '\n';
+    for (std::size_t k = 0; k < text.size(); ++k) {
+        const char c = text[k];
+        ++column;
+        if (c == '\n') {
+            ++line;
+            column = 0;
+            comment = false;
+            if (quote == '\'') quote = 0;  // a plain line break ends nothing else here
+            previous = c;
+            continue;
+        }
+        if (comment) continue;
+        if (quote) {
+            if (quote == '"' && c == '\\') {
+                ++k;
+                ++column;
+            } else if (c == quote) {
+                quote = 0;
+            }
+            previous = c;
+            continue;
+        }
+        const bool separated = std::string(" \t\n[{,:").find(previous) != std::string::npos;
+        if (c == '#' && (previous == ' ' || previous == '\t' || previous == '\n')) {
+            comment = true;
+        } else if ((c == '"' || c == '\'') && separated) {
+            quote = c;
+        } else if (c == '{' || c == '[') {
+            open.push_back({Where{line, column}, c});
+        } else if (c == '}' || c == ']') {
+            if (!open.empty() && open.back().second == (c == '}' ? '{' : '['))
+                open.pop_back();
+            else if (!result.stray)
+                result.stray = {Where{line, column}, c};
+        }
+        previous = c;
+    }
+    if (!open.empty()) result.unclosed = open.back();
+    return result;
+}
+
+std::string whereText(Where w) {
+    return "line " + std::to_string(w.line) + ", column " + std::to_string(w.column);
+}
+
+}  // namespace
+
+void Parser::reportSyntaxError(const std::string& text, const YAML::ParserException& e) {
+    const Where at = whereOf(e.mark);
+    const std::string where = at.line > 0 ? " at " + whereText(at) : std::string();
+    if (const auto tab = tabInIndentation(text)) {
+        error(*tab, "YAML syntax error: a tab in the indentation; YAML indents with spaces only"
+                    " (the parser says: " + e.msg + where + ")");
+        return;
+    }
+    const bool flow = e.msg == YAML::ErrorMsg::END_OF_MAP_FLOW ||
+                      e.msg == YAML::ErrorMsg::END_OF_SEQ_FLOW || e.msg == YAML::ErrorMsg::FLOW_END;
+    const Brackets brackets = flow ? scanBrackets(text) : Brackets{};
+    if (brackets.stray) {
+        const char stray = brackets.stray->second;
+        std::string message = std::string("YAML syntax error: this '") + stray + "' closes no '" +
+                              (stray == '}' ? '{' : '[') + "'";
+        if (brackets.unclosed)
+            message += std::string("; the '") + brackets.unclosed->second + "' at " +
+                       whereText(brackets.unclosed->first) + " is still open";
+        error(brackets.stray->first, message + " (the parser says: " + e.msg + ")");
+        return;
+    }
+    if (brackets.unclosed) {
+        const char opener = brackets.unclosed->second;
+        error(brackets.unclosed->first, std::string("YAML syntax error: this '") + opener +
+                                            "' is never closed by a '" +
+                                            (opener == '{' ? '}' : ']') + "' (the parser says: " +
+                                            e.msg + where + ")");
+        return;
+    }
+    std::string hint;
+    if (e.msg == YAML::ErrorMsg::END_OF_MAP || e.msg == YAML::ErrorMsg::END_OF_SEQ)
+        hint = "; check the indentation of this line: the keys of one map, and the items of one "
+               "list, start in the same column";
+    else if (e.msg == YAML::ErrorMsg::MAP_VALUE)
+        hint = "; check the indentation, or quote a value that holds ': '";
+    error(at, "YAML syntax error: " + e.msg + hint);
+}
+
 void Parser::parseVersion(const Fields& root, Where rootWhere) {
     const Field* f = root.find("weft");
     if (!f) {
@@ -454,8 +614,12 @@ void Parser::parseGrid(const Field& f, GridSpec& grid) {
     }
     if (static_cast<std::int64_t>(grid.rows) * grid.cols > std::numeric_limits<Index>::max())
         error(f.where(), "cloth.grid: " + std::to_string(grid.rows) + " x " +
-                             std::to_string(grid.cols) +
-                             " vertices are more than a cloth can index");
+                             std::to_string(grid.cols) + " = " +
+                             std::to_string(static_cast<std::int64_t>(grid.rows) * grid.cols) +
+                             " vertices are more than a cloth can index (at most " +
+                             std::to_string(std::numeric_limits<Index>::max()) +
+                             "), and would need about " +
+                             formatBytes(gridClothBytes(grid, ClothSpec{})) + " of memory");
     if (const Field* g = fields->find("width"))
         if (const auto w = positive(*g, "cloth.grid.width")) grid.width = *w;
     if (const Field* g = fields->find("height"))
@@ -701,7 +865,31 @@ std::shared_ptr<Component> Parser::parseComponent(const YAML::Node& node, Where 
     try {
         component = registry_.create(*type, kind);
     } catch (const UnknownTypeError& e) {
-        error(typeField->where(), e.what());
+        // The type may be missing because its plugin did not load: say which files failed.
+        std::string message = e.what();
+        std::vector<std::string> failed;
+        for (const PluginFileInfo& file : registry_.files())
+            if (file.status != PluginStatus::Loaded)
+                failed.push_back(file.file.string() + " (" + pluginStatusName(file.status) +
+                                 (file.message.empty() ? "" : ": " + file.message) + ")");
+        if (!registry_.find(*type) && !failed.empty())
+            message += "; plugin files that did not load: " + joinNames(failed);
+        error(typeField->where(), message);
+        failedNames_.insert(name ? *name : *type);
+        return nullptr;
+    } catch (...) {
+        // The plugin's own code (its constructor) threw: the type exists but cannot be made.
+        std::string reason = "an exception that is not a std::exception";
+        try {
+            throw;
+        } catch (const std::exception& e) {
+            reason = e.what();
+        } catch (...) {
+        }
+        const std::string origin = registry_.originOf(*type);
+        error(typeField->where(), what + ": creating a '" + *type + "'" +
+                                      (origin.empty() ? "" : " (from " + origin + ")") +
+                                      " failed: its constructor threw: " + reason);
         failedNames_.insert(name ? *name : *type);
         return nullptr;
     }
@@ -910,9 +1098,9 @@ Scene Parser::parse(const std::string& text) {
 
     std::vector<YAML::Node> documents;
     try {
-        documents = YAML::LoadAll(text);
+        documents = loadDocuments(text);
     } catch (const YAML::ParserException& e) {
-        error(whereOf(e.mark), "YAML syntax error: " + e.msg);
+        reportSyntaxError(text, e);
         throw SceneError(std::move(diagnostics_));
     } catch (const YAML::Exception& e) {
         error(whereOf(e.mark), "cannot read YAML: " + e.msg);

@@ -92,6 +92,9 @@ std::string stringText(const std::string& text) {
 // A value to write: a scalar's text, a map or a sequence. `block` keeps a collection in
 // block style even when it would fit on one line (the scene's main sections).
 struct Out {
+    // Defined after the class: Clang checks std::pair<std::string, Out> when it meets an
+    // implicit constructor, and Out is incomplete until the closing brace.
+    Out();
     enum class Kind { Scalar, Map, Sequence } kind = Kind::Scalar;
     std::string scalar;
     std::vector<std::pair<std::string, Out>> map;
@@ -132,6 +135,8 @@ struct Out {
         return true;
     }
 };
+
+Out::Out() = default;
 
 Out vectorOut(const Vec3d& v) {
     Out o = Out::newSequence();

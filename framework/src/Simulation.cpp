@@ -3,8 +3,12 @@
 #include <weft/Simulation.h>
 #include <weft/Stats.h>
 
+#include "StepGuard.h"
+
 #include <atomic>
 #include <cmath>
+#include <new>
+#include <sstream>
 
 namespace weft {
 
@@ -12,9 +16,41 @@ Simulation::Simulation(Scene& scene) : scene_(scene) { rebuild(); }
 
 double Simulation::timeStep() const { return scene_.integrator ? scene_.integrator->timeStep() : 0.0; }
 
+namespace {
+
+// attach() for every component. A plugin that throws something other than the documented
+// ParameterError still gets a ParameterError that starts with its name, so that front ends
+// place it at the component in the scene file.
+void attachAll(const Scene& scene, Cloth& cloth) {
+    for (Component* c : scene.components()) {
+        try {
+            c->attach(cloth);
+        } catch (const ParameterError&) {
+            throw;
+        } catch (const BuildError&) {
+            throw;
+        } catch (const std::exception& e) {
+            throw ParameterError(c->name() + ": attaching " + c->type() + " to the cloth failed: " +
+                                 e.what());
+        } catch (...) {
+            throw ParameterError(c->name() + ": attaching " + c->type() +
+                                 " to the cloth threw an exception that is not a std::exception");
+        }
+    }
+}
+
+}  // namespace
+
 void Simulation::rebuild() {
-    Cloth built = buildCloth(scene_.cloth, scene_.baseDirectory());
-    for (Component* c : scene_.components()) c->attach(built);
+    std::vector<std::string> notes;
+    Cloth built;
+    try {
+        built = buildCloth(scene_.cloth, scene_.baseDirectory(), &notes);
+    } catch (const std::bad_alloc&) {
+        throw BuildError("cloth: not enough memory to build the cloth");
+    }
+    attachAll(scene_, built);
+    notes_ = std::move(notes);
     initial_ = built;
     cloth_ = std::move(built);
     time_ = 0;
@@ -27,7 +63,7 @@ void Simulation::reset() {
     // Attach to a fresh copy first: a component that refuses this cloth leaves the
     // running state untouched.
     Cloth fresh = initial_;
-    for (Component* c : scene_.components()) c->attach(fresh);
+    attachAll(scene_, fresh);
     cloth_ = std::move(fresh);
     time_ = 0;
     carried_ = 0;
@@ -36,7 +72,7 @@ void Simulation::reset() {
 }
 
 void Simulation::reattach() {
-    for (Component* c : scene_.components()) c->attach(cloth_);
+    attachAll(scene_, cloth_);
     fired_.resize(scene_.events.size(), false);
 }
 
@@ -48,14 +84,35 @@ void Simulation::fireEvents() {
         // the accumulated time is 1.9999999.
         if (fired_[e] || time_ + 1e-9 < event.at) continue;
         fired_[e] = true;
+        // An action that refuses (a vertex the cloth does not have) stops the run like any
+        // other failure inside a step, with the step and the event named.
+        std::ostringstream at;
+        at.precision(9);
+        at << event.at;
+        const std::string what = detail::stepText(steps_, time_) + ": the event at " + at.str() +
+                                 " s (" + event.component + "." + event.action + ") failed: ";
+        // A failed event has not happened: it stays armed, so that stepping on meets it again
+        // rather than skipping it silently.
         Component* target = scene_.find(event.component);
-        if (!target) throw ParameterError("event at " + std::to_string(event.at) + " s: no component '" + event.component + "'");
+        if (!target) {
+            fired_[e] = false;
+            throw SimulationError(what + "no component '" + event.component + "'");
+        }
         ActionContext context{cloth_, time_};
-        target->invoke(event.action, context, event.args);
+        try {
+            target->invoke(event.action, context, event.args);
+        } catch (const std::exception& error) {
+            fired_[e] = false;
+            throw SimulationError(what + error.what());
+        } catch (...) {
+            fired_[e] = false;
+            throw SimulationError(what + "an exception that is not a std::exception");
+        }
     }
 }
 
-void Simulation::checkFinite(const char* phase, const Component* last) {
+void Simulation::checkFinite(const char* /*phase: what ran, now named from `last`*/,
+                             const Component* last) {
     // Checked on the step's threads, each the particles it integrated; only a failure takes
     // the serial search that names the first offending particle.
     std::atomic<bool> finite{true};
@@ -67,9 +124,21 @@ void Simulation::checkFinite(const char* phase, const Component* last) {
         kParticleLoopGrain);
     std::string where;
     if (finite.load() || isFinite(cloth_, &where)) return;
-    std::string message = "step " + std::to_string(steps_) + " (t = " + std::to_string(time_) +
-                          " s): the cloth became non-finite after " + phase;
-    if (last) message += " " + last->name() + " (" + last->type() + ")";
+    // Forces are checked as they are evaluated (StepContext::computeForces), so what is
+    // left is the integrator and what ran after it in the substeps: all of it is named.
+    std::string message = detail::stepText(steps_, time_) + ": the cloth became non-finite";
+    if (last) message += " after " + detail::componentText(*last) + " (the last to run";
+    const Integrator* integrator = scene_.integrator.get();
+    if (last && integrator && last != integrator) {
+        message += "; this step ran " + detail::componentText(*integrator);
+        if (!integrator->resolvesConstraints()) {
+            for (const auto& c : scene_.constraints)
+                if (c->enabled()) message += ", " + detail::componentText(*c);
+            for (const auto& c : scene_.colliders)
+                if (c->enabled()) message += ", " + detail::componentText(*c);
+        }
+    }
+    if (last) message += ")";
     throw SimulationError(message + ": " + where);
 }
 
@@ -98,18 +167,32 @@ void Simulation::step() {
     context.colliders = colliders;
     context.constraints = constraints;
 
+    // Every call into a component is guarded: an exception from a plugin becomes a
+    // SimulationError naming the component and the step, never a crash of the front end.
+    const Component* last = integrator;
     for (int s = 0; s < substeps; ++s) {
         context.substep = s;
         context.time = time_ + dt * s / substeps;
-        integrator->step(context, cloth_);
+        detail::runGuarded(*integrator, "step", steps_, context.time,
+                           [&] { integrator->step(context, cloth_); });
+        last = integrator;
         if (!integrator->resolvesConstraints()) {
-            for (Constraint* c : constraints) c->project(context, cloth_);
-            for (Collider* c : colliders) c->resolve(context, cloth_);
+            for (Constraint* c : constraints) {
+                detail::runGuarded(*c, "project", steps_, context.time,
+                                   [&] { c->project(context, cloth_); });
+                last = c;
+            }
+            for (Collider* c : colliders) {
+                detail::runGuarded(*c, "resolve", steps_, context.time,
+                                   [&] { c->resolve(context, cloth_); });
+                last = c;
+            }
         }
     }
-    checkFinite("integrator", integrator);
+    checkFinite("step", last);
     context.time = time_;
-    for (Constraint* c : constraints) c->postStep(context, cloth_);
+    for (Constraint* c : constraints)
+        detail::runGuarded(*c, "postStep", steps_, time_, [&] { c->postStep(context, cloth_); });
     ++steps_;
     time_ += dt;
 }

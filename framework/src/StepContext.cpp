@@ -3,6 +3,8 @@
 #include <weft/Parallel.h>
 #include <weft/StepContext.h>
 
+#include "StepGuard.h"
+
 namespace weft {
 
 void StepContext::computeForces(Cloth& cloth) const {
@@ -16,7 +18,30 @@ void StepContext::computeForces(Cloth& cloth) const {
         },
         kParticleLoopGrain);
     cloth.acceleration.setZero();
-    for (Force* force : forces) force->addForces(*this, cloth);
+    for (Force* force : forces)
+        detail::runGuarded(*force, "addForces", step, time, [&] { force->addForces(*this, cloth); });
+    if (cloth.acceleration.allFinite() && detail::allFinite(cloth.force, threads)) return;
+
+    // Caught here, before the integrator spreads it into positions and velocities. To name
+    // the force, the forces run again one at a time on the same state (they read positions
+    // and velocities and write only forces), each checked after it ran.
+    auto failure = [&](const std::string& who, const std::string& type) {
+        std::string what;
+        if (const auto p = detail::firstNonFinite(cloth.force))
+            what = "the force on particle " + std::to_string(*p) + " non-finite: " +
+                   detail::vectorText(cloth.force[*p]);
+        else
+            what = "the uniform acceleration non-finite: " + detail::vectorText(cloth.acceleration);
+        return SimulationError(detail::stepText(step, time) + ": " + who + " made " + what, type);
+    };
+    for (Vec3& f : cloth.force) f.setZero();
+    cloth.acceleration.setZero();
+    for (Force* each : forces) {
+        detail::runGuarded(*each, "addForces", step, time, [&] { each->addForces(*this, cloth); });
+        if (!cloth.acceleration.allFinite() || detail::firstNonFinite(cloth.force))
+            throw failure(detail::componentText(*each), each->type());
+    }
+    throw failure("the forces together", {});
 }
 
 }  // namespace weft

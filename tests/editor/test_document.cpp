@@ -1,13 +1,16 @@
 // The editor's document without any window: files (open, save, a bad file keeps the current
 // scene), undoable edits (parameters, components, pins) and the simulation thread.
 
+#include "ChildProcess.h"
 #include "EditorDocument.h"
 #include "TestSupport.h"
 
 #include <weft/SceneIO.h>
 
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -80,6 +83,64 @@ private Q_SLOTS:
         QVERIFY2(error.contains("scene.yaml"), qPrintable(error));
         QVERIFY(doc.isModified());
         QVERIFY(doc.filePath().endsWith("cli_small.yaml"));
+    }
+
+    // The same, where the failure is real: a read-only folder (the suite runs as root, so the
+    // save runs in a child that drops to uid 65534) and a full disk (a file size limit below
+    // the scene's size). The old file stays whole, nothing is left beside it, and the document
+    // keeps its edits, its file and its modified state. The checks run in the child, on the
+    // document as the fork left it; the files are checked here.
+    void aSaveThatFailsForRealKeepsTheOldFileAndTheEdits_data() {
+        QTest::addColumn<bool>("readOnly");
+        QTest::newRow("read-only folder") << true;
+        QTest::newRow("full disk") << false;
+    }
+    void aSaveThatFailsForRealKeepsTheOldFileAndTheEdits() {
+        QFETCH(bool, readOnly);
+        QTemporaryDir dir;
+        QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner |
+                                              QFile::ReadOther | QFile::ExeOther);
+        QVERIFY(QDir(dir.path()).mkdir("scenes"));
+        const QString folder = dir.filePath("scenes");
+        const QString path = folder + "/curtain.yaml";
+        QVERIFY(QFile::copy(dataScene("cli_small.yaml"), path));
+        const QString old = readAll(path);
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(path, &error), qPrintable(error));
+        Component* gravity = findComponent(doc, "gravity");
+        QVERIFY(doc.setParameter(*gravity, "g", Vec3d(0, -1, 0)));
+        QVERIFY(doc.isModified());
+        const std::string edited = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        QVERIFY(edited.size() > 512);
+
+        test::ChildLimits limits;
+        if (readOnly) {
+            QFile::setPermissions(folder, QFile::ReadOwner | QFile::ExeOwner | QFile::ReadOther |
+                                              QFile::ExeOther);
+            limits.unprivileged = true;
+        } else {
+            limits.fileSizeLimit = 512;  // bytes: the edited scene does not fit
+        }
+        const char* reason = readOnly ? "Permission denied" : "File too large";
+        const test::ChildResult child = test::runInChild(limits, [&]() -> std::string {
+            QString why;
+            if (doc.save(&why)) return "the save succeeded";
+            if (!why.contains(path) || !why.contains(reason)) return "unclear: " + why.toStdString();
+            if (!doc.isModified()) return "the document no longer counts as modified";
+            if (doc.filePath() != path) return "the document changed its file";
+            const std::string now = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+            if (now != edited) return "the edits are gone";
+            return {};
+        });
+        QFile::setPermissions(folder, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+        QVERIFY2(child.exited && child.report.empty(), child.report.c_str());
+        QCOMPARE(readAll(path), old);
+        QCOMPARE(QDir(folder).entryList(QDir::Files | QDir::Hidden), QStringList{"curtain.yaml"});
+        // Here, where the folder can be written, the same document saves its edits.
+        QVERIFY2(doc.save(&error), qPrintable(error));
+        QVERIFY(!doc.isModified());
+        QCOMPARE(readAll(path).toStdString(), edited);
     }
 
     void parameterEditsUndoAndRedo() {
@@ -250,17 +311,28 @@ private Q_SLOTS:
         QVERIFY2(worst < 500, qPrintable(QString("waited %1 ms").arg(worst)));
     }
 
+    // The message names the step and a particle; the scene stays as it was (components,
+    // file, not modified) and Reset gives back the initial cloth.
     void aDivergingSimulationPausesAndReports() {
         EditorDocument doc(test::plugins());
         QString error;
         QVERIFY(doc.open(dataScene("cli_explodes.yaml"), &error));
+        const std::vector<Vec3> initial = doc.controller().frame().positions;
+        const std::string text = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
         QSignalSpy failed(&doc.controller(), &SimulationController::simulationFailed);
         doc.controller().setPlaying(true);
         QTRY_VERIFY_WITH_TIMEOUT(failed.count() == 1, 10000);
-        QVERIFY(!doc.controller().isPlaying());
-        QVERIFY(failed.front().front().toString().contains("non-finite"));
+        QTRY_VERIFY(!doc.controller().isPlaying());
+        const QString message = failed.front().front().toString();
+        QVERIFY2(message.contains("non-finite"), qPrintable(message));
+        QVERIFY2(message.contains(QRegularExpression("^step \\d+ \\(t = [^ ]+ s\\): ")), qPrintable(message));
+        QVERIFY2(message.contains(QRegularExpression("particle \\d+")), qPrintable(message));
+        QVERIFY(!doc.isModified());
+        QVERIFY(doc.filePath().endsWith("cli_explodes.yaml"));
+        QCOMPARE(doc.controller().locked([&] { return sceneToYaml(doc.scene()); }), text);
         doc.controller().reset();
         QCOMPARE(doc.controller().frame().steps, std::int64_t(0));
+        QVERIFY(doc.controller().frame().positions == initial);
     }
 
     void draggingHoldsAParticleAndGivesItBack() {

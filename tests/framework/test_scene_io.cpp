@@ -5,6 +5,7 @@
 // Components come from tests/support/TestComponents (built-ins); no plugin is loaded. Line
 // and column numbers in the expectations are counted by hand in the texts beside them.
 
+#include "ChildProcess.h"
 #include "TestComponents.h"
 #include "TestSupport.h"
 
@@ -773,26 +774,37 @@ private slots:
                  std::ptrdiff_t(1));
     }
 
+    // Permission bits do not bind root, and the suite runs as root: the save runs in a child
+    // that drops to uid 65534 first (as any other user it keeps its own, which the chmod binds).
     void saveIntoAReadOnlyFolderKeepsTheOldFile() {
-        if (::geteuid() == 0) QSKIP("file permissions do not bind root");
         const auto registry = makeRegistry();
         const Scene scene = loadScene(test::dataPath("scenes/format_example.yaml"), *registry);
         QTemporaryDir dir;
+        ::chmod(dir.path().toLocal8Bit().constData(), 0755);  // the child must reach the folder
         const std::filesystem::path folder =
             std::filesystem::path(dir.path().toStdString()) / "locked";
         std::filesystem::create_directory(folder);
         const std::filesystem::path file = folder / "scene.yaml";
         writeFile(file, "the old scene\n");
         ::chmod(folder.c_str(), 0555);
-        bool threw = false;
-        try {
-            saveScene(scene, file);
-        } catch (const std::runtime_error& e) {
-            threw = contains(e.what(), file.string());
-        }
+        test::ChildLimits limits;
+        limits.unprivileged = true;
+        const test::ChildResult child = test::runInChild(limits, [&]() -> std::string {
+            try {
+                saveScene(scene, file);
+            } catch (const std::runtime_error& e) {
+                return contains(e.what(), file.string()) && contains(e.what(), "Permission denied")
+                           ? std::string()
+                           : std::string("unclear message: ") + e.what();
+            }
+            return "the save succeeded";
+        });
         ::chmod(folder.c_str(), 0755);
-        QVERIFY(threw);
+        QVERIFY2(child.exited && child.report.empty(), child.report.c_str());
         QCOMPARE(readFile(file), std::string("the old scene\n"));
+        QCOMPARE(std::distance(std::filesystem::directory_iterator(folder),
+                               std::filesystem::directory_iterator()),
+                 std::ptrdiff_t(1));
     }
 };
 

@@ -6,9 +6,11 @@
 #include <weft/Cloth.h>
 #include <weft/ClothSpec.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace weft {
 
@@ -18,19 +20,40 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// What a builder worked around to give a sound cloth, as warnings for the user: triangles
+// without area or given twice (dropped), edges shared by more than two triangles. One
+// sentence each, naming the file.
+using BuildNotes = std::vector<std::string>;
+
 // Builds the cloth; relative mesh paths resolve against baseDirectory (the scene's folder).
+// A grid that would not fit in memory is refused (BuildError with the size) before anything
+// is allocated. With `notes`, the warnings are appended there.
 Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirectory);
+Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirectory,
+                 BuildNotes* notes);
 
 // The pieces, for tests and for other builders.
 // Positions, uv and triangles of a grid (no springs, no masses).
 Cloth buildGridGeometry(const GridSpec& grid);
 // Positions, uv and triangles of a mesh file, duplicate vertices welded (no springs, no masses).
+// Triangles without area and repeated triangles are dropped (with a note); a file with no
+// triangle left is refused.
 Cloth loadMeshGeometry(const std::filesystem::path& file);
+Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes);
 // Springs of the enabled classes: for a grid from its rows and columns, for a mesh from its
 // triangles. Rest lengths from the current positions.
 void addGridSprings(Cloth& cloth, const GridSpec& grid, const ClothSpec& spec);
 void addMeshSprings(Cloth& cloth, const ClothSpec& spec);
 // Masses from the spec's mode (sets mass and invMass; nothing is pinned).
 void assignMasses(Cloth& cloth, const MassSpec& mass);
+
+// The memory, in bytes, that a grid cloth built from `spec` takes in a Simulation: particle
+// arrays, springs and triangles, twice (the running cloth and the one kept for reset), plus
+// the builder's temporaries. Exact arithmetic for any rows and cols (no overflow).
+double gridClothBytes(const GridSpec& grid, const ClothSpec& spec);
+// The memory this process may use: physical memory, or less under an address-space limit.
+double availableMemoryBytes();
+// "512 B", "1.5 KiB", "1.56 PiB".
+std::string formatBytes(double bytes);
 
 }  // namespace weft

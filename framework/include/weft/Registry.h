@@ -38,6 +38,17 @@ struct PluginFileInfo {
     std::vector<std::string> types;          // types it registered
 };
 
+// What Registry::reloadFile() did. When the new build is refused, nothing of the registry
+// changed: the types keep coming from the build loaded before.
+struct PluginReloadResult {
+    std::filesystem::path file;       // as the registry names it (its originOf() value)
+    PluginStatus status = PluginStatus::LoadError;  // Loaded: the new build is in use
+    std::string message;              // why the new build was refused; empty when loaded
+    std::vector<std::string> types;   // what the file provides now
+    std::vector<std::string> removedTypes;  // provided by the build before, not by this one
+    bool loaded() const { return status == PluginStatus::Loaded; }
+};
+
 // Thrown by create() for an unknown type; the message lists the valid names of that kind.
 class UnknownTypeError : public std::runtime_error {
 public:
@@ -61,6 +72,13 @@ public:
     void loadDirectories(const std::vector<std::filesystem::path>& directories);
     // Loads one file; returns its status record (also kept in files()).
     const PluginFileInfo& loadFile(const std::filesystem::path& file);
+    // Loads the current build of a plugin file loaded before (a rebuild replaced it) and,
+    // when it passes every check of loadFile() — a type it provided before may be declared
+    // again — moves that file's types to it: create() then makes instances of the new build,
+    // while components of the old one keep their library loaded until they are destroyed.
+    // The build is opened from a private copy, since the loader hands back the library
+    // already loaded from the same path. A file never seen before is simply loaded.
+    PluginReloadResult reloadFile(const std::filesystem::path& file);
     // Registers a component type compiled into the caller (tests, embedding programs).
     void addBuiltin(ComponentInfo info, const std::string& origin = "built-in");
 
@@ -79,6 +97,12 @@ public:
 private:
     struct Library;
     struct Entry;
+    // Opens `openPath` (the plugin file itself, or a copy of it) and runs every check;
+    // on success `library` and `infos` hold what to register. Changes nothing.
+    PluginFileInfo stage(const std::filesystem::path& file, const std::filesystem::path& openPath,
+                         const std::vector<std::string>& ownTypes,
+                         std::shared_ptr<Library>& library,
+                         std::vector<ComponentInfo>& infos) const;
     std::vector<PluginFileInfo> files_;
     std::vector<std::unique_ptr<Entry>> entries_;
 };

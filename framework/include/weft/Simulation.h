@@ -13,15 +13,23 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace weft {
 
-// A step that left the cloth non-finite. The message names the step, the component that
-// ran last and one offending particle.
+// A step that failed: the cloth became non-finite, or a component threw. The message names
+// the step, the component that ran last and, for a non-finite state, one offending particle.
+// componentType() is the type of the component that failed, when one is to blame, so that a
+// front end can name the plugin file it came from (Registry::originOf).
 class SimulationError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit SimulationError(const std::string& message, std::string componentType = {})
+        : std::runtime_error(message), componentType_(std::move(componentType)) {}
+    const std::string& componentType() const { return componentType_; }
+
+private:
+    std::string componentType_;
 };
 
 class Simulation {
@@ -38,6 +46,10 @@ public:
     double time() const { return time_; }
     std::int64_t steps() const { return steps_; }
     double timeStep() const;  // the integrator's dt
+
+    // What the last build worked around (see buildCloth): warnings for the user, one
+    // sentence each, naming the file. Empty for a cloth built exactly as described.
+    const std::vector<std::string>& buildNotes() const { return notes_; }
 
     void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
     int threads() const { return threads_; }
@@ -68,6 +80,7 @@ private:
     std::int64_t steps_ = 0;
     int threads_ = 1;
     std::vector<bool> fired_;
+    std::vector<std::string> notes_;
 };
 
 }  // namespace weft

@@ -1,0 +1,390 @@
+// The tutorial's box collider: the signed distance and the push back to the nearest face
+// worked out by hand, both responses (the seed's stop; contact with restitution and
+// friction), its action and refusals; then with the standard plugins in a Simulation: a
+// cloth dropped on the box ends on its top face, one dropped beside it falls past in exact
+// free fall, and on the top Coulomb friction stops a sliding particle after v0² / (2 mu g)
+// and holds or lets go of a pushed one as mu g compares with the push. Last, the tutorial's
+// scene turns the cloth at the speed where the torques about the axis balance.
+
+#include "TutorialRegistry.h"
+
+#include <weft/Cloth.h>
+#include <weft/Collider.h>
+#include <weft/Force.h>
+#include <weft/Integrator.h>
+#include <weft/Scene.h>
+#include <weft/SceneIO.h>
+#include <weft/Simulation.h>
+
+#include <QtTest>
+#include <cmath>
+#include <memory>
+
+using namespace weft;
+using tutorial::test::create;
+
+namespace {
+
+constexpr double kG = 9.81;
+
+std::shared_ptr<Collider> createBox() { return create<Collider>("box", ComponentKind::Collider); }
+
+// Centre (1, 0, 0), half extents (1, 0.5, 2): x in [0, 2], y in [-0.5, 0.5], z in [-2, 2].
+std::shared_ptr<Collider> handBox() {
+    auto box = createBox();
+    box->params().set("center", Vec3d(1, 0, 0));
+    box->params().set("half_extents", Vec3d(1, 0.5, 2));
+    return box;
+}
+
+void resolveOnce(Collider& collider, Cloth& cloth, Real dt) {
+    collider.attach(cloth);
+    StepContext context;
+    context.dt = dt;
+    collider.resolve(context, cloth);
+}
+
+bool near(const Vec3& a, const Vec3& b, Real tolerance = 2e-6f) {
+    return (a - b).norm() < tolerance;
+}
+
+QByteArray text(const Vec3& v) {
+    return QString("(%1, %2, %3)")
+            .arg(v.x(), 0, 'g', 9)
+            .arg(v.y(), 0, 'g', 9)
+            .arg(v.z(), 0, 'g', 9)
+            .toUtf8();
+}
+
+// A grid of rows x cols free particles in the xz plane at `origin`, `mass` kg each, driven
+// by semi-implicit Euler (no viscosity) at dt under gravity, over `box`. Springs only if
+// asked: a flat cloth that falls as one body keeps them at rest.
+Scene sceneOverBox(const std::shared_ptr<Collider>& box, int rows, double size, const Vec3d& origin,
+                   double mass, double dt, bool springs) {
+    Scene scene;
+    GridSpec grid;
+    grid.rows = rows;
+    grid.cols = rows;
+    grid.width = size;
+    grid.height = size;
+    grid.plane = GridSpec::Plane::XZ;
+    grid.origin = origin;
+    scene.cloth.grid = grid;
+    scene.cloth.structural.enabled = springs;
+    scene.cloth.shear.enabled = springs;
+    scene.cloth.bend.enabled = springs;
+    scene.cloth.mass.mode = MassSpec::Mode::PerVertex;
+    scene.cloth.mass.value = mass;
+    scene.integrator = create<Integrator>("semi_implicit_euler", ComponentKind::Integrator);
+    scene.integrator->params().set("dt", dt);
+    scene.integrator->params().set("viscosity", 1.0);
+    scene.forces.push_back(create<Force>("gravity", ComponentKind::Force));
+    if (springs) scene.forces.push_back(create<Force>("springs", ComponentKind::Force));
+    scene.colliders.push_back(box);
+    return scene;
+}
+
+}  // namespace
+
+class TestBox : public QObject {
+    Q_OBJECT
+private slots:
+    void parametersActionAndShape() {
+        const std::string origin = tutorial::test::registry().originOf("box");
+        QVERIFY2(origin.ends_with("weft_tutorial.so"), origin.c_str());
+        auto box = createBox();
+        const ParameterSet& params = box->params();
+        QCOMPARE(params.names(), (std::vector<std::string>{"center", "half_extents", "response",
+                                                           "mu", "restitution", "thickness"}));
+        for (const Parameter& p : params.all()) {
+            QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
+            QVERIFY2(!p.spec.group.empty(), p.spec.name.c_str());
+        }
+        QCOMPARE(params.getVec3("center"), Vec3d(0, -1, 0));
+        QCOMPARE(params.getVec3("half_extents"), Vec3d(0.5, 0.5, 0.5));
+        QCOMPARE(params.getString("response"), std::string("seed"));
+        QCOMPARE(params.getReal("mu"), 0.3);
+        const ColliderShape shape = handBox()->shape();
+        QCOMPARE(shape.kind, ColliderShape::Kind::Box);
+        QCOMPARE(shape.center, Vec3(1, 0, 0));
+        QCOMPARE(shape.halfExtents, Vec3(1, 0.5f, 2));
+        QVERIFY(box->findAction("move"));
+    }
+
+    // Box x in [0, 2], y in [-0.5, 0.5], z in [-2, 2]. Outside: 1.5 m above the top; 2 m beyond
+    // the +x face; 1 m beyond both +x and +y, so sqrt 2 from the edge. Inside: the centre is
+    // 0.5 m from the top and bottom; 0.9 m in x from the centre is 0.1 m from the +x face;
+    // 1.7 m in -z is 0.3 m from the -z face.
+    void signedDistanceByHand() {
+        auto box = handBox();
+        QCOMPARE(box->signedDistance(Vec3(1, 2, 0)), Real(1.5));
+        QCOMPARE(box->signedDistance(Vec3(4, 0, 0)), Real(2));
+        QVERIFY(std::abs(box->signedDistance(Vec3(3, 1.5f, 0)) - Real(std::sqrt(2.0))) < 1e-6f);
+        QCOMPARE(box->signedDistance(Vec3(1, 0, 0)), Real(-0.5));
+        QVERIFY(std::abs(box->signedDistance(Vec3(1.9f, 0, 0)) - Real(-0.1)) < 1e-6f);
+        QVERIFY(std::abs(box->signedDistance(Vec3(1, 0, -1.7f)) - Real(-0.3)) < 1e-6f);
+    }
+
+    // The seed's rule: inside goes to the nearest face and stops. (1.2, 0.4, 0.1) is 0.1 m
+    // under the top (0.8 m from +x, 1.9 m from +z): to (1.2, 0.5, 0.1). (1.95, 0, 0) is 5 cm
+    // inside the +x face: to (2, 0, 0). Outside or pinned: untouched.
+    void seedRuleByHand() {
+        auto box = handBox();
+        Cloth cloth;
+        cloth.addParticle(Vec3(1.2f, 0.4f, 0.1f), 1);
+        cloth.addParticle(Vec3(1.95f, 0, 0), 1);
+        cloth.addParticle(Vec3(1, 0.6f, 0), 1);
+        cloth.addParticle(Vec3(1, 0, 0), 1);
+        cloth.pin(3);
+        for (Vec3& v : cloth.v) v = Vec3(1, -2, 3);
+        const Cloth before = cloth;
+        resolveOnce(*box, cloth, 0.01f);
+        QVERIFY2(near(cloth.x[0], Vec3(1.2f, 0.5f, 0.1f)), text(cloth.x[0]));
+        QCOMPARE(cloth.v[0], Vec3(Vec3::Zero()));
+        QVERIFY2(near(cloth.x[1], Vec3(2, 0, 0)), text(cloth.x[1]));
+        QCOMPARE(cloth.v[1], Vec3(Vec3::Zero()));
+        for (int p : {2, 3}) {
+            QCOMPARE(cloth.x[p], before.x[p]);
+            QCOMPARE(cloth.v[p], before.v[p]);
+        }
+    }
+
+    // Contact, e = 0.5, mu = 0.3, dt = 0.01 s, the plane test's figures on the top face: 1 cm
+    // under it with v = (3, -2, 0), back to y = 0.5; vn = -2 becomes +1 (|dvn| = 3); friction
+    // takes 0.3 × 3 = 0.9 from vt = 3, leaving 2.1, and the step's displacement loses
+    // 0.01 × 0.9 = 9 mm along x. On the -z face (normal -z), 1 cm inside, moving in at
+    // v = (0, 0, 1): back to z = -2, v = (0, 0, -0.5), no friction without sliding.
+    // Thickness 0.1: (2.03, 0.54, 0) is outside, 3 cm beyond +x and 4 cm above, 5 cm from the
+    // edge (2, 0.5, z): pushed along (0.6, 0.8, 0) to 10 cm from it, (2.06, 0.58, 0).
+    void contactByHand() {
+        auto box = handBox();
+        box->params().set("response", std::string("contact"));
+        box->params().set("restitution", 0.5);
+        Cloth cloth;
+        cloth.addParticle(Vec3(1, 0.49f, 0), 1);
+        cloth.addParticle(Vec3(1, 0, -1.99f), 1);
+        cloth.v[0] = Vec3(3, -2, 0);
+        cloth.v[1] = Vec3(0, 0, 1);
+        resolveOnce(*box, cloth, 0.01f);
+        QVERIFY2(near(cloth.x[0], Vec3(0.991f, 0.5f, 0)), text(cloth.x[0]));
+        QVERIFY2(near(cloth.v[0], Vec3(2.1f, 1, 0), 1e-5f), text(cloth.v[0]));
+        QVERIFY2(near(cloth.x[1], Vec3(1, 0, -2)), text(cloth.x[1]));
+        QVERIFY2(near(cloth.v[1], Vec3(0, 0, -0.5f)), text(cloth.v[1]));
+
+        box->params().set("thickness", 0.1);
+        Cloth edge;
+        edge.addParticle(Vec3(2.03f, 0.54f, 0), 1);
+        resolveOnce(*box, edge, 0.01f);
+        QVERIFY2(near(edge.x[0], Vec3(2.06f, 0.58f, 0), 1e-5f), text(edge.x[0]));
+        // Just beyond the rounded edge (11 cm away along the same direction): untouched.
+        edge.x[0] = Vec3(2.066f, 0.588f, 0);
+        resolveOnce(*box, edge, 0.01f);
+        QCOMPARE(edge.x[0], Vec3(2.066f, 0.588f, 0));
+    }
+
+    void moveActionMovesTheBox() {
+        auto box = handBox();
+        Cloth cloth;
+        ActionContext context{cloth, 0.0};
+        const auto revision = box->params().revision();
+        ActionArgs args;
+        args["offset"] = Vec3d(0, 1, 0);
+        box->invoke("move", context, args);
+        QCOMPARE(box->params().getVec3("center"), Vec3d(1, 1, 0));
+        QVERIFY(box->params().revision() > revision);
+        QCOMPARE(box->signedDistance(Vec3(1, 2, 0)), Real(0.5));  // the top is now at y = 1.5
+        QCOMPARE(box->shape().center, Vec3(1, 1, 0));
+    }
+
+    void aFlatBoxIsRefused() {
+        auto box = createBox();
+        box->params().set("half_extents", Vec3d(1, 0, 1));
+        Cloth cloth;
+        cloth.addParticle(Vec3::Zero(), 1);
+        try {
+            box->attach(cloth);
+            QFAIL("a zero half extent was accepted");
+        } catch (const ParameterError& e) {
+            QVERIFY2(QString(e.what()).startsWith("box.half_extents"), e.what());
+        }
+        QCOMPARE(box->shape().kind, ColliderShape::Kind::None);
+    }
+
+    // A flat 3 x 3 cloth, 0.4 m square, 0.5 m above the top of the box centred at the origin
+    // (half extents 0.5 m, top at y = 0.5), falls as one body onto the top and stays there:
+    // after 2 s (dt = 1 ms) every particle is on the top face (to 10 µm), where it started in
+    // x and z, at rest.
+    void droppedClothEndsOnTheTopFace_data() {
+        QTest::addColumn<QString>("response");
+        QTest::newRow("seed") << "seed";
+        QTest::newRow("contact") << "contact";
+    }
+    void droppedClothEndsOnTheTopFace() {
+        QFETCH(QString, response);
+        auto box = createBox();
+        box->params().set("center", Vec3d(0, 0, 0));
+        box->params().set("response", response.toStdString());
+        Scene scene = sceneOverBox(box, 3, 0.4, Vec3d(-0.2, 1.0, -0.2), 0.01, 1e-3, true);
+        Simulation sim(scene);
+        const Cloth start = sim.cloth();
+        for (int s = 0; s < 2000; ++s) sim.step();
+        for (std::size_t p = 0; p < sim.cloth().particleCount(); ++p) {
+            const Vec3& x = sim.cloth().x[p];
+            QVERIFY2(std::abs(x.y() - 0.5f) < 1e-5f, text(x));
+            QVERIFY2(std::abs(x.x() - start.x[p].x()) < 1e-5f &&
+                             std::abs(x.z() - start.x[p].z()) < 1e-5f,
+                     text(x));
+            QVERIFY2(sim.cloth().v[p].norm() < 1e-4f, text(sim.cloth().v[p]));
+        }
+    }
+
+    // Beside the box (x from 0.7 m, the box ends at 0.5) nothing touches the particles: after
+    // n steps of semi-implicit Euler from rest they have dropped exactly dt² g n (n + 1) / 2
+    // (4.9099 m after 1000 steps of 1 ms), far below the box's bottom at y = -0.5.
+    void clothBesideTheBoxFallsPast() {
+        auto box = createBox();
+        box->params().set("center", Vec3d(0, 0, 0));
+        box->params().set("response", std::string("contact"));
+        Scene scene = sceneOverBox(box, 2, 0.1, Vec3d(0.7, 1.0, -0.05), 0.01, 1e-3, false);
+        Simulation sim(scene);
+        for (int s = 0; s < 1000; ++s) sim.step();
+        const double drop = 1e-6 * kG * 1000 * 1001 / 2;
+        for (const Vec3& x : sim.cloth().x)
+            QVERIFY2(std::abs(double(x.y()) - (1.0 - drop)) < 1e-4, text(x));
+    }
+
+    // A particle sliding on the top at v0 = 2 m/s with mu = 0.4 decelerates at mu g = 3.924
+    // m/s² and stops after v0² / (2 mu g) = 0.50968 m (semi-implicit Euler falls short of it
+    // by at most v0 dt = 2 mm at dt = 1 ms), then stays: friction never reverses it.
+    void slidingStopsAfterTheCoulombDistance() {
+        auto box = createBox();
+        box->params().set("center", Vec3d(0, 0, 0));
+        box->params().set("half_extents", Vec3d(2, 0.5, 2));
+        box->params().set("response", std::string("contact"));
+        box->params().set("mu", 0.4);
+        Scene scene = sceneOverBox(box, 2, 0.2, Vec3d(0, 0.5, 0), 1.0, 1e-3, false);
+        Simulation sim(scene);
+        for (Vec3& v : sim.cloth().v) v = Vec3(2, 0, 0);
+        const Cloth start = sim.cloth();
+        const double expected = 2.0 * 2.0 / (2 * 0.4 * kG);
+        QVERIFY(std::abs(expected - 0.50968) < 1e-5);
+        for (int s = 0; s < 1000; ++s) {
+            sim.step();
+            QVERIFY2(std::abs(sim.cloth().x[0].y() - 0.5f) < 1e-5f, text(sim.cloth().x[0]));
+        }
+        const double travelled = double(sim.cloth().x[0].x() - start.x[0].x());
+        qInfo("stopped after %.5f m (v0^2 / (2 mu g) = %.5f m)", travelled, expected);
+        QVERIFY(travelled < expected && travelled > expected - 2e-3);
+        const Vec3 stopped = sim.cloth().x[0];
+        for (int s = 0; s < 100; ++s) sim.step();
+        QCOMPARE(sim.cloth().v[0], Vec3(Vec3::Zero()));
+        QVERIFY2(near(sim.cloth().x[0], stopped, 1e-6f), text(sim.cloth().x[0]));
+    }
+
+    // The standard wind pushes each 1 kg particle with 2 N along x. With mu = 0.1 friction
+    // takes mu g = 0.981 N: it slides with a = 2 - 0.981 = 1.019 m/s², v(1 s) = 1.019 m/s.
+    // With mu = 0.5 friction could take 4.905 N, more than the push: it does not move.
+    void pushedParticleSlidesOrSticks_data() {
+        QTest::addColumn<double>("mu");
+        QTest::addColumn<double>("speed");
+        QTest::newRow("mu 0.1 slides") << 0.1 << 2.0 - 0.1 * kG;
+        QTest::newRow("mu 0.5 sticks") << 0.5 << 0.0;
+    }
+    void pushedParticleSlidesOrSticks() {
+        QFETCH(double, mu);
+        QFETCH(double, speed);
+        auto box = createBox();
+        box->params().set("center", Vec3d(0, 0, 0));
+        box->params().set("half_extents", Vec3d(2, 0.5, 2));
+        box->params().set("response", std::string("contact"));
+        box->params().set("mu", mu);
+        Scene scene = sceneOverBox(box, 2, 0.2, Vec3d(0, 0.5, 0), 1.0, 1e-3, false);
+        auto wind = create<Force>("wind", ComponentKind::Force);
+        wind->params().set("force", Vec3d(2, 0, 0));
+        scene.forces.push_back(wind);
+        Simulation sim(scene);
+        const Cloth start = sim.cloth();
+        for (int s = 0; s < 1000; ++s) sim.step();
+        const double v = sim.cloth().v[0].x();
+        qInfo("mu %.1f: v(1 s) = %.5f m/s (expected %.5f)", mu, v, speed);
+        QVERIFY(std::abs(v - speed) < 0.005 * 2);
+        QVERIFY(std::abs(sim.cloth().v[0].y()) < 1e-6f);
+        if (speed == 0) QVERIFY2(near(sim.cloth().x[0], start.x[0], 1e-5f), text(sim.cloth().x[0]));
+    }
+
+    // The tutorial's scene: a flat cloth lands on the box top and the vortex turns it
+    // against Coulomb friction and the drag of the air (air_drag c plus the integrator's
+    // damping_rate k, a drag m k per particle). Turning as one body at omega, the torques
+    // about the axis balance when
+    //     sum rho F(rho) = mu g sum m rho + omega sum (c + m k) rho²,
+    // F the vortex force at distance rho (rankine), so the angular momentum tends to
+    // L = omega sum m rho² (0.0607 kg m²/s), approached with the time constant
+    // m / (c + m k) = 0.44 s: within 2 % at 2.9 s (the cloth is not quite rigid). The event
+    // at 3 s reverses the vortex: at 5.9 s L is as large the other way. Meanwhile the cloth
+    // stays on the top face, at its thickness.
+    void theTutorialSceneTurnsAtTheTorqueBalance() {
+        Scene scene;
+        try {
+            scene = loadScene(tutorial::test::besideTest(TUTORIAL_SOURCE_DIR "/tutorial.yaml"),
+                              tutorial::test::registry());
+        } catch (const SceneError& e) {
+            QFAIL(e.what());
+        }
+        Simulation sim(scene);
+        auto component = [&](const char* name) {
+            Component* c = scene.find(name);
+            if (!c) qFatal("the tutorial scene has no %s", name);
+            return c;
+        };
+        const ParameterSet& vortex = component("vortex")->params();
+        QCOMPARE(vortex.getString("profile"), std::string("rankine"));
+        QCOMPARE(vortex.getReal("falloff"), 0.0);
+        QCOMPARE(vortex.getVec3("axis"), Vec3d(0, 1, 0));
+        const double s = vortex.getReal("strength"), R = vortex.getReal("radius");
+        const double mu = component("box")->params().getReal("mu");
+        const double c = component("air_drag")->params().getReal("coefficient");
+        const double k = scene.integrator->params().getReal("damping_rate");
+        const double g = component("gravity")->params().getVec3("g").norm();
+        const Collider* box = scene.colliders.front().get();
+
+        const Cloth& cloth = sim.cloth();
+        double drive = 0, friction = 0, drag = 0, inertia = 0;
+        for (std::size_t p = 0; p < cloth.particleCount(); ++p) {
+            const double rho = std::hypot(double(cloth.x[p].x()), double(cloth.x[p].z()));
+            const double m = cloth.mass[p];
+            drive += rho * (rho <= R ? s * rho / R : s * R / rho);
+            friction += mu * g * m * rho;
+            drag += (c + m * k) * rho * rho;
+            inertia += m * rho * rho;
+        }
+        const double terminal = inertia * (drive - friction) / drag;
+        QVERIFY(terminal > 0);
+
+        auto angularMomentum = [&] {
+            double L = 0;
+            for (std::size_t p = 0; p < cloth.particleCount(); ++p)
+                L += cloth.mass[p] * cloth.x[p].cast<double>().cross(cloth.v[p].cast<double>()).y();
+            return L;
+        };
+        auto runTo = [&](double t) {
+            while (sim.time() + 1e-9 < t) {
+                sim.step();
+                if (sim.time() < 0.5) continue;  // still landing
+                for (const Vec3& x : cloth.x)
+                    QVERIFY2(std::abs(box->signedDistance(x) - Real(0.01)) < 2e-3f, text(x));
+            }
+        };
+        runTo(2.9);
+        const double before = angularMomentum();
+        runTo(5.9);
+        const double after = angularMomentum();
+        qInfo("angular momentum about +y: %.5f at 2.9 s, %.5f at 5.9 s; torque balance %.5f kg "
+              "m^2/s",
+              before, after, terminal);
+        QVERIFY(std::abs(before - terminal) < 0.02 * terminal);
+        QVERIFY(std::abs(after + terminal) < 0.02 * terminal);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestBox)
+#include "test_box.moc"

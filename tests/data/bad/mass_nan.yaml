@@ -1,0 +1,8 @@
+# A NaN total mass.
+# expect: cloth.mass is nan; expected a finite number
+# line: 7
+weft: 1
+cloth:
+  grid: {rows: 4, cols: 4}
+  mass: .nan
+integrator: {type: semi_implicit_euler, dt: 0.001}

@@ -1,0 +1,9 @@
+# A negative sphere radius.
+# expect: sphere.radius: value -1 is out of range: at least 0
+# line: 9
+weft: 1
+cloth:
+  grid: {rows: 4, cols: 4}
+integrator: {type: semi_implicit_euler, dt: 0.001}
+colliders:
+  - {type: sphere, radius: -1}

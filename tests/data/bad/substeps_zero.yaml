@@ -1,0 +1,7 @@
+# Zero substeps.
+# expect: semi_implicit_euler.substeps: value 0 is out of range: [1, 1000]
+# line: 7
+weft: 1
+cloth:
+  grid: {rows: 4, cols: 4}
+integrator: {type: semi_implicit_euler, substeps: 0}

@@ -1,0 +1,2 @@
+# A file with nothing but comments.
+# expect: the scene is empty

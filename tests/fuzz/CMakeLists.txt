@@ -1,0 +1,38 @@
+# The fuzzers' code paths (SceneInput, MeshInput) are a library of their own: the libFuzzer
+# harnesses drive them (WEFT_BUILD_FUZZERS=ON, Clang, preset fuzz) and the regression test
+# tests/framework/test_fuzz_regressions.cpp replays every saved finding through them.
+add_library(weft_fuzz_inputs STATIC SceneInput.cpp MeshInput.cpp ClothInvariants.cpp)
+target_include_directories(weft_fuzz_inputs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(weft_fuzz_inputs PUBLIC weft)
+weft_set_warnings(weft_fuzz_inputs)
+
+if(NOT WEFT_BUILD_FUZZERS)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "WEFT_BUILD_FUZZERS needs Clang (-fsanitize=fuzzer); "
+                      "configure with `cmake --preset fuzz`")
+endif()
+
+# Every fuzzer is built by `cmake --build --preset fuzz` (target weft_fuzzers), together
+# with the plugins that the scene fuzzer loads.
+add_custom_target(weft_fuzzers)
+get_property(weft_plugins GLOBAL PROPERTY WEFT_PLUGIN_TARGETS)
+
+# weft_add_fuzzer(NAME SOURCE [DEFINITIONS...]): bin/weft_fuzz_NAME.
+function(weft_add_fuzzer name source)
+  set(target weft_fuzz_${name})
+  add_executable(${target} ${source})
+  target_link_libraries(${target} PRIVATE weft_fuzz_inputs)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${target} PRIVATE
+    WEFT_FUZZ_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data" ${ARGN})
+  weft_set_warnings(${target})
+  add_dependencies(${target} ${weft_plugins})
+  add_dependencies(weft_fuzzers ${target})
+endfunction()
+
+weft_add_fuzzer(scene fuzz_scene.cpp)
+weft_add_fuzzer(mesh_obj fuzz_mesh.cpp WEFT_FUZZ_MESH_EXTENSION="obj")
+weft_add_fuzzer(mesh_ply fuzz_mesh.cpp WEFT_FUZZ_MESH_EXTENSION="ply")
+weft_add_fuzzer(mesh_stl fuzz_mesh.cpp WEFT_FUZZ_MESH_EXTENSION="stl")

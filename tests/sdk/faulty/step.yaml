@@ -1,0 +1,8 @@
+# A force that throws from addForces at step 3 (weft_faulty.so).
+weft: 1
+cloth:
+  grid: {rows: 4, cols: 4}
+integrator: {type: semi_implicit_euler, dt: 0.001}
+forces:
+  - {type: gravity}
+  - {type: faulty_step, name: gusts, at_step: 3}
