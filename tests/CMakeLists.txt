@@ -13,7 +13,7 @@ add_subdirectory(fuzz)
 file(GLOB WEFT_TEST_SUPPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(weft_test_support STATIC ${WEFT_TEST_SUPPORT_SOURCES})
 target_include_directories(weft_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(weft_test_support PUBLIC weft Qt6::Core Qt6::Test)
+target_link_libraries(weft_test_support PUBLIC weft Qt6::Core Qt6::Test PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(weft_test_support PUBLIC
   WEFT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   WEFT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -69,6 +69,9 @@ Viewport::Viewport(EditorDocument& document, QWidget* parent)
 
 Viewport::~Viewport() {
     if (gesture_ == Gesture::Drag) document_.controller().endDrag();
+    // QOpenGLWidget's destructor, which runs after this one, destroys the context, whose
+    // aboutToBeDestroyed would then call releaseGl() on a Viewport that no longer exists.
+    if (QOpenGLContext* gl = context()) disconnect(gl, nullptr, this, nullptr);
     releaseGl();
 }
 

@@ -57,9 +57,10 @@ void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScal
     // Rest lengths, stiffness and damping may change without a new topology, and the scales
     // between any two steps (never within one): compared at each step's first substep with
     // the values the constraints were made from.
+    // An empty vector's data() may be null, which memcmp must not get even for 0 bytes.
     const auto same = [](const std::vector<Real>& a, const std::vector<Real>& b) {
         return a.size() == b.size() &&
-               std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0;
+               (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0);
     };
     if (!changed && !(checkValues && (stiffnessScale != stiffnessScale_ ||
                                       dampingScale != dampingScale_ ||

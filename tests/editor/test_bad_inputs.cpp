@@ -6,6 +6,7 @@
 
 #include "BadInputCorpus.h"
 #include "EditorDocument.h"
+#include "ReceivedSignals.h"
 #include "TestSupport.h"
 
 #include <weft/SceneIO.h>
@@ -140,11 +141,12 @@ private Q_SLOTS:
 
         // Runs until the failure: paused, the message shown, the scene kept, Reset offered.
         const DocumentState start = stateOf(doc);
-        QSignalSpy failed(&doc.controller(), &SimulationController::simulationFailed);
+        test::ReceivedSignals<const QString&, const QString&> failed(
+            &doc.controller(), &SimulationController::simulationFailed);
         doc.controller().setPlaying(true);
         QTRY_VERIFY_WITH_TIMEOUT(failed.count() == 1, 30000);
         QTRY_VERIFY(!doc.controller().isPlaying());
-        const QString message = failed.front().front().toString();
+        const QString message = failed.first();
         for (const QString& expected : c.expect)
             QVERIFY2(message.contains(expected), qPrintable(message + "\nexpected: " + expected));
         const DocumentState after = stateOf(doc);

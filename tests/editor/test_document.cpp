@@ -3,6 +3,7 @@
 
 #include "ChildProcess.h"
 #include "EditorDocument.h"
+#include "ReceivedSignals.h"
 #include "TestSupport.h"
 
 #include <weft/SceneIO.h>
@@ -273,7 +274,7 @@ private Q_SLOTS:
         SimulationController& controller = doc.controller();
         controller.stepOnce();
         QCOMPARE(controller.frame().steps, std::int64_t(1));
-        QSignalSpy frames(&controller, &SimulationController::frameReady);
+        test::ReceivedSignals<> frames(&controller, &SimulationController::frameReady);
         controller.setPlaying(true);
         QTRY_VERIFY_WITH_TIMEOUT(controller.frame().time > 0.1, 5000);
         controller.setPlaying(false);
@@ -319,11 +320,12 @@ private Q_SLOTS:
         QVERIFY(doc.open(dataScene("cli_explodes.yaml"), &error));
         const std::vector<Vec3> initial = doc.controller().frame().positions;
         const std::string text = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
-        QSignalSpy failed(&doc.controller(), &SimulationController::simulationFailed);
+        test::ReceivedSignals<const QString&, const QString&> failed(
+            &doc.controller(), &SimulationController::simulationFailed);
         doc.controller().setPlaying(true);
         QTRY_VERIFY_WITH_TIMEOUT(failed.count() == 1, 10000);
         QTRY_VERIFY(!doc.controller().isPlaying());
-        const QString message = failed.front().front().toString();
+        const QString message = failed.first();
         QVERIFY2(message.contains("non-finite"), qPrintable(message));
         QVERIFY2(message.contains(QRegularExpression("^step \\d+ \\(t = [^ ]+ s\\): ")), qPrintable(message));
         QVERIFY2(message.contains(QRegularExpression("particle \\d+")), qPrintable(message));

@@ -3,6 +3,7 @@
 // the current one in place, and the window shows the cloth.
 
 #include "EditorDocument.h"
+#include "GLDriverResidency.h"
 #include "MainWindow.h"
 #include "TestSupport.h"
 #include "Viewport.h"
@@ -29,6 +30,7 @@ class TestMainWindow : public QObject {
     Q_OBJECT
 private Q_SLOTS:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+    void cleanupTestCase() { test::keepGLDriverLoaded(); }
 
     void openSaveReopen() {
         MainWindow window(test::plugins());

@@ -7,6 +7,7 @@
 
 #include "ClothRenderer.h"
 #include "EditorDocument.h"
+#include "GLDriverResidency.h"
 #include "TestSupport.h"
 #include "Viewport.h"
 
@@ -126,6 +127,8 @@ std::vector<Vec3> interiorPoints() {
 class TestRenderViewport : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void cleanupTestCase() { test::keepGLDriverLoaded(); }
+
     void smoothNormalsAreAreaWeighted() {
         // Triangle A (0, 1, 2) lies in z = 0 with area 1/2: (1,0,0) x (0,1,0) = (0, 0, 1).
         // Triangle B (0, 3, 1) lies in y = 0 with area 1: (0,0,2) x (1,0,0) = (0, 2, 0).

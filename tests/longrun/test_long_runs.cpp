@@ -4,7 +4,7 @@
 // drift, a per-step allocation that is never given back or a cache that grows with time
 // shows up.
 //
-// WEFT_LONGRUN_STEPS overrides the number of steps: the asan test preset runs 10^4, where
+// WEFT_LONGRUN_STEPS overrides the number of steps: the asan test preset runs 3000, where
 // LeakSanitizer checks for leaks at exit (docs/reliability.md).
 
 #include "TestSupport.h"
@@ -30,7 +30,9 @@
 #endif
 #endif
 #ifdef WEFT_SANITIZER_HEAP
-#include <sanitizer/allocator_interface.h>
+// From the sanitizer runtime (declared in Clang's sanitizer/allocator_interface.h, which GCC
+// does not install).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 using namespace weft;
