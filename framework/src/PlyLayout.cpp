@@ -59,6 +59,16 @@ bool knownElement(std::string_view name) {
     return false;
 }
 
+// Assimp reads a real's digits before the point into 64 bits; when they overflow, it leaves
+// its read position at the start of the number, so that the same digits are read again as
+// the next value (a list's count, say, of billions).
+bool integerPartOverflows(std::string_view token) {
+    if (!token.empty() && (token[0] == '-' || token[0] == '+')) token.remove_prefix(1);
+    std::uint64_t value = 0;
+    return std::from_chars(token.data(), token.data() + token.size(), value).ec ==
+           std::errc::result_out_of_range;
+}
+
 std::vector<std::string_view> words(std::string_view line) {
     auto separator = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
     std::vector<std::string_view> out;
@@ -253,6 +263,12 @@ private:
             for (std::uint64_t n = 0; n < e.count; ++n) {
                 if (!nextLine()) shortData(e, n);
                 const auto tokens = words(line);
+                for (const std::string_view token : tokens)
+                    if (integerPartOverflows(token))
+                        fail(e.name + " " + std::to_string(n) + ": the number '" +
+                             std::string(token.substr(0, 40)) +
+                             (token.size() > 40 ? "..." : "") +
+                             "' has more digits before its point than 64 bits hold");
                 std::size_t t = 0;
                 for (const Property& p : e.properties) {
                     if (p.countSize == 0) {
