@@ -167,8 +167,9 @@ std::size_t nonManifoldEdges(const Cloth& cloth) {
 }
 
 // What the importer gave, before any post-processing step relies on it: every mesh and
-// face present, every face index naming a vertex of its mesh.
-void checkFaceIndices(const aiScene& scene, const std::string& name) {
+// face present, every face index naming a vertex of its mesh, every vertex finite (assimp's
+// steps sort and compare positions: a NaN fails an assertion that aborts the program).
+void checkImportedMeshes(const aiScene& scene, const std::string& name) {
     if (scene.mNumMeshes > 0 && !scene.mMeshes)
         throw BuildError("mesh file '" + name + "': assimp returned no mesh array");
     for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
@@ -177,6 +178,14 @@ void checkFaceIndices(const aiScene& scene, const std::string& name) {
             (mesh->mNumVertices > 0 && !mesh->mVertices))
             throw BuildError("mesh file '" + name + "': mesh " + std::to_string(m) +
                              " lacks its faces or vertices");
+        for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+            const aiVector3D& q = mesh->mVertices[v];
+            if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+                throw BuildError("mesh file '" + name + "': vertex " + std::to_string(v) +
+                                 " of mesh '" + mesh->mName.C_Str() + "' is not finite (" +
+                                 std::to_string(q.x) + ", " + std::to_string(q.y) + ", " +
+                                 std::to_string(q.z) + ")");
+        }
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
             if (face.mNumIndices > 0 && !face.mIndices)
@@ -226,7 +235,7 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
     // numbers without a check, and a face that names a vertex the file lacks crashes them.
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(name, 0);
-    if (scene) checkFaceIndices(*scene, name);
+    if (scene) checkImportedMeshes(*scene, name);
     if (scene)
         scene = importer.ApplyPostProcessing(aiProcess_Triangulate |
                                              aiProcess_JoinIdenticalVertices);
