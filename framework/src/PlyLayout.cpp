@@ -151,8 +151,13 @@ private:
             } else if (w[0] == "element") {
                 std::uint64_t count = 0;
                 const auto last = w.size() == 3 ? w[2].data() + w[2].size() : nullptr;
-                if (w.size() != 3 || std::from_chars(w[2].data(), last, count).ptr != last)
-                    fail(where + ": expected `element NAME COUNT` with a count >= 0");
+                // A count too large for 64 bits is refused too: from_chars leaves it 0, and
+                // assimp would read it wrapped round to some other large number.
+                const auto read = w.size() == 3 ? std::from_chars(w[2].data(), last, count)
+                                                : std::from_chars_result{};
+                if (w.size() != 3 || read.ptr != last || read.ec != std::errc())
+                    fail(where + ": expected `element NAME COUNT` with a count >= 0 that "
+                                 "64 bits hold");
                 // Assimp reads the count of an element it does not know from the start of
                 // its name (`element camera 1` has 0 instances, `element 9999999 1` has
                 // 9999999), so that it reads the data of that element as the next one's.
