@@ -37,11 +37,6 @@ for fuzzer in "${fuzzers[@]}"; do
     options=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
              -artifact_prefix="$findings/")
     [ -f "$dictionary" ] && options+=(-dict="$dictionary")
-    # assimp's OBJ importer leaks what it has read of every file it rejects (lsan.supp), and
-    # libFuzzer runs a whole leak check after each input that leaks: about 14 inputs a second
-    # instead of hundreds. The OBJ fuzzer skips that check; the other mesh fuzzers go through
-    # the same code of Weft after the import and keep it, and the asan suite checks it too.
-    [ "$fuzzer" = mesh_obj ] && options+=(-detect_leaks=0)
     echo "== $fuzzer: $seconds s, corpus $corpus ($(ls "$corpus" | wc -l) files)"
     # LeakSanitizer checks every input; the suppressions are the asan suite's (leaks of
     # system libraries only, each with its reason).
