@@ -165,6 +165,11 @@ private:
                     fail(where + ": element '" + std::string(w[1]) +
                          "' is not one that assimp reads (vertex, face, tristrips, edge, "
                          "material); it can only be declared empty");
+                // Assimp keeps one list per known element: a second `element face` makes it
+                // free memory it never allocated.
+                for (const Element& e : elements_)
+                    if (e.name == w[1])
+                        fail(where + ": element '" + e.name + "' is declared a second time");
                 elements_.push_back({std::string(w[1]), count, {}});
             } else if (w[0] == "property") {
                 if (elements_.empty()) fail(where + ": a property before any element");
