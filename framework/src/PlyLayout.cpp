@@ -116,6 +116,10 @@ private:
             // of its; no PLY writer puts them in text.
             if (line.find_first_of(kLineBreakers) != std::string_view::npos)
                 fail(where + " contains a NUL or form feed byte");
+            // Assimp does not see `end_header` after a carriage return at the start of its
+            // line, and goes on reading the header past the end of the file.
+            if (!line.empty() && line.front() == '\r')
+                fail(where + " starts with a carriage return");
             const auto w = words(line);
             if (lineNumber == 1) {
                 if (w.size() != 1 || w[0] != "ply") fail("the first line is not `ply`");
