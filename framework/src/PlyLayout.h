@@ -14,9 +14,10 @@ namespace weft {
 // starts with the magic line `ply`.
 bool looksLikePly(const std::filesystem::path& file);
 
-// Throws BuildError naming the file and the first problem: a malformed header line, an
-// element declared twice, no `end_header`, data that ends before every element the header declares, a face without
-// corners, or an ASCII number too long for assimp to read once.
+// Throws BuildError naming the file and the first problem: a malformed header line (one
+// that starts with a carriage return too), an element declared twice, no `end_header`,
+// data that ends before every element the header declares, a face without corners, or an
+// ASCII number too long for assimp to read once.
 void checkPlyLayout(const std::filesystem::path& file);
 
 }  // namespace weft
