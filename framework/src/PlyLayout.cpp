@@ -131,10 +131,17 @@ private:
                 if (!formatSeen) fail("the PLY header has no `format` line");
                 // Assimp creates every instance, reading nothing for each: billions of them
                 // take its memory and time whatever the file's size.
-                for (const Element& e : elements_)
+                for (const Element& e : elements_) {
                     if (e.count > 0 && e.properties.empty())
                         fail("element '" + e.name + "' declares " + std::to_string(e.count) +
                              " instances and no property");
+                    // A face element without its corner list makes assimp ask for 32 GiB.
+                    const auto corners = [](const Property& p) { return p.corners; };
+                    if (e.name == "face" && e.count > 0 &&
+                        std::none_of(e.properties.begin(), e.properties.end(), corners))
+                        fail("element 'face' has no `property list ... vertex_indices` (or "
+                             "vertex_index): its faces have no corners");
+                }
                 body_ = std::min(at, bytes_.size());
                 return;
             }
