@@ -1,5 +1,8 @@
 #include "DrapeScene.h"
 
+#include <weft/Pinning.h>
+#include <weft/Roles.h>
+
 #include <stdexcept>
 
 namespace weft::cli {
@@ -21,21 +24,18 @@ void makeDrape(Scene& preset, int n) {
     preset.cloth.mass.value = 1.0;
     preset.name = drapeSceneName(n);
 
-    Constraint* pins = nullptr;
-    for (const auto& constraint : preset.constraints) {
-        if (constraint->type() != "pins") continue;
-        if (pins)
-            throw std::invalid_argument("has more than one pins constraint; drape-N pins its two "
-                                        "corners through exactly one");
-        pins = constraint.get();
-    }
-    if (!pins)
-        throw std::invalid_argument("has no pins constraint; drape-N needs one to hold its corners "
-                                    "0 and N - 1");
+    // The corners are held by the preset's one pinning component, whatever plugin it is.
+    const std::vector<WithRole<Pinning>> pins = withRole<Pinning>(preset.components());
+    if (pins.size() > 1)
+        throw std::invalid_argument("has more than one pins constraint (components with the "
+                                    "pinning role); drape-N pins its two corners through exactly "
+                                    "one");
+    if (pins.empty())
+        throw std::invalid_argument("has no pins constraint (a component with the pinning role); "
+                                    "drape-N needs one to hold its corners 0 and N - 1");
     // Vertex (0, 0) and (0, N - 1): the two corners of the first row.
-    pins->params().set("vertices", IntList{0, n - 1});
-    if (pins->params().contains("select")) pins->params().set("select", std::string("none"));
-    pins->setEnabled(true);
+    pins.front().role->pinOnly({0, n - 1});
+    pins.front().component->setEnabled(true);
 }
 
 }  // namespace weft::cli

@@ -15,7 +15,7 @@ std::string drapeSceneName(int n);
 
 // Turns a loaded preset into drape-N: replaces its cloth geometry and mass by drape-N's and
 // points its one `pins` constraint at vertices 0 and N - 1. Throws std::invalid_argument
-// naming what the preset lacks (no pins constraint, or more than one).
+// naming what the preset lacks (no component with the pinning role, or more than one).
 void makeDrape(Scene& preset, int n);
 
 }  // namespace weft::cli

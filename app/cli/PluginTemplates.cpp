@@ -275,19 +275,23 @@ const char* kColliderHeader =
     R"weft(
 #pragma once
 // {{name}}: a floor at y = height, solid below. A particle below it is put back on it and
-// loses the velocity that takes it down (an inelastic contact without friction).
+// loses the velocity that takes it down (an inelastic contact without friction). It takes
+// the Drawable role: the editor draws it as ground.
 
 #include <weft/Collider.h>
+#include <weft/Drawable.h>
 
 namespace {{name}}_plugin {
 
-class {{Class}} final : public weft::Collider {
+class {{Class}} final : public weft::Collider, public weft::Drawable {
 public:
     {{Class}}();
 
     void resolve(const weft::StepContext& context, weft::Cloth& cloth) override;
     weft::Real signedDistance(const weft::Vec3& p) const override;
-    weft::ColliderShape shape() const override;  // what the editor draws
+    // What the editor draws; a new mesh whenever a parameter changed.
+    std::uint64_t renderRevision() const override { return params().revision(); }
+    weft::RenderMesh renderMesh() const override;
 
 private:
     double height_ = 0;
@@ -323,12 +327,9 @@ weft::Real {{Class}}::signedDistance(const weft::Vec3& p) const {
     return p.y() - static_cast<weft::Real>(height_);
 }
 
-weft::ColliderShape {{Class}}::shape() const {
-    weft::ColliderShape s;
-    s.kind = weft::ColliderShape::Kind::Plane;
-    s.center = weft::Vec3(0, static_cast<weft::Real>(height_), 0);
-    s.normal = weft::Vec3::UnitY();
-    return s;
+weft::RenderMesh {{Class}}::renderMesh() const {
+    return weft::planeRenderMesh(weft::Vec3(0, static_cast<weft::Real>(height_), 0),
+                                 weft::Vec3::UnitY(), 1000);
 }
 
 }  // namespace {{name}}_plugin

@@ -2,11 +2,13 @@
 // What the viewport draws: a copy of the cloth taken between two steps, so that rendering
 // never reads arrays that the simulation thread is writing.
 
-#include <weft/Collider.h>
+#include <weft/Overlay.h>
+#include <weft/RenderMesh.h>
 #include <weft/Types.h>
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace weft::editor {
@@ -18,7 +20,10 @@ struct ClothFrame {
     std::vector<std::array<Index, 3>> triangles;
     std::vector<std::array<Index, 2>> springs;
     std::vector<Real> springStrain;                 // (l - L0) / L0, per spring
-    std::vector<ColliderShape> colliders;           // enabled colliders
+    // What the enabled components draw through their roles (SceneDrawing): the Drawable
+    // ones' surfaces, the Overlay ones' lines, arrows and points.
+    std::vector<std::shared_ptr<const RenderMesh>> surfaces;
+    OverlayShapes overlay;
     // Changes whenever triangles or springs change (tearing, a new cloth): renderers
     // re-upload index buffers only then.
     std::uint64_t topologyVersion = 0;

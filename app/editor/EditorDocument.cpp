@@ -7,10 +7,12 @@
 
 #include <weft/ClothBuilder.h>
 #include <weft/RecreateComponent.h>
+#include <weft/Roles.h>
 #include <weft/SceneIO.h>
 
 #include <QFileInfo>
 #include <algorithm>
+#include <filesystem>
 #include <new>
 
 namespace weft::editor {
@@ -215,22 +217,65 @@ void EditorDocument::setEnabled(Component& component, bool enabled) {
     if (current != enabled) undoStack_.push(new SetEnabledCommand(*this, component, enabled));
 }
 
+std::vector<WithRole<Pinning>> EditorDocument::pinningComponents(std::optional<Index> holding) const {
+    if (!scene_) return {};
+    return controller_.locked([&] {
+        std::vector<WithRole<Pinning>> found = withRole<Pinning>(scene_->components());
+        if (holding)
+            std::stable_partition(found.begin(), found.end(),
+                                  [&](const WithRole<Pinning>& p) { return p.role->holds(*holding); });
+        return found;
+    });
+}
+
+std::string EditorDocument::pinningType() const {
+    const std::filesystem::path standard = Registry::builtinPluginDirectory();
+    std::vector<const ComponentInfo*> types = registry_.components(ComponentKind::Constraint);
+    std::stable_partition(types.begin(), types.end(), [&](const ComponentInfo* info) {
+        std::error_code error;
+        return std::filesystem::equivalent(
+            std::filesystem::path(registry_.originOf(info->type)).parent_path(), standard, error);
+    });
+    for (const ComponentInfo* info : types) {
+        try {
+            const std::shared_ptr<Component> probe = registry_.create(info->type);
+            if (roleOf<Pinning>(*probe)) return info->type;
+        } catch (const std::exception&) {
+            // A type that cannot be made is no candidate.
+        }
+    }
+    return {};
+}
+
+bool EditorDocument::editPins(Component& component, const PinEdit& edit, QString* error) {
+    Pinning* pins = roleOf<Pinning>(component);
+    if (!pins) {
+        if (error) *error = QString("%1 does not hold pins.").arg(QString::fromStdString(component.name()));
+        return false;
+    }
+    try {
+        controller_.locked([&] {
+            Simulation& simulation = controller_.simulation();
+            edit(*pins, simulation.cloth(), simulation.time());
+        });
+    } catch (const ParameterError& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    controller_.refresh();
+    notifyParameterChanged(component, std::string());
+    return true;
+}
+
 bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) {
     if (!scene_) return false;
     // The drag holds the particle itself; end it first so that the pin edit is the last word.
     if (controller_.draggedParticle() == vertex) controller_.endDrag();
     bool isPinned = false;
-    std::vector<Component*> candidates;  // pins constraints, the one listing the vertex first
     const bool inRange = controller_.locked([&] {
         const Cloth& cloth = controller_.simulation().cloth();
         if (vertex < 0 || std::size_t(vertex) >= cloth.particleCount()) return false;
         isPinned = cloth.isPinned(vertex);
-        for (const auto& c : scene_->constraints) {
-            if (c->type() != "pins") continue;
-            const IntList listed = c->params().getIntList("vertices");
-            const bool lists = std::find(listed.begin(), listed.end(), vertex) != listed.end();
-            candidates.insert(lists ? candidates.begin() : candidates.end(), c.get());
-        }
         return true;
     });
     if (!inRange) {
@@ -238,24 +283,30 @@ bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) 
         return false;
     }
     if (isPinned == pinned) return true;
+    const std::vector<WithRole<Pinning>> candidates = pinningComponents(vertex);
     const QString text = QString(pinned ? "Pin vertex %1" : "Unpin vertex %1").arg(vertex);
     if (pinned) {
         undoStack_.beginMacro(text);
-        Component* pins = candidates.empty() ? addComponent("pins", error) : candidates.front();
+        Component* pins = nullptr;
+        if (!candidates.empty()) {
+            pins = candidates.front().component;
+        } else if (const std::string type = pinningType(); !type.empty()) {
+            pins = addComponent(type, error);
+        } else if (error) {
+            *error = QString("No loaded plugin provides pins.");
+        }
         if (pins) undoStack_.push(new PinVertexCommand(*this, *pins, vertex, true));
         undoStack_.endMacro();
         return pins != nullptr;
     }
-    // A vertex may be pinned by a constraint's list or by its selector (top corners): the
-    // constraint whose `unpin` accepts it is the one that holds it.
-    for (Component* pins : candidates) {
-        if (invokeAction(*pins, "unpin", {{"vertex", std::int64_t(vertex)}})) {
-            undoStack_.push(new PinVertexCommand(*this, *pins, vertex, false, true));
-            return true;
-        }
+    const bool held = controller_.locked(
+        [&] { return !candidates.empty() && candidates.front().role->holds(vertex); });
+    if (!held) {
+        if (error) *error = QString("Vertex %1 is not held by a pinning component.").arg(vertex);
+        return false;
     }
-    if (error) *error = QString("Vertex %1 is not held by a pins constraint.").arg(vertex);
-    return false;
+    undoStack_.push(new PinVertexCommand(*this, *candidates.front().component, vertex, false));
+    return true;
 }
 
 bool EditorDocument::invokeAction(Component& component, const std::string& action, const ActionArgs& args,

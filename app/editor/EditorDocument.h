@@ -9,14 +9,19 @@
 
 #include "SimulationController.h"
 
+#include <weft/Pinning.h>
 #include <weft/Registry.h>
+#include <weft/Roles.h>
 #include <weft/Scene.h>
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
 #include <QUndoStack>
+#include <functional>
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace weft::editor {
 
@@ -69,9 +74,21 @@ public:
     // Moves a component within its kind's list by delta places (clamped).
     void moveComponent(Component& component, int delta);
     void setEnabled(Component& component, bool enabled);
-    // Pins or unpins a vertex through the scene's first `pins` constraint (one is added when
-    // pinning and there is none).
+    // Pins or unpins a vertex through the scene's components that take the Pinning role:
+    // unpinning goes to the one that holds the vertex, pinning to the first of them (one is
+    // added when the scene has none: pinningType()).
     bool setVertexPinned(Index vertex, bool pinned, QString* error = nullptr);
+    // The scene's components with the Pinning role, in scene order; those holding `vertex`
+    // first when one is given.
+    std::vector<WithRole<Pinning>> pinningComponents(std::optional<Index> holding = {}) const;
+    // The constraint type added to pin a vertex in a scene without pins: the first type, by
+    // name, whose components take the Pinning role, the standard plugins' before others.
+    // Empty when no loaded plugin has one.
+    std::string pinningType() const;
+    // Runs an edit through a component's Pinning role now, between two steps (not undoable
+    // by itself, like an action). False with *error when the component refused it.
+    using PinEdit = std::function<void(Pinning& pins, Cloth& cloth, double time)>;
+    bool editPins(Component& component, const PinEdit& edit, QString* error = nullptr);
 
     // Runs an action now (not undoable: actions act on the running state, like the report's
     // keys). Throws nothing; false with *error when the action refused.

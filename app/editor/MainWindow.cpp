@@ -181,6 +181,7 @@ void MainWindow::createMenus() {
     toggle(tr("P&articles"), options.particles, QKeySequence(Qt::Key_A));
     toggle(tr("Strain &Heat Map"), options.strainHeatMap, QKeySequence(Qt::Key_H));
     toggle(tr("&Colliders"), options.colliders, QKeySequence(Qt::Key_C));
+    toggle(tr("&Overlays"), options.overlays, QKeySequence(Qt::Key_O));
     view->addSeparator();
     toggle(tr("&Keep Pinned After Drag"), options.keepPinnedAfterDrag, QKeySequence(Qt::Key_K));
     view->addAction(tr("&Frame Cloth"), QKeySequence(Qt::Key_F), this, [this] { viewport_->frameCloth(); });

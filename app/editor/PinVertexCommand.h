@@ -1,5 +1,5 @@
 #pragma once
-// Undo for pinning or unpinning a vertex through a `pins` constraint's pin/unpin actions.
+// Undo for pinning or unpinning a vertex through a component's Pinning role.
 
 #include <weft/Types.h>
 
@@ -15,10 +15,8 @@ class EditorDocument;
 
 class PinVertexCommand : public QUndoCommand {
 public:
-    // alreadyApplied: the document made the change while finding which constraint holds the
-    // vertex; the first redo() then does nothing.
-    PinVertexCommand(EditorDocument& document, Component& pins, Index vertex, bool pinned,
-                     bool alreadyApplied = false);
+    // pins takes the Pinning role; redo() pins or unpins through it.
+    PinVertexCommand(EditorDocument& document, Component& pins, Index vertex, bool pinned);
     void undo() override;
     void redo() override;
 
@@ -28,7 +26,6 @@ private:
     Component& pins_;
     Index vertex_;
     bool pinned_;
-    bool skipRedo_;
 };
 
 }  // namespace weft::editor

@@ -205,9 +205,7 @@ void SimulationController::publishLocked() {
     frame.springStrain.resize(cloth.springs.size());
     for (std::size_t s = 0; s < cloth.springs.size(); ++s)
         frame.springStrain[s] = cloth.springs.kind[s] == SpringKind::Structural ? cloth.strain(s) : Real(0);
-    frame.colliders.clear();
-    for (const auto& collider : scene_->colliders)
-        if (collider->enabled()) frame.colliders.push_back(collider->shape());
+    drawing_.gather(*scene_, cloth, frame.surfaces, frame.overlay);
     frame.time = simulation_->time();
     frame.steps = simulation_->steps();
 

@@ -8,6 +8,7 @@
 // never waits longer than one batch.
 
 #include "ClothFrame.h"
+#include "SceneDrawing.h"
 
 #include <weft/Scene.h>
 #include <weft/Simulation.h>
@@ -104,6 +105,7 @@ private:
 
     mutable std::mutex frameMutex_;
     ClothFrame frame_;
+    SceneDrawing drawing_;
     SimulationStats stats_;
     std::uint64_t topologyVersion_ = 0;
     std::size_t lastSpringCount_ = 0, lastTriangleCount_ = 0;

@@ -11,7 +11,8 @@ struct ViewOptions {
     bool springs = false;        // every spring as a line
     bool particles = false;      // every particle as a point (pins are always marked)
     bool strainHeatMap = false;  // cloth and springs coloured by strain instead of colour/texture
-    bool colliders = true;       // ground planes, spheres and boxes
+    bool colliders = true;       // the surfaces of Drawable components: ground, solids
+    bool overlays = true;        // what Overlay components draw: wind, vortex axes, pin paths
     // A dragged particle stays pinned where it was let go (undoable), instead of getting its
     // previous state back.
     bool keepPinnedAfterDrag = false;

@@ -1,8 +1,9 @@
 #include "Viewport.h"
 
 #include "ClothRenderer.h"
-#include "ColliderRenderer.h"
 #include "EditorDocument.h"
+#include "OverlayRenderer.h"
+#include "SurfaceRenderer.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -94,10 +95,12 @@ void Viewport::initializeGL() {
     }
     try {
         clothRenderer_ = std::make_unique<ClothRenderer>(gl_);
-        colliderRenderer_ = std::make_unique<ColliderRenderer>(gl_);
+        surfaceRenderer_ = std::make_unique<SurfaceRenderer>(gl_);
+        overlayRenderer_ = std::make_unique<OverlayRenderer>(gl_);
     } catch (const std::exception& e) {
         clothRenderer_.reset();
-        colliderRenderer_.reset();
+        surfaceRenderer_.reset();
+        overlayRenderer_.reset();
         Q_EMIT statusMessage(QString::fromStdString(e.what()));
         return;
     }
@@ -106,10 +109,11 @@ void Viewport::initializeGL() {
 }
 
 void Viewport::releaseGl() {
-    if (!clothRenderer_ && !colliderRenderer_) return;
+    if (!clothRenderer_ && !surfaceRenderer_ && !overlayRenderer_) return;
     makeCurrent();
     clothRenderer_.reset();
-    colliderRenderer_.reset();
+    surfaceRenderer_.reset();
+    overlayRenderer_.reset();
     doneCurrent();
     glReady_ = false;
 }
@@ -163,13 +167,15 @@ void Viewport::paintGL() {
     if (options_.colliders) {
         const Vec3 focus = bounds.valid() ? Vec3((bounds.min + bounds.max) / 2) : camera_.target();
         const float extent = bounds.valid() ? (bounds.max - bounds.min).norm() : 1.0f;
-        colliderRenderer_->draw(frame.colliders, focus, extent, matrices, background);
+        surfaceRenderer_->draw(frame.surfaces, focus, extent, matrices, background);
     }
     ParticleHighlights highlights;
     highlights.selected = selectedPin_;
     highlights.dragged = draggedParticle();
     clothRenderer_->draw(frame, options_, matrices, highlights,
                          static_cast<float>(devicePixelRatioF()));
+    if (options_.overlays)
+        overlayRenderer_->draw(frame.overlay, matrices, static_cast<float>(devicePixelRatioF()));
 }
 
 void Viewport::frameCloth() {
@@ -423,34 +429,17 @@ Vec3 Viewport::pinDirection(int key) const {
     }
 }
 
-std::vector<Component*> Viewport::pinsConstraints(std::optional<Index> listing) const {
-    std::vector<Component*> listed, others;
-    if (!document_.hasScene()) return listed;
-    document_.controller().locked([&] {
-        for (const auto& constraint : document_.scene().constraints) {
-            if (constraint->type() != "pins") continue;
-            bool lists = false;
-            if (listing && constraint->params().contains("vertices")) {
-                const IntList vertices = constraint->params().getIntList("vertices");
-                lists = std::find(vertices.begin(), vertices.end(), *listing) != vertices.end();
-            }
-            (lists ? listed : others).push_back(constraint.get());
-        }
-    });
-    listed.insert(listed.end(), others.begin(), others.end());
-    return listed;
-}
-
 void Viewport::releaseAllPins() {
-    const std::vector<Component*> pins = pinsConstraints(std::nullopt);
+    const std::vector<WithRole<Pinning>> pins = document_.pinningComponents();
     if (pins.empty()) {
         Q_EMIT statusMessage(tr("The scene has no pins to release"));
         return;
     }
-    // Actions lock by themselves: call them with no lock held.
-    for (Component* component : pins) {
+    // Edits lock by themselves: call them with no lock held.
+    for (const WithRole<Pinning>& p : pins) {
         QString error;
-        if (!document_.invokeAction(*component, "release", {}, &error)) {
+        if (!document_.editPins(*p.component, [](Pinning& role, Cloth& cloth, double) { role.release(cloth); },
+                                &error)) {
             Q_EMIT statusMessage(error);
             return;
         }
@@ -485,19 +474,16 @@ void Viewport::selectNextPin() {
 
 void Viewport::moveSelectedPin(const Vec3& offset) {
     const Index pin = *selectedPin_;
-    const std::vector<Component*> pins = pinsConstraints(pin);
-    ActionArgs args;
-    args["vertex"] = static_cast<std::int64_t>(pin);
-    args["offset"] = Vec3d(offset.cast<double>());
-    args["duration"] = kPinMoveSeconds;
-    // The constraint that lists the pin comes first; one that pins it through a selector
-    // (top corners) does not list it, and the others refuse a vertex they do not hold.
-    QString error = tr("Particle %1 is not held by a pins constraint").arg(pin);
-    for (Component* component : pins) {
-        if (document_.invokeAction(*component, "move", args, &error)) {
-            Q_EMIT statusMessage(tr("Moved pin %1").arg(pin));
-            return;
-        }
+    // The component that holds the pin comes first; the others refuse a vertex they do not
+    // hold.
+    const std::vector<WithRole<Pinning>> pins = document_.pinningComponents(pin);
+    QString error = tr("Particle %1 is not held by a pinning component").arg(pin);
+    const auto move = [&](Pinning& role, Cloth& cloth, double time) {
+        role.move(cloth, time, pin, offset, kPinMoveSeconds);
+    };
+    if (!pins.empty() && document_.editPins(*pins.front().component, move, &error)) {
+        Q_EMIT statusMessage(tr("Moved pin %1").arg(pin));
+        return;
     }
     Q_EMIT statusMessage(error);
 }

@@ -29,7 +29,8 @@ class Component;
 namespace weft::editor {
 
 class ClothRenderer;
-class ColliderRenderer;
+class OverlayRenderer;
+class SurfaceRenderer;
 class EditorDocument;
 
 class Viewport : public QOpenGLWidget {
@@ -94,7 +95,6 @@ private:
     Vec3 pinDirection(int key) const;
     void moveSelectedPin(const Vec3& offset);
     // The scene's `pins` constraints, those listing the particle first. Locks.
-    std::vector<Component*> pinsConstraints(std::optional<Index> listing) const;
 
     EditorDocument& document_;
     ViewOptions options_;
@@ -104,7 +104,8 @@ private:
     GlFunctions gl_;
     bool glReady_ = false;
     std::unique_ptr<ClothRenderer> clothRenderer_;
-    std::unique_ptr<ColliderRenderer> colliderRenderer_;
+    std::unique_ptr<SurfaceRenderer> surfaceRenderer_;
+    std::unique_ptr<OverlayRenderer> overlayRenderer_;
 
     QImage texture_;             // the scene's cloth texture; null when it has none
     bool textureDirty_ = false;  // not yet on the GPU

@@ -131,12 +131,10 @@ void Simulation::checkFinite(const char* /*phase: what ran, now named from `last
     const Integrator* integrator = scene_.integrator.get();
     if (last && integrator && last != integrator) {
         message += "; this step ran " + detail::componentText(*integrator);
-        if (!integrator->resolvesConstraints()) {
-            for (const auto& c : scene_.constraints)
-                if (c->enabled()) message += ", " + detail::componentText(*c);
-            for (const auto& c : scene_.colliders)
-                if (c->enabled()) message += ", " + detail::componentText(*c);
-        }
+        for (const auto& c : scene_.constraints)
+            if (c->enabled()) message += ", " + detail::componentText(*c);
+        for (const auto& c : scene_.colliders)
+            if (c->enabled()) message += ", " + detail::componentText(*c);
     }
     if (last) message += ")";
     throw SimulationError(message + ": " + where);
@@ -169,26 +167,21 @@ void Simulation::step() {
 
     // Every call into a component is guarded: an exception from a plugin becomes a
     // SimulationError naming the component and the step, never a crash of the front end.
+    // The integrator may run the constraints and colliders inside its step (through the
+    // context's guarded helpers); what it did not run in a substep runs after it.
     const Component* last = integrator;
     for (int s = 0; s < substeps; ++s) {
         context.substep = s;
         context.time = time_ + dt * s / substeps;
+        StepContext::Trace trace;
+        context.trace = &trace;
         detail::runGuarded(*integrator, "step", steps_, context.time,
                            [&] { integrator->step(context, cloth_); });
-        last = integrator;
-        if (!integrator->resolvesConstraints()) {
-            for (Constraint* c : constraints) {
-                detail::runGuarded(*c, "project", steps_, context.time,
-                                   [&] { c->project(context, cloth_); });
-                last = c;
-            }
-            for (Collider* c : colliders) {
-                detail::runGuarded(*c, "resolve", steps_, context.time,
-                                   [&] { c->resolve(context, cloth_); });
-                last = c;
-            }
-        }
+        if (!trace.projected) context.projectConstraints(cloth_);
+        if (!trace.resolved) context.resolveCollisions(cloth_);
+        last = trace.last ? trace.last : integrator;
     }
+    context.trace = nullptr;
     checkFinite("step", last);
     context.time = time_;
     for (Constraint* c : constraints)

@@ -1,4 +1,6 @@
 #include <weft/Cloth.h>
+#include <weft/Collider.h>
+#include <weft/Constraint.h>
 #include <weft/Force.h>
 #include <weft/Parallel.h>
 #include <weft/StepContext.h>
@@ -42,6 +44,24 @@ void StepContext::computeForces(Cloth& cloth) const {
             throw failure(detail::componentText(*each), each->type());
     }
     throw failure("the forces together", {});
+}
+
+void StepContext::projectConstraints(Cloth& cloth) const {
+    for (Constraint* constraint : constraints) {
+        detail::runGuarded(*constraint, "project", step, time,
+                           [&] { constraint->project(*this, cloth); });
+        if (trace) trace->last = constraint;
+    }
+    if (trace) trace->projected = true;
+}
+
+void StepContext::resolveCollisions(Cloth& cloth) const {
+    for (Collider* collider : colliders) {
+        detail::runGuarded(*collider, "resolve", step, time,
+                           [&] { collider->resolve(*this, cloth); });
+        if (trace) trace->last = collider;
+    }
+    if (trace) trace->resolved = true;
 }
 
 }  // namespace weft

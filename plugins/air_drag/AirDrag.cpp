@@ -2,7 +2,7 @@
 
 #include <weft/Cloth.h>
 
-namespace weft {
+namespace weft::air_drag {
 
 AirDrag::AirDrag() {
     params().real("coefficient", coefficient_, 0.01).range(0.0, 1e6).unit("N·s/m").group("Drag")
@@ -19,4 +19,4 @@ void AirDrag::addForces(const StepContext&, Cloth& cloth) {
         if (invMass[p] > Real(0)) force[p] -= c * v[p];
 }
 
-}  // namespace weft
+}  // namespace weft::air_drag

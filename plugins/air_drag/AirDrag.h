@@ -5,7 +5,7 @@
 
 #include <weft/Force.h>
 
-namespace weft {
+namespace weft::air_drag {
 
 class AirDrag : public Force {
 public:
@@ -17,4 +17,4 @@ private:
     double coefficient_ = 0.01;
 };
 
-}  // namespace weft
+}  // namespace weft::air_drag

@@ -3,7 +3,7 @@
 #include <weft/Cloth.h>
 #include <weft/Parallel.h>
 
-namespace weft {
+namespace weft::explicit_euler {
 
 ExplicitEuler::ExplicitEuler() : Integrator(0.00025, 0.1) {
     params().real("viscosity", viscosity_, 1.0).range(0.0, 1.0).group("Damping")
@@ -46,4 +46,4 @@ void ExplicitEuler::step(const StepContext& context, Cloth& cloth) {
         kParticleLoopGrain);
 }
 
-}  // namespace weft
+}  // namespace weft::explicit_euler

@@ -7,7 +7,7 @@
 
 #include <weft/Integrator.h>
 
-namespace weft {
+namespace weft::explicit_euler {
 
 class ExplicitEuler : public Integrator {
 public:
@@ -19,4 +19,4 @@ private:
     double viscosity_ = 1;
 };
 
-}  // namespace weft
+}  // namespace weft::explicit_euler

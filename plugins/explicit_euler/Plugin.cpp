@@ -5,7 +5,7 @@
 namespace {
 
 void registerExplicitEuler(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::ExplicitEuler>(
+    registrar.add<weft::explicit_euler::ExplicitEuler>(
         "explicit_euler",
         "Forward Euler, the seed's first integrator (unstable for stiff springs).");
 }

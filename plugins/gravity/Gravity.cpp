@@ -2,7 +2,7 @@
 
 #include <weft/Cloth.h>
 
-namespace weft {
+namespace weft::gravity {
 
 Gravity::Gravity() {
     params().vec3("g", g_, Vec3d(0, -9.81, 0)).unit("m/s²").group("Gravity")
@@ -21,4 +21,4 @@ std::optional<double> Gravity::potentialEnergy(const Cloth& cloth) const {
     return energy;
 }
 
-}  // namespace weft
+}  // namespace weft::gravity

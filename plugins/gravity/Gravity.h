@@ -5,7 +5,7 @@
 
 #include <weft/Force.h>
 
-namespace weft {
+namespace weft::gravity {
 
 class Gravity : public Force {
 public:
@@ -21,4 +21,4 @@ private:
     Vec3d g_ = Vec3d(0, -9.81, 0);
 };
 
-}  // namespace weft
+}  // namespace weft::gravity

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace weft {
+namespace weft::implicit_euler {
 
 namespace {
 
@@ -183,4 +183,4 @@ BlockSystem::Result BlockSystem::solve(const std::vector<Vec3d>& b, std::vector<
     return result;
 }
 
-}  // namespace weft
+}  // namespace weft::implicit_euler

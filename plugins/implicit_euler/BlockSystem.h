@@ -20,7 +20,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace weft {
+namespace weft::implicit_euler {
 
 class BlockSystem {
 public:
@@ -67,4 +67,4 @@ private:
     mutable std::vector<double> partial_;
 };
 
-}  // namespace weft
+}  // namespace weft::implicit_euler

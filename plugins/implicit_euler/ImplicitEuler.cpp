@@ -3,10 +3,13 @@
 #include <weft/Cloth.h>
 #include <weft/Force.h>
 #include <weft/Parallel.h>
+#include <weft/Roles.h>
+#include <weft/SpringJacobians.h>
+#include <weft/SpringSource.h>
 
 #include <cmath>
 
-namespace weft {
+namespace weft::implicit_euler {
 
 ImplicitEuler::ImplicitEuler() : Integrator(1.0 / 60.0, 0.1) {
     params().real("tolerance", tolerance_, 1e-4).range(1e-12, 1.0).group("Solver")
@@ -23,7 +26,14 @@ void ImplicitEuler::step(const StepContext& context, Cloth& cloth) {
     context.computeForces(cloth);
     jacobian_.clear();
     jacobian_.definite = true;  // conjugate gradients need a definite system
-    for (Force* force : context.forces) force->addJacobians(context, cloth, jacobian_);
+    for (Force* force : context.forces) {
+        if (force->addJacobians(context, cloth, jacobian_)) continue;
+        // A spring source without derivatives of its own still gets the implicit treatment
+        // its stiff springs need: the report's spring derivatives with its scales.
+        if (const SpringSource* springs = roleOf<SpringSource>(*force))
+            addSpringJacobians(cloth, springs->stiffnessScale(), springs->dampingScale(),
+                               context.threads, jacobian_);
+    }
 
     const double h = double(context.dt);
     const std::size_t n = cloth.particleCount();
@@ -55,4 +65,4 @@ void ImplicitEuler::step(const StepContext& context, Cloth& cloth) {
     }, 2048);
 }
 
-}  // namespace weft
+}  // namespace weft::implicit_euler

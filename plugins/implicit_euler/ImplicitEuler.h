@@ -2,8 +2,10 @@
 // Linearised backward Euler after Baraff and Witkin (1998, "Large Steps in Cloth
 // Simulation"). Each substep of h solves
 //     (M - h df/dv - h^2 df/dx) dv = h (f + h df/dx v)
-// for the velocity change, with the forces' derivatives (Force::addJacobians; forces without
-// them count as constant), by the filtered conjugate gradient of BlockSystem; then
+// for the velocity change, with the forces' derivatives (Force::addJacobians; a spring source
+// without them gets the report's spring derivatives with its scales, SpringJacobians.h; any
+// other force without them counts as constant), by the filtered conjugate gradient of
+// BlockSystem; then
 //     v += dv (times exp(-damping_rate h)),   x += h v.
 // f is every force plus m a for the cloth's uniform acceleration (gravity). Pinned particles
 // keep dv = 0 through the filter. Stiff springs that would need a thousand explicit steps a
@@ -17,7 +19,7 @@
 
 #include <vector>
 
-namespace weft {
+namespace weft::implicit_euler {
 
 class ImplicitEuler final : public Integrator {
 public:
@@ -39,4 +41,4 @@ private:
     BlockSystem::Result last_;
 };
 
-}  // namespace weft
+}  // namespace weft::implicit_euler

@@ -7,7 +7,7 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::ImplicitEuler>(
+    registrar.add<weft::implicit_euler::ImplicitEuler>(
         "implicit_euler", "Linearised backward Euler solved by filtered conjugate gradients: "
                           "stable with stiff springs at large steps.");
 }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-namespace weft {
+namespace weft::pins {
 
 namespace {
 
@@ -52,13 +52,17 @@ Pins::Pins() {
     addAction(Action{"pin", "Pins one more vertex and adds it to the list.",
                      {vertexArg("Index of the vertex to pin.", 0)},
                      [this](ActionContext& context, const ActionArgs& args) {
-                         pinVertex(context.cloth, std::get<std::int64_t>(args.at("vertex")));
+                         pin(context.cloth, checkedVertex(context.cloth,
+                                                          std::get<std::int64_t>(args.at("vertex")),
+                                                          "pin"));
                      }});
     addAction(Action{"unpin", "Frees one pinned vertex (it gets its mass back) and removes it from "
                               "the pins.",
                      {vertexArg("Index of the pinned vertex to free.", 0)},
                      [this](ActionContext& context, const ActionArgs& args) {
-                         unpinVertex(context.cloth, std::get<std::int64_t>(args.at("vertex")));
+                         unpin(context.cloth, checkedVertex(context.cloth,
+                                                            std::get<std::int64_t>(args.at("vertex")),
+                                                            "unpin"));
                      }});
 
     ParamSpec duration = argSpec("duration", ParamType::Real, 0.5, "s",
@@ -75,7 +79,7 @@ Pins::Pins() {
          argSpec("to_target", ParamType::Bool, false, "",
                  "Move to `target` instead of by `offset`."),
          duration},
-        [this](ActionContext& context, const ActionArgs& args) { move(context, args); }});
+        [this](ActionContext& context, const ActionArgs& args) { moveAction(context, args); }});
 }
 
 Index Pins::checkedVertex(const Cloth& cloth, std::int64_t vertex, const std::string& what) const {
@@ -156,7 +160,7 @@ void Pins::release(Cloth& cloth) {
     motions_.clear();
 }
 
-void Pins::pinVertex(Cloth& cloth, std::int64_t vertex) {
+void Pins::pin(Cloth& cloth, Index vertex) {
     const Index p = checkedVertex(cloth, vertex, "pin");
     if (std::find(vertices_.begin(), vertices_.end(), vertex) == vertices_.end()) {
         vertices_.push_back(vertex);
@@ -166,7 +170,7 @@ void Pins::pinVertex(Cloth& cloth, std::int64_t vertex) {
     cloth.pin(p);
 }
 
-void Pins::unpinVertex(Cloth& cloth, std::int64_t vertex) {
+void Pins::unpin(Cloth& cloth, Index vertex) {
     const Index p = checkedVertex(cloth, vertex, "unpin");
     if (!holds(p)) {
         throw ParameterError(name() + ".unpin: vertex " + std::to_string(vertex) +
@@ -186,43 +190,61 @@ void Pins::unpinVertex(Cloth& cloth, std::int64_t vertex) {
     cloth.unpin(p);
 }
 
-void Pins::move(ActionContext& context, const ActionArgs& args) {
+void Pins::moveAction(ActionContext& context, const ActionArgs& args) {
     Cloth& cloth = context.cloth;
     const std::int64_t vertex = std::get<std::int64_t>(args.at("vertex"));
-    const bool toTarget = std::get<bool>(args.at("to_target"));
-    const double duration = std::get<double>(args.at("duration"));
+    std::optional<Index> moved;
+    if (vertex >= 0) moved = checkedVertex(cloth, vertex, "move");
+    Vec3 offset = std::get<Vec3d>(args.at("offset")).cast<Real>();
+    if (std::get<bool>(args.at("to_target"))) {
+        // So that the moved pins' centroid (the vertex itself when there is one) lands on the
+        // target.
+        const std::vector<Index> pins = moved ? std::vector<Index>{*moved} : pinned_;
+        if (pins.empty()) return;
+        Vec3d centroid = Vec3d::Zero();
+        for (Index p : pins) centroid += cloth.x[p].cast<double>();
+        centroid /= static_cast<double>(pins.size());
+        offset = (std::get<Vec3d>(args.at("target")) - centroid).cast<Real>();
+    }
+    move(cloth, context.time, moved, offset, std::get<double>(args.at("duration")));
+}
 
+void Pins::move(Cloth& cloth, double time, std::optional<Index> vertex, const Vec3& offset,
+                double duration) {
     std::vector<Index> moved;
-    if (vertex < 0) {
+    if (!vertex) {
         moved = pinned_;
     } else {
-        const Index p = checkedVertex(cloth, vertex, "move");
+        const Index p = checkedVertex(cloth, *vertex, "move");
         if (!holds(p)) {
-            throw ParameterError(name() + ".move: vertex " + std::to_string(vertex) +
+            throw ParameterError(name() + ".move: vertex " + std::to_string(*vertex) +
                                  " is not pinned by " + name() + "; pin it first");
         }
         moved.push_back(p);
     }
-    if (moved.empty()) return;
-
-    // All moved pins travel together: by the offset, or so that their centroid (the vertex
-    // itself when there is one) lands on the target.
-    Vec3 displacement = std::get<Vec3d>(args.at("offset")).cast<Real>();
-    if (toTarget) {
-        Vec3d centroid = Vec3d::Zero();
-        for (Index p : moved) centroid += cloth.x[p].cast<double>();
-        centroid /= static_cast<double>(moved.size());
-        displacement = (std::get<Vec3d>(args.at("target")) - centroid).cast<Real>();
-    }
-
+    // All moved pins travel together, by the same offset.
     for (Index p : moved) {
         dropMotion(p);
         if (duration <= 0) {
-            cloth.x[p] += displacement;
+            cloth.x[p] += offset;
             cloth.v[p].setZero();
         } else {
-            motions_.push_back(Motion{p, cloth.x[p], displacement, context.time, duration});
+            motions_.push_back(Motion{p, cloth.x[p], offset, time, duration});
         }
+    }
+}
+
+void Pins::pinOnly(const std::vector<Index>& vertices) {
+    vertices_.assign(vertices.begin(), vertices.end());
+    select_ = Select::None;
+    params().touch();
+}
+
+void Pins::addOverlay(const Cloth& cloth, OverlayShapes& shapes) const {
+    const Vec3 pathColor(0.95f, 0.35f, 0.3f);
+    for (const Motion& m : motions_) {
+        const auto p = static_cast<std::size_t>(m.particle);
+        if (p < cloth.particleCount()) shapes.arrows.push_back({cloth.x[p], m.start + m.displacement, pathColor});
     }
 }
 
@@ -252,4 +274,4 @@ void Pins::project(const StepContext& context, Cloth& cloth) {
     });
 }
 
-}  // namespace weft
+}  // namespace weft::pins

@@ -3,15 +3,21 @@
 // move. The constraint pins the vertices it lists or selects when it attaches, and its
 // actions release them (the seed's key p), pin or unpin one vertex, and move pins along a
 // straight path (the seed's key m with the arrows).
+//
+// It takes the Pinning role, through which the editor's mouse and keys and `weft bench` pin,
+// free and move vertices (the actions call the same functions), and the Overlay role: the
+// path of each pin on the move.
 
 #include <weft/Cloth.h>
 #include <weft/Constraint.h>
+#include <weft/Overlay.h>
+#include <weft/Pinning.h>
 
 #include <vector>
 
-namespace weft {
+namespace weft::pins {
 
-class Pins final : public Constraint {
+class Pins final : public Constraint, public Pinning, public Overlay {
 public:
     // Grid vertex sets, named on the cloth's rows and columns (row 0 on top).
     enum class Select { None, TopCorners, TopRow, Corners };
@@ -29,6 +35,19 @@ public:
     const std::vector<Index>& pinned() const { return pinned_; }
     bool moving() const { return !motions_.empty(); }
 
+    // Pinning.
+    std::vector<Index> pinnedVertices() const override { return pinned_; }
+    bool holds(Index vertex) const override;
+    void pin(Cloth& cloth, Index vertex) override;
+    void unpin(Cloth& cloth, Index vertex) override;
+    void release(Cloth& cloth) override;
+    void move(Cloth& cloth, double time, std::optional<Index> vertex, const Vec3& offset,
+              double duration) override;
+    void pinOnly(const std::vector<Index>& vertices) override;
+
+    // Overlay: a line from each moving pin to where its move ends.
+    void addOverlay(const Cloth& cloth, OverlayShapes& shapes) const override;
+
 private:
     // One pinned particle travelling from `start` by `displacement` over `duration`
     // seconds of simulated time from `startTime`.
@@ -42,13 +61,10 @@ private:
 
     std::vector<Index> resolveVertices(const Cloth& cloth) const;
     Index checkedVertex(const Cloth& cloth, std::int64_t vertex, const std::string& what) const;
-    bool holds(Index particle) const;
     void dropMotion(Index particle);
 
-    void release(Cloth& cloth);
-    void pinVertex(Cloth& cloth, std::int64_t vertex);
-    void unpinVertex(Cloth& cloth, std::int64_t vertex);
-    void move(ActionContext& context, const ActionArgs& args);
+    // The `move` action: by an offset, or so that the moved pins' centroid reaches a target.
+    void moveAction(ActionContext& context, const ActionArgs& args);
 
     IntList vertices_;
     Select select_ = Select::None;
@@ -56,4 +72,4 @@ private:
     std::vector<Motion> motions_;
 };
 
-}  // namespace weft
+}  // namespace weft::pins

@@ -7,7 +7,7 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::Pins>("pins", "Pinned vertices (mass 0) that can be released, edited "
+    registrar.add<weft::pins::Pins>("pins", "Pinned vertices (mass 0) that can be released, edited "
                                       "and moved.");
 }
 

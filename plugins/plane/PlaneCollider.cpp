@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-namespace weft {
+namespace weft::plane {
 
 PlaneCollider::PlaneCollider() {
     params()
@@ -33,14 +33,11 @@ Real PlaneCollider::signedDistance(const Vec3& p) const {
     return static_cast<Real>(unitNormal().dot(p.cast<double>() - point_));
 }
 
-ColliderShape PlaneCollider::shape() const {
-    ColliderShape s;
+RenderMesh PlaneCollider::renderMesh() const {
     const double length = normal_.norm();
-    if (!(length > 0)) return s;  // nothing sensible to draw; attach() reports the error
-    s.kind = ColliderShape::Kind::Plane;
-    s.center = point_.cast<Real>();
-    s.normal = (normal_ / length).cast<Real>();
-    return s;
+    if (!(length > 0)) return {};  // nothing sensible to draw; attach() reports the error
+    constexpr Real kHalfSize = 1000;  // m
+    return planeRenderMesh(point_.cast<Real>(), (normal_ / length).cast<Real>(), kHalfSize);
 }
 
 void PlaneCollider::resolve(const StepContext& context, Cloth& cloth) {
@@ -67,4 +64,4 @@ void PlaneCollider::resolve(const StepContext& context, Cloth& cloth) {
     }
 }
 
-}  // namespace weft
+}  // namespace weft::plane

@@ -7,10 +7,11 @@
 #include <weft/Cloth.h>
 #include <weft/Collider.h>
 #include <weft/ContactResponse.h>
+#include <weft/Drawable.h>
 
-namespace weft {
+namespace weft::plane {
 
-class PlaneCollider final : public Collider {
+class PlaneCollider final : public Collider, public Drawable {
 public:
     PlaneCollider();
 
@@ -19,7 +20,10 @@ public:
     void resolve(const StepContext& context, Cloth& cloth) override;
     // n · (p - point), with n the normalised normal.
     Real signedDistance(const Vec3& p) const override;
-    ColliderShape shape() const override;
+    std::uint64_t renderRevision() const override { return params().revision(); }
+    // A square of 2 km around `point`, drawn as ground: far wider than any view of a cloth,
+    // whose grid fades out long before its edge.
+    RenderMesh renderMesh() const override;
 
     // The normalised normal; throws ParameterError for a zero normal.
     Vec3d unitNormal() const;
@@ -30,4 +34,4 @@ private:
     ContactResponse response_;
 };
 
-}  // namespace weft
+}  // namespace weft::plane

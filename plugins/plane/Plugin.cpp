@@ -7,7 +7,7 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::PlaneCollider>("plane", "An infinite plane: the seed's ground, or a "
+    registrar.add<weft::plane::PlaneCollider>("plane", "An infinite plane: the seed's ground, or a "
                                                 "contact with restitution and friction.");
 }
 

@@ -5,7 +5,7 @@
 namespace {
 
 void registerSemiImplicitEuler(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::SemiImplicitEuler>(
+    registrar.add<weft::semi_implicit_euler::SemiImplicitEuler>(
         "semi_implicit_euler",
         "Semi-implicit (symplectic) Euler with the seed's viscosity factor or a damping rate.");
 }

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace weft {
+namespace weft::semi_implicit_euler {
 
 SemiImplicitEuler::SemiImplicitEuler() : Integrator(0.00025, 0.1) {
     params().real("viscosity", viscosity_, 0.9998).range(0.0, 1.0).group("Damping")
@@ -56,4 +56,4 @@ void SemiImplicitEuler::step(const StepContext& context, Cloth& cloth) {
         kParticleLoopGrain);
 }
 
-}  // namespace weft
+}  // namespace weft::semi_implicit_euler

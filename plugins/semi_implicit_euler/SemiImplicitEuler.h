@@ -8,7 +8,7 @@
 
 #include <weft/Integrator.h>
 
-namespace weft {
+namespace weft::semi_implicit_euler {
 
 class SemiImplicitEuler : public Integrator {
 public:
@@ -21,4 +21,4 @@ private:
     double dampingRate_ = 0;
 };
 
-}  // namespace weft
+}  // namespace weft::semi_implicit_euler

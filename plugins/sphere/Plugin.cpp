@@ -7,7 +7,7 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::SphereCollider>("sphere", "A solid sphere: the seed's response, or a "
+    registrar.add<weft::sphere::SphereCollider>("sphere", "A solid sphere: the seed's response, or a "
                                                   "contact with restitution and friction.");
 }
 

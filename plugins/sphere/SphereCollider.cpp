@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-namespace weft {
+namespace weft::sphere {
 
 SphereCollider::SphereCollider() {
     params()
@@ -32,12 +32,9 @@ Real SphereCollider::signedDistance(const Vec3& p) const {
     return static_cast<Real>((p.cast<double>() - center_).norm() - radius_);
 }
 
-ColliderShape SphereCollider::shape() const {
-    ColliderShape s;
-    s.kind = ColliderShape::Kind::Sphere;
-    s.center = center_.cast<Real>();
-    s.radius = static_cast<Real>(radius_);
-    return s;
+RenderMesh SphereCollider::renderMesh() const {
+    if (!(radius_ > 0)) return {};  // nothing sensible to draw; attach() reports the error
+    return sphereRenderMesh(center_.cast<Real>(), static_cast<Real>(radius_));
 }
 
 void SphereCollider::resolve(const StepContext& context, Cloth& cloth) {
@@ -65,4 +62,4 @@ void SphereCollider::resolve(const StepContext& context, Cloth& cloth) {
     }
 }
 
-}  // namespace weft
+}  // namespace weft::sphere

@@ -7,10 +7,11 @@
 #include <weft/Cloth.h>
 #include <weft/Collider.h>
 #include <weft/ContactResponse.h>
+#include <weft/Drawable.h>
 
-namespace weft {
+namespace weft::sphere {
 
-class SphereCollider final : public Collider {
+class SphereCollider final : public Collider, public Drawable {
 public:
     SphereCollider();
 
@@ -19,7 +20,8 @@ public:
     void resolve(const StepContext& context, Cloth& cloth) override;
     // |p - center| - radius.
     Real signedDistance(const Vec3& p) const override;
-    ColliderShape shape() const override;
+    std::uint64_t renderRevision() const override { return params().revision(); }
+    RenderMesh renderMesh() const override;
 
 private:
     Vec3d center_;
@@ -27,4 +29,4 @@ private:
     ContactResponse response_;
 };
 
-}  // namespace weft
+}  // namespace weft::sphere

@@ -1,4 +1,4 @@
-weft_add_plugin(springs SpringForce.cpp SpringLayout.cpp SpringJacobians.cpp Plugin.cpp)
+weft_add_plugin(springs SpringForce.cpp SpringLayout.cpp Plugin.cpp)
 # std::sqrt without errno lets the spring loop use vector square roots; the results are the
 # same correctly rounded values (a squared length is never negative). No contraction into
 # fused multiply-adds, even where -march allows them: a spring's force is computed by vector

@@ -5,7 +5,7 @@
 namespace {
 
 void registerSprings(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::SpringForce>(
+    registrar.add<weft::springs::SpringForce>(
         "springs",
         "Damped Hooke springs of the cloth, with each spring's own k, c and rest length.");
 }

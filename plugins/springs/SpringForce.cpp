@@ -2,13 +2,14 @@
 
 #include <weft/Cloth.h>
 #include <weft/Parallel.h>
+#include <weft/SpringJacobians.h>
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 
-namespace weft {
+namespace weft::springs {
 
 namespace {
 
@@ -215,4 +216,10 @@ std::optional<double> SpringForce::potentialEnergy(const Cloth& cloth) const {
     return energy;
 }
 
-}  // namespace weft
+bool SpringForce::addJacobians(const StepContext& context, const Cloth& cloth,
+                               ForceJacobian& jacobian) const {
+    addSpringJacobians(cloth, stiffnessScale_, dampingScale_, context.threads, jacobian);
+    return true;
+}
+
+}  // namespace weft::springs

@@ -11,16 +11,20 @@
 // slots, in increasing spring order. Each value is written by one thread and summed in a
 // fixed order, so the forces are bit-identical for any thread count, and identical to adding
 // f and -f spring after spring in one loop.
+//
+// It takes the SpringSource role: a solver that treats the springs as constraints (xpbd)
+// finds them, and the two scales, through it.
 
 #include "SpringLayout.h"
 
 #include <weft/Force.h>
+#include <weft/SpringSource.h>
 
 #include <vector>
 
-namespace weft {
+namespace weft::springs {
 
-class SpringForce : public Force {
+class SpringForce : public Force, public SpringSource {
 public:
     SpringForce();
 
@@ -28,9 +32,12 @@ public:
     void addForces(const StepContext& context, Cloth& cloth) override;
     // Sum of 1/2 k (l - L0)^2 with the scaled stiffness, J.
     std::optional<double> potentialEnergy(const Cloth& cloth) const override;
-    // One pair block per spring (SpringJacobians.cpp).
+    // One pair block per spring (weft/SpringJacobians.h).
     bool addJacobians(const StepContext& context, const Cloth& cloth,
                       ForceJacobian& jacobian) const override;
+
+    double stiffnessScale() const override { return stiffnessScale_; }
+    double dampingScale() const override { return dampingScale_; }
 
     // Four single-precision lanes; arithmetic on them is lane by lane, the same additions
     // and subtractions as on three scalars.
@@ -48,4 +55,4 @@ private:
     std::vector<Lanes> slots_;  // each spring end's force, as SpringLayout places them
 };
 
-}  // namespace weft
+}  // namespace weft::springs

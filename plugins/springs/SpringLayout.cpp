@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-namespace weft {
+namespace weft::springs {
 
 void SpringLayout::update(const Cloth& cloth, int parts) {
     if (built_ && parts_ == parts && particles_ == cloth.particleCount() &&
@@ -116,4 +116,4 @@ void SpringLayout::build(const Cloth& cloth, int parts) {
     revision_ = springs.topologyRevision();
 }
 
-}  // namespace weft
+}  // namespace weft::springs

@@ -23,7 +23,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace weft {
+namespace weft::springs {
 
 class SpringLayout {
 public:
@@ -90,4 +90,4 @@ private:
     std::uint64_t revision_ = 0;
 };
 
-}  // namespace weft
+}  // namespace weft::springs

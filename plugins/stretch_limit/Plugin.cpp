@@ -7,7 +7,7 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::StretchLimit>("stretch_limit", "Shortens springs stretched past a maximum "
+    registrar.add<weft::stretch_limit::StretchLimit>("stretch_limit", "Shortens springs stretched past a maximum "
                                                        "strain after every substep (Provot 1995).");
 }
 

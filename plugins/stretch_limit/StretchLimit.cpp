@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace weft {
+namespace weft::stretch_limit {
 
 StretchLimit::StretchLimit() {
     params().real("max_strain", maxStrain_, 0.1).range(0.0, 10.0).group("Stretch limit")
@@ -51,4 +51,4 @@ void StretchLimit::project(const StepContext& context, Cloth& cloth) {
     }
 }
 
-}  // namespace weft
+}  // namespace weft::stretch_limit

@@ -18,7 +18,7 @@
 #include <weft/Cloth.h>
 #include <weft/Constraint.h>
 
-namespace weft {
+namespace weft::stretch_limit {
 
 class StretchLimit final : public Constraint {
 public:
@@ -38,4 +38,4 @@ private:
     int lastSweeps_ = 0;
 };
 
-}  // namespace weft
+}  // namespace weft::stretch_limit

@@ -7,7 +7,7 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::Tearing>("tearing", "Removes springs stretched past a ratio of their rest "
+    registrar.add<weft::tearing::Tearing>("tearing", "Removes springs stretched past a ratio of their rest "
                                             "length, and the triangles along them.");
 }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-namespace weft {
+namespace weft::tearing {
 
 Tearing::Tearing() {
     params()
@@ -56,4 +56,4 @@ void Tearing::postStep(const StepContext&, Cloth& cloth) {
     }
 }
 
-}  // namespace weft
+}  // namespace weft::tearing

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-namespace weft {
+namespace weft::tearing {
 
 class Tearing final : public Constraint {
 public:
@@ -32,4 +32,4 @@ private:
     std::vector<std::pair<Index, Index>> torn_;  // endpoints, smaller first; reused each step
 };
 
-}  // namespace weft
+}  // namespace weft::tearing

@@ -53,13 +53,9 @@ Real BoxCollider::signedDistance(const Vec3& p) const {
     return static_cast<Real>(outside + inside);
 }
 
-weft::ColliderShape BoxCollider::shape() const {
-    weft::ColliderShape s;
-    if (!(halfExtents_.minCoeff() > 0)) return s;  // attach() reports it; nothing to draw
-    s.kind = weft::ColliderShape::Kind::Box;
-    s.center = center_.cast<Real>();
-    s.halfExtents = halfExtents_.cast<Real>();
-    return s;
+weft::RenderMesh BoxCollider::renderMesh() const {
+    if (!(halfExtents_.minCoeff() > 0)) return {};  // attach() reports it; nothing to draw
+    return weft::boxRenderMesh(center_.cast<Real>(), halfExtents_.cast<Real>());
 }
 
 void BoxCollider::resolve(const weft::StepContext& context, weft::Cloth& cloth) {

@@ -11,13 +11,16 @@
 //
 // A particle that moves more than half the box's smallest size in one substep can come out
 // on the far side: keep boxes thicker than a substep's travel.
+//
+// Besides its kind it takes one role, Drawable: the editor draws it from its render mesh.
 
 #include <weft/Collider.h>
 #include <weft/ContactResponse.h>
+#include <weft/Drawable.h>
 
 namespace tutorial {
 
-class BoxCollider final : public weft::Collider {
+class BoxCollider final : public weft::Collider, public weft::Drawable {
 public:
     BoxCollider();
 
@@ -26,7 +29,9 @@ public:
     void resolve(const weft::StepContext& context, weft::Cloth& cloth) override;
     // Exact distance to the box surface, negative inside.
     weft::Real signedDistance(const weft::Vec3& p) const override;
-    weft::ColliderShape shape() const override;
+    // Drawable: the shape changes only with the parameters (the `move` action sets center).
+    std::uint64_t renderRevision() const override { return params().revision(); }
+    weft::RenderMesh renderMesh() const override;
 
 private:
     void checkHalfExtents() const;

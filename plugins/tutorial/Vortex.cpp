@@ -83,4 +83,27 @@ void Vortex::addForces(const weft::StepContext&, weft::Cloth& cloth) {
     }
 }
 
+void Vortex::addOverlay(const weft::Cloth&, weft::OverlayShapes& shapes) const {
+    const double length = axis_.norm();
+    if (!(length > 0)) return;  // attach() reports it; nothing to draw
+    const Vec3 a = (axis_ / length).cast<Real>();
+    const Vec3 c = center_.cast<Real>();
+    const Real R = static_cast<Real>(radius_);
+    const Vec3 axisColor(0.95f, 0.75f, 0.2f), turnColor(0.95f, 0.55f, 0.15f);
+    shapes.arrows.push_back({c - 2 * R * a, c + 2 * R * a, axisColor});
+
+    // Eight arrows around the core radius, each along the force's direction there
+    // (a × q for a positive strength, the other way for a negative one).
+    const Vec3 u = a.unitOrthogonal(), w = a.cross(u);
+    const Real turn = strength_ < 0 ? Real(-1) : Real(1);
+    constexpr int kArrows = 8;
+    const Real step = Real(2 * 3.14159265358979) / kArrows;
+    for (int k = 0; k < kArrows; ++k) {
+        const Real angle = step * Real(k);
+        const Vec3 q = R * (std::cos(angle) * u + std::sin(angle) * w);
+        const Vec3 along = turn * a.cross(q).normalized() * (Real(0.6) * step * R);
+        shapes.arrows.push_back({c + q, c + q + along, turnColor});
+    }
+}
+
 }  // namespace tutorial

@@ -13,12 +13,16 @@
 // pull towards the axis of the same size, as in a draining vortex. Like the seed's wind it
 // is the same force on a particle whatever its mass; on the axis itself (rho = 0) there is
 // no direction to turn, and no force.
+//
+// Besides its kind it takes one role, Overlay: the editor draws its axis and, around the
+// core radius, arrows turning the way the air does.
 
 #include <weft/Force.h>
+#include <weft/Overlay.h>
 
 namespace tutorial {
 
-class Vortex final : public weft::Force {
+class Vortex final : public weft::Force, public weft::Overlay {
 public:
     enum class Profile { Rankine, Solid, Constant };
 
@@ -27,6 +31,7 @@ public:
     // Refuses a zero axis (a ParameterError naming NAME.axis).
     void attach(weft::Cloth& cloth) override;
     void addForces(const weft::StepContext& context, weft::Cloth& cloth) override;
+    void addOverlay(const weft::Cloth& cloth, weft::OverlayShapes& shapes) const override;
 
 private:
     weft::Vec3d unitAxis() const;

@@ -5,7 +5,7 @@
 namespace {
 
 void registerWind(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::Wind>(
+    registrar.add<weft::wind::Wind>(
         "wind", "Uniform force on every free particle, with an optional sinusoidal gust.");
 }
 

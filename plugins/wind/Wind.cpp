@@ -2,10 +2,11 @@
 
 #include <weft/Cloth.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace weft {
+namespace weft::wind {
 
 Wind::Wind() {
     params().vec3("force", force_, Vec3d(0.002, 0, 0.0008)).unit("N").group("Wind")
@@ -34,4 +35,17 @@ void Wind::addForces(const StepContext& context, Cloth& cloth) {
         if (invMass[p] > Real(0)) force[p] += f;
 }
 
-}  // namespace weft
+void Wind::addOverlay(const Cloth& cloth, OverlayShapes& shapes) const {
+    const double strength = force_.norm();
+    if (!(strength > 0) || cloth.particleCount() == 0) return;
+    // The force is newtons per particle, far too small to draw to scale: the arrow shows its
+    // direction, half the cloth's size long, from above the cloth's middle.
+    Eigen::AlignedBox<Real, 3> box;
+    for (const Vec3& x : cloth.x) box.extend(x);
+    const Real size = std::max(box.diagonal().norm(), Real(0.1));
+    const Vec3 direction = (force_ / strength).cast<Real>();
+    const Vec3 from = box.center() + Vec3(0, Real(0.6) * size, 0) - Real(0.25) * size * direction;
+    shapes.arrows.push_back({from, from + Real(0.5) * size * direction, Vec3(0.4f, 0.75f, 0.95f)});
+}
+
+}  // namespace weft::wind

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-namespace weft {
+namespace weft::xpbd {
 
 namespace {
 
@@ -135,4 +135,4 @@ void ChainSolver::solve(const Real* compliance, const Real* damping, const Real*
     displace(m, w, nz, rhs, mz);
 }
 
-}  // namespace weft
+}  // namespace weft::xpbd

@@ -20,7 +20,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace weft {
+namespace weft::xpbd {
 
 class ChainSolver {
 public:
@@ -47,4 +47,4 @@ private:
     std::vector<Real> spring_[7];    // direction x, y, z; lower, diagonal, upper, right side
 };
 
-}  // namespace weft
+}  // namespace weft::xpbd

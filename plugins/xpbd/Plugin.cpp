@@ -7,7 +7,7 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::Xpbd>(
+    registrar.add<weft::xpbd::Xpbd>(
         "xpbd", "Extended position-based dynamics with small steps: the cloth's springs as "
                 "compliant distance constraints, in place of the springs force (which it does "
                 "not apply; its scales still count), stable and stiff at 60 Hz.");

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <deque>
 
-namespace weft {
+namespace weft::xpbd {
 
 namespace {
 
@@ -177,4 +177,4 @@ void SpringChains::build(const Cloth& cloth) {
     }
 }
 
-}  // namespace weft
+}  // namespace weft::xpbd

@@ -21,7 +21,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace weft {
+namespace weft::xpbd {
 
 class SpringChains {
 public:
@@ -61,4 +61,4 @@ private:
     std::size_t chains_ = 0;
 };
 
-}  // namespace weft
+}  // namespace weft::xpbd

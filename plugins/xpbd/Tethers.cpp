@@ -10,7 +10,7 @@
 #include <queue>
 #include <tuple>
 
-namespace weft {
+namespace weft::xpbd {
 
 namespace {
 
@@ -192,4 +192,4 @@ void Tethers::project(Cloth& cloth, int threads) {
     }, 2048);
 }
 
-}  // namespace weft
+}  // namespace weft::xpbd

@@ -23,7 +23,7 @@
 #include <utility>
 #include <vector>
 
-namespace weft {
+namespace weft::xpbd {
 
 class Tethers {
 public:
@@ -62,4 +62,4 @@ private:
     std::vector<Axis> axes_;  // per pair, as of the current projection
 };
 
-}  // namespace weft
+}  // namespace weft::xpbd

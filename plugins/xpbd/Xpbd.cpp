@@ -1,21 +1,19 @@
 #include "Xpbd.h"
 
-#include <weft/Collider.h>
-#include <weft/Constraint.h>
 #include <weft/Force.h>
 #include <weft/Parallel.h>
+#include <weft/Roles.h>
+#include <weft/SpringSource.h>
 
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <string>
 
-namespace weft {
+namespace weft::xpbd {
 
 namespace {
 
-// The force that xpbd replaces by its distance constraints.
-constexpr const char* kSpringsType = "springs";
 constexpr std::size_t L = SpringChains::kLanes;
 // Parts no smaller than this many particles, or batches of chains: waking a thread costs
 // about as much as a few thousand cheap particle updates, and a substep has a dozen loops.
@@ -143,14 +141,14 @@ void Xpbd::projectSprings(const StepContext& context, Cloth& cloth) {
 }
 
 void Xpbd::step(const StepContext& context, Cloth& cloth) {
-    // The springs force is replaced by the constraints, with its scales; every other force
-    // is applied as it is.
+    // The spring sources are replaced by the constraints, with their scales; every other
+    // force is applied as it is.
     forces_.clear();
     double stiffnessScale = 0, dampingScale = 0;
     for (Force* force : context.forces) {
-        if (force->type() == kSpringsType) {
-            stiffnessScale += force->params().getReal("stiffness_scale");
-            dampingScale += force->params().getReal("damping_scale");
+        if (const SpringSource* springs = roleOf<SpringSource>(*force)) {
+            stiffnessScale += springs->stiffnessScale();
+            dampingScale += springs->dampingScale();
         } else {
             forces_.push_back(force);
         }
@@ -184,7 +182,7 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     for (int it = 0; it < iterations_; ++it) {
         if (useTethers_) tethers_.project(cloth, context.threads);
         projectSprings(context, cloth);
-        for (Constraint* constraint : context.constraints) constraint->project(context, cloth);
+        context.projectConstraints(cloth);
     }
 
     // In double: exp(-r h) differs from 1 by less than float epsilon for small substeps.
@@ -195,7 +193,7 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
             if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
     }, kParticleGrain);
 
-    for (Collider* collider : context.colliders) collider->resolve(context, cloth);
+    context.resolveCollisions(cloth);
 }
 
-}  // namespace weft
+}  // namespace weft::xpbd

@@ -9,15 +9,17 @@
 //     Tethers.h), every spring of the cloth is satisfied as a distance constraint
 //     C = |xj - xi| - L0 with compliance alpha = 1 / k and the spring's damping, a whole
 //     chain of springs at a time (SpringChains.h, ChainSolver.h), then the constraints'
-//     project() runs (pins move their particles, stretch limits);
+//     project() runs (pins move their particles, stretch limits), through the step
+//     context's guarded StepContext::projectConstraints;
 //  3. velocities follow from the positions, v = (x - x_prev) / h, times exp(-damping_rate h);
 //  4. the colliders resolve contacts on the new positions and velocities (they need both:
-//     their response sets velocities, which step 3 would otherwise overwrite).
+//     their response sets velocities, which step 3 would otherwise overwrite), through
+//     StepContext::resolveCollisions, so the Simulation does not run them again.
 //
-// The springs are constraints here, not forces: xpbd skips every force of type `springs`
-// and applies its stiffness_scale and damping_scale to the constraints instead (a scene
-// without an enabled `springs` force has no distance constraints). Because the integrator
-// runs the constraints and colliders itself, resolvesConstraints() is true.
+// The springs are constraints here, not forces: xpbd skips every force that takes the
+// SpringSource role (the standard `springs`, or a third-party one) and applies its stiffness
+// and damping scales to the constraints instead (a scene without an enabled spring source
+// has no distance constraints).
 //
 // With compliance alpha = 1 / k a constraint acts as a spring of stiffness k whatever the
 // step and the iteration count (a hanging chain settles at its springs' statics); its
@@ -35,14 +37,13 @@
 #include "Tethers.h"
 
 #include <weft/Cloth.h>
+#include <weft/Force.h>
 #include <weft/Integrator.h>
 
 #include <cstdint>
 #include <vector>
 
-namespace weft {
-
-class Force;
+namespace weft::xpbd {
 
 class Xpbd final : public Integrator {
 public:
@@ -50,7 +51,6 @@ public:
 
     void attach(Cloth& cloth) override;
     void step(const StepContext& context, Cloth& cloth) override;
-    bool resolvesConstraints() const override { return true; }
 
 private:
     // Rebuilds the chains when the springs' topology changed, and gathers their constants
@@ -77,4 +77,4 @@ private:
     std::vector<Force*> forces_;     // the forces applied as forces (all but springs)
 };
 
-}  // namespace weft
+}  // namespace weft::xpbd

@@ -175,6 +175,43 @@ private slots:
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("no preset to run"), qPrintable(r.err));
     }
+
+    // A third-party plugin's pins (`clamps`) and springs (`tendons`) are found through their
+    // roles: drape-N pins its corners through the clamps, and xpbd solves the tendons as its
+    // constraints. The same drape with the standard pins and springs gives the same
+    // strains to the last printed digit, on 1 and 2 threads.
+    void thirdPartyRolesBenchLikeTheStandardOnes() {
+        QFile source(sourcePreset("drape_xpbd.yaml"));
+        QVERIFY(source.open(QIODevice::ReadOnly));
+        const QString standard = QString::fromUtf8(source.readAll());
+        QVERIFY(standard.contains("{type: pins, vertices: [0, 63]}") && standard.contains("{type: springs}"));
+        QString thirdParty = standard;
+        thirdParty.replace("{type: pins, vertices: [0, 63]}", "{type: clamps}");
+        thirdParty.replace("{type: springs}", "{type: tendons}");
+        const auto bench = [](const QString& preset) {
+            QTemporaryDir dir;
+            QFile file(dir.filePath("drape_xpbd.yaml"));
+            if (!file.open(QIODevice::WriteOnly)) return QList<Line>{};
+            file.write(preset.toUtf8());
+            file.close();
+            const auto r = runCli({"bench", "--plugin-dir", QString(WEFT_TEST_PLUGIN_DIR) + "/third_party",
+                                   "--presets", dir.path(), "--sizes", "16", "--seconds", "0.5", "--repeat", "1"});
+            if (r.exitCode != 0) qWarning("%s", qPrintable(r.err));
+            return benchLines(r.out);
+        };
+        const QList<Line> expected = bench(standard), seen = bench(thirdParty);
+        QCOMPARE(expected.size(), 2);
+        QCOMPARE(seen.size(), 2);
+        for (int k = 0; k < 2; ++k) {
+            QCOMPARE(seen[k].threads, expected[k].threads);
+            QCOMPARE(seen[k].springs, expected[k].springs);
+            QCOMPARE(seen[k].steps, expected[k].steps);
+            QCOMPARE(seen[k].maxStrain, expected[k].maxStrain);
+            QCOMPARE(seen[k].meanStrain, expected[k].meanStrain);
+            // A drape held at its corners: strained, not fallen away unstrained.
+            QVERIFY(seen[k].max > 1e-5 && seen[k].max < 0.05);
+        }
+    }
 };
 
 QTEST_GUILESS_MAIN(TestBench)

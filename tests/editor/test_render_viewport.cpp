@@ -1,7 +1,9 @@
 // The viewport drawn for real (OpenGL under a virtual X display): the cloth where its
 // particles project and the background elsewhere, wireframe, heat map, two-sided lighting,
 // the scene's texture the right way up and a missing one tolerated; and the mouse and keys
-// that grab particles and move pins.
+// that grab particles and move pins. The pins and the colliders are those of the standard
+// plugins and those of a third-party plugin (tests/fakeplugins/fake_third_party.cpp) that
+// takes the same roles under other names: both are pinned, dragged, moved and drawn alike.
 //
 // Setting WEFT_RENDER_DUMP_DIR saves every grabbed image there, to look at.
 
@@ -10,6 +12,9 @@
 #include "GLDriverResidency.h"
 #include "TestSupport.h"
 #include "Viewport.h"
+
+#include <weft/Pinning.h>
+#include <weft/Roles.h>
 
 #include <QApplication>
 #include <QDir>
@@ -116,6 +121,39 @@ struct Fixture {
 
 QString smallScene() { return QString::fromStdString(test::dataPath("scenes/cli_small.yaml")); }
 
+// cli_small.yaml with its own text replaced (`from` by `to`), written to `dir`.
+QString variantOf(const QString& scene, const QTemporaryDir& dir, const QString& from, const QString& to) {
+    QFile source(scene);
+    if (!source.open(QIODevice::ReadOnly)) return {};
+    QString text = QString::fromUtf8(source.readAll());
+    if (!text.contains(from)) return {};
+    text.replace(from, to);
+    const QString path = dir.filePath("variant.yaml");
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly)) return {};
+    out.write(text.toUtf8());
+    return path;
+}
+
+// The pins of the small scene: the standard `pins`, or the third-party `clamps`.
+void pinsRows() {
+    QTest::addColumn<QString>("pins");
+    QTest::newRow("standard pins") << QString("{type: pins, vertices: [0, 4]}");
+    QTest::newRow("third-party clamps") << QString("{type: clamps, held: [0, 4]}");
+}
+
+// The small scene with those pins; empty on failure.
+QString sceneWithPins(const QTemporaryDir& dir, const QString& pins) {
+    return variantOf(smallScene(), dir, "{type: pins, vertices: [0, 4]}", pins);
+}
+
+// The constraint that holds vertex p, through its role.
+bool pinsHold(EditorDocument& document, Index p) {
+    for (const WithRole<Pinning>& pins : document.pinningComponents())
+        if (document.controller().locked([&] { return pins.role->holds(p); })) return true;
+    return false;
+}
+
 // Points inside quads of the grid, away from its edges and its pinned corners.
 std::vector<Vec3> interiorPoints() {
     return {gridPoint(1.5f, 1.5f), gridPoint(2.5f, 2.0f), gridPoint(3.5f, 2.5f),
@@ -127,6 +165,10 @@ std::vector<Vec3> interiorPoints() {
 class TestRenderViewport : public QObject {
     Q_OBJECT
 private Q_SLOTS:
+    void initTestCase() {
+        test::plugins().loadDirectories({std::string(WEFT_TEST_PLUGIN_DIR) + "/third_party"});
+        QVERIFY(test::plugins().find("clamps") && test::plugins().find("disc"));
+    }
     void cleanupTestCase() { test::keepGLDriverLoaded(); }
 
     void smoothNormalsAreAreaWeighted() {
@@ -272,9 +314,12 @@ private Q_SLOTS:
         QCOMPARE(missing.grab("missing-texture"), expected);
     }
 
+    void ctrlClickTogglesAPin_data() { pinsRows(); }
     void ctrlClickTogglesAPin() {
+        QFETCH(QString, pins);
+        QTemporaryDir dir;
         Fixture f;
-        QVERIFY(f.open(smallScene()));
+        QVERIFY(f.open(sceneWithPins(dir, pins)));
         f.grab("before-pin");
         const Index p = 12;  // row 2, column 2
         const QPointF at = f.pixelOf(f.position(p));
@@ -285,10 +330,20 @@ private Q_SLOTS:
         send(*f.view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton,
              Qt::ControlModifier);
         QVERIFY(f.isPinned(p));
+        QVERIFY(pinsHold(f.document, p));
         QCOMPARE(f.document.undoStack().count(), commands + 1);
         f.document.undoStack().undo();
         QVERIFY(!f.isPinned(p));
+        QVERIFY(!pinsHold(f.document, p));
         f.document.undoStack().redo();
+        QVERIFY(f.isPinned(p));
+        // Ctrl+click on a pin frees it through the component that holds it, undoably.
+        send(*f.view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton,
+             Qt::ControlModifier);
+        send(*f.view, QEvent::MouseButtonRelease, at, Qt::LeftButton, Qt::NoButton,
+             Qt::ControlModifier);
+        QVERIFY(!f.isPinned(p));
+        f.document.undoStack().undo();
         QVERIFY(f.isPinned(p));
         // A click 20 pixels from every particle pins nothing more. The particles are some
         // 45 pixels apart: the middle of a quad is that far from its corners.
@@ -301,9 +356,65 @@ private Q_SLOTS:
         QCOMPARE(f.document.undoStack().count(), after);
     }
 
-    void aDraggedParticleFollowsTheMouseOnTheCameraPlane() {
+    // A collider is drawn from its render mesh wherever it projects, whichever plugin it
+    // comes from (the standard sphere, the third-party disc), and hidden with the colliders'
+    // toggle; an overlay (the disc's normal) is drawn over the scene in its colour.
+    void collidersAreDrawnFromTheirRenderMeshes_data() {
+        QTest::addColumn<QString>("collider");
+        QTest::addColumn<bool>("overlay");
+        QTest::newRow("standard sphere")
+            << QString("{type: sphere, center: [0, -1.4, 0], radius: 0.25}") << false;
+        QTest::newRow("third-party disc")
+            << QString("{type: disc, centre: [0, -1.4, 0], radius: 0.25}") << true;
+    }
+    void collidersAreDrawnFromTheirRenderMeshes() {
+        QFETCH(QString, collider);
+        QFETCH(bool, overlay);
+        QTemporaryDir dir;
         Fixture f;
-        QVERIFY(f.open(smallScene()));
+        QVERIFY(f.open(variantOf(smallScene(), dir, "constraints:", "colliders:\n  - " + collider +
+                                                                       "\nconstraints:")));
+        // Seen from above and in front, so that the disc's top faces the eye.
+        f.view->camera().setAngles(0, 0.5f);
+        f.view->camera().setTarget(Vec3(0, -0.9f, 0));
+        f.view->camera().setDistance(3);
+        f.view->update();
+        const Vec3 centre(0, -1.4f, 0);
+        const QImage drawn = f.grab("collider");
+        const QColor background = toColor(f.view->options().backgroundColor);
+        QVERIFY2(colorDistance(f.colorAt(drawn, centre), background) > 30,
+                 describe(f.colorAt(drawn, centre)));
+        // Beside it, the background.
+        QVERIFY2(colorDistance(f.colorAt(drawn, centre + Vec3(0.6f, 0, 0)), background) < 8,
+                 describe(f.colorAt(drawn, centre + Vec3(0.6f, 0, 0))));
+        f.view->options().colliders = false;
+        f.view->options().overlays = false;
+        f.view->update();
+        const QImage hidden = f.grab("collider-hidden");
+        QVERIFY2(colorDistance(f.colorAt(hidden, centre), background) < 8,
+                 describe(f.colorAt(hidden, centre)));
+        if (!overlay) return;
+        // The arrow from the centre up by the radius, green: look for its colour around the
+        // middle of its shaft (a one-pixel line).
+        f.view->options().overlays = true;
+        f.view->update();
+        const QImage arrow = f.grab("overlay");
+        const QPointF middle = f.pixelOf(centre + Vec3(0, 0.12f, 0)) * f.view->devicePixelRatioF();
+        int green = 0;
+        for (int dy = -3; dy <= 3; ++dy)
+            for (int dx = -3; dx <= 3; ++dx) {
+                const QColor c = arrow.pixelColor(int(middle.x()) + dx, int(middle.y()) + dy);
+                if (c.green() > c.red() + 60 && c.green() > c.blue() + 60) ++green;
+            }
+        QVERIFY2(green > 0, "no green overlay pixel near the arrow");
+    }
+
+    void aDraggedParticleFollowsTheMouseOnTheCameraPlane_data() { pinsRows(); }
+    void aDraggedParticleFollowsTheMouseOnTheCameraPlane() {
+        QFETCH(QString, pins);
+        QTemporaryDir dir;
+        Fixture f;
+        QVERIFY(f.open(sceneWithPins(dir, pins)));
         f.grab("before-drag");
         QSignalSpy status(f.view.get(), &Viewport::statusMessage);
         const Index p = 27;  // bottom row, middle
@@ -337,10 +448,7 @@ private Q_SLOTS:
         send(*f.view, QEvent::MouseButtonRelease, from + QPointF(-30, 0), Qt::LeftButton,
              Qt::NoButton);
         QVERIFY(f.isPinned(q));
-        const IntList vertices = f.document.controller().locked([&] {
-            return f.document.scene().find("pins")->params().getIntList("vertices");
-        });
-        QVERIFY(std::find(vertices.begin(), vertices.end(), q) != vertices.end());
+        QVERIFY(pinsHold(f.document, q));
     }
 
     void leftDragOnEmptySpaceOrbits() {
@@ -356,9 +464,12 @@ private Q_SLOTS:
         QCOMPARE(f.view->camera().distance(), distance);
     }
 
+    void theReportsKeysMoveAndReleaseThePins_data() { pinsRows(); }
     void theReportsKeysMoveAndReleaseThePins() {
+        QFETCH(QString, pins);
+        QTemporaryDir dir;
         Fixture f;
-        QVERIFY(f.open(smallScene()));
+        QVERIFY(f.open(sceneWithPins(dir, pins)));
         f.grab("before-keys");
         const Vec3 x0 = f.position(0), x4 = f.position(4);
         // M cycles through the pins in index order.

@@ -23,3 +23,7 @@ foreach(version 1 2 3)
   weft_add_plugin(fake_reloadable_v${version} fake_reloadable.cpp)
   target_compile_definitions(fake_reloadable_v${version} PRIVATE FAKE_VERSION=${version})
 endforeach()
+# A third-party plugin whose components take the standard roles under other names (the role
+# tests of the editor, weft bench and the solvers), in a folder of its own.
+set(WEFT_PLUGIN_OUTPUT_DIRECTORY ${WEFT_TEST_PLUGIN_DIR}/third_party)
+weft_add_plugin(fake_third_party fake_third_party.cpp)

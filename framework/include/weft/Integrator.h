@@ -1,7 +1,8 @@
 #pragma once
 // An integrator advances positions and velocities by one substep. Every integrator has a
 // time step `dt` and a number of `substeps` (each of dt / substeps); the Simulation reads
-// both and runs constraints and colliders after each substep.
+// both and, after each substep, runs the constraints and colliders that the integrator did
+// not run itself (StepContext::projectConstraints, resolveCollisions).
 
 #include <weft/Component.h>
 #include <weft/StepContext.h>
@@ -16,12 +17,10 @@ public:
     double timeStep() const { return dt_; }
     int substeps() const { return substeps_; }
 
-    // Advances the cloth by context.dt, evaluating forces through context.computeForces.
+    // Advances the cloth by context.dt, evaluating forces through context.computeForces. A
+    // position based solver runs context.projectConstraints and context.resolveCollisions
+    // inside its iterations; any other leaves them to the Simulation.
     virtual void step(const StepContext& context, Cloth& cloth) = 0;
-
-    // True when step() itself runs the constraints' project() and the colliders (position
-    // based solvers do so inside their iterations); the Simulation then skips them.
-    virtual bool resolvesConstraints() const { return false; }
 
 protected:
     // Declares `dt` (default defaultDt, at most maxDt) and `substeps` (default

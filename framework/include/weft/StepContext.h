@@ -12,6 +12,7 @@ struct Cloth;
 class Force;
 class Collider;
 class Constraint;
+class Component;
 
 struct StepContext {
     double time = 0;          // simulated seconds at the start of this substep
@@ -25,9 +26,28 @@ struct StepContext {
     std::span<Collider* const> colliders;
     std::span<Constraint* const> constraints;
 
+    // The stages of a substep that an integrator runs, each guarded: an exception from a
+    // component, or a non-finite force, becomes a SimulationError naming the component, the
+    // call and the step, whichever integrator made the call.
+    //
     // Clears cloth.force and cloth.acceleration, then lets every force accumulate into them.
     // Integrators call this as often as their method needs.
     void computeForces(Cloth& cloth) const;
+    // Every constraint's project(), in scene order. The Simulation runs this and
+    // resolveCollisions() after the integrator's step(); a solver that needs them inside its
+    // iterations (position based dynamics) calls them itself, and the Simulation then leaves
+    // out what the solver ran in that substep.
+    void projectConstraints(Cloth& cloth) const;
+    // Every collider's resolve(), in scene order.
+    void resolveCollisions(Cloth& cloth) const;
+
+    // What ran in this substep, for the Simulation's order and its failure messages.
+    struct Trace {
+        bool projected = false;  // projectConstraints() ran
+        bool resolved = false;   // resolveCollisions() ran
+        const Component* last = nullptr;  // the last constraint or collider called
+    };
+    Trace* trace = nullptr;  // set by the Simulation; may be null (a test driving one stage)
 };
 
 }  // namespace weft

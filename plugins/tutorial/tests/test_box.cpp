@@ -10,8 +10,10 @@
 
 #include <weft/Cloth.h>
 #include <weft/Collider.h>
+#include <weft/Drawable.h>
 #include <weft/Force.h>
 #include <weft/Integrator.h>
+#include <weft/Roles.h>
 #include <weft/Scene.h>
 #include <weft/SceneIO.h>
 #include <weft/Simulation.h>
@@ -104,10 +106,27 @@ private slots:
         QCOMPARE(params.getVec3("half_extents"), Vec3d(0.5, 0.5, 0.5));
         QCOMPARE(params.getString("response"), std::string("seed"));
         QCOMPARE(params.getReal("mu"), 0.3);
-        const ColliderShape shape = handBox()->shape();
-        QCOMPARE(shape.kind, ColliderShape::Kind::Box);
-        QCOMPARE(shape.center, Vec3(1, 0, 0));
-        QCOMPARE(shape.halfExtents, Vec3(1, 0.5f, 2));
+        // Drawn as itself (the Drawable role): every vertex on the box's surface (its signed
+        // distance 0), normals outward, and the area 8 (hx hy + hy hz + hz hx) = 28 m^2.
+        const auto hand = handBox();
+        const Drawable* drawable = roleOf<Drawable>(*hand);
+        QVERIFY(drawable);
+        const RenderMesh mesh = drawable->renderMesh();
+        QCOMPARE(mesh.surface, RenderMesh::Surface::Solid);
+        double area = 0;
+        for (const auto& t : mesh.triangles) {
+            const Vec3& a = mesh.positions[t[0]];
+            const Vec3 w = (mesh.positions[t[1]] - a).cross(mesh.positions[t[2]] - a);
+            area += 0.5 * double(w.norm());
+            // Counter-clockwise seen from outside: the winding agrees with the normal.
+            QVERIFY(w.dot(mesh.normals[t[0]]) > 0);
+        }
+        QVERIFY(std::abs(area - 28) < 1e-4);
+        for (std::size_t k = 0; k < mesh.positions.size(); ++k) {
+            const Vec3& p = mesh.positions[k];
+            QVERIFY(std::abs(hand->signedDistance(p)) < 1e-6f);
+            QVERIFY(hand->signedDistance(p + 0.01f * mesh.normals[k]) > 0);
+        }
         QVERIFY(box->findAction("move"));
     }
 
@@ -193,7 +212,13 @@ private slots:
         QCOMPARE(box->params().getVec3("center"), Vec3d(1, 1, 0));
         QVERIFY(box->params().revision() > revision);
         QCOMPARE(box->signedDistance(Vec3(1, 2, 0)), Real(0.5));  // the top is now at y = 1.5
-        QCOMPARE(box->shape().center, Vec3(1, 1, 0));
+        // The editor draws the box where it now is: its mesh's centre moved with it.
+        const Drawable* drawable = roleOf<Drawable>(*box);
+        QVERIFY(drawable->renderRevision() > revision);
+        Vec3 centre = Vec3::Zero();
+        const RenderMesh mesh = drawable->renderMesh();
+        for (const Vec3& p : mesh.positions) centre += p / Real(mesh.positions.size());
+        QVERIFY((centre - Vec3(1, 1, 0)).norm() < 1e-6f);
     }
 
     void aFlatBoxIsRefused() {
@@ -207,7 +232,7 @@ private slots:
         } catch (const ParameterError& e) {
             QVERIFY2(QString(e.what()).startsWith("box.half_extents"), e.what());
         }
-        QCOMPARE(box->shape().kind, ColliderShape::Kind::None);
+        QVERIFY(roleOf<Drawable>(*box)->renderMesh().empty());  // nothing to draw
     }
 
     // A flat 3 x 3 cloth, 0.4 m square, 0.5 m above the top of the box centred at the origin

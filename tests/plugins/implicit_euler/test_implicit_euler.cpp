@@ -3,6 +3,7 @@
 // explicit step cannot carry kept stable at dt = 1/60 s with the energy never above where it
 // started (backward Euler only dissipates), free fall, and pins.
 
+#include "IntegratorStages.h"
 #include "StepRig.h"
 #include "TestSupport.h"
 
@@ -74,6 +75,11 @@ Scene stiffCurtain(const std::string& integrator) {
 class TestImplicitEuler : public QObject {
     Q_OBJECT
 private slots:
+    void initTestCase() {
+        // The third-party plugin of the role tests (tests/fakeplugins/fake_third_party.cpp).
+        test::plugins().loadDirectories({std::string(WEFT_TEST_PLUGIN_DIR) + "/third_party"});
+        QVERIFY(test::plugins().find("tendons"));
+    }
     void parametersAreDeclared() {
         QVERIFY(test::plugins().originOf("implicit_euler").ends_with("weft_implicit_euler.so"));
         auto integrator = create<Integrator>("implicit_euler");
@@ -83,7 +89,9 @@ private slots:
         QCOMPARE(params.getInt("substeps"), std::int64_t(1));
         QVERIFY(params.getReal("tolerance") > 0 && params.getReal("tolerance") < 1e-2);
         QVERIFY(params.getInt("max_iterations") >= 50);
-        QVERIFY(!integrator->resolvesConstraints());
+        // It leaves the constraints and colliders to the Simulation.
+        const StepContext::Trace stages = test::stagesRunBy(*integrator);
+        QVERIFY(!stages.projected && !stages.resolved);
         QVERIFY_THROWS_EXCEPTION(ParameterError, integrator->params().set("tolerance", 0.0));
     }
 
@@ -171,6 +179,27 @@ private slots:
         Scene explicitScene = stiffCurtain("semi_implicit_euler");
         Simulation explicitRun(explicitScene);
         QVERIFY_THROWS_EXCEPTION(SimulationError, runSeconds(explicitRun, 5.0));
+    }
+
+    // A spring source without derivatives of its own (the third-party `tendons`, which takes
+    // the SpringSource role) gets the report's spring derivatives with its scales: the stiff
+    // curtain stays stable at 60 Hz and follows the run with the standard springs (to the
+    // solver's tolerance: the two sum their forces in other orders). Taken as a constant
+    // force instead, it would blow up as semi-implicit Euler does above.
+    void springSourcesWithoutDerivativesAreTreatedImplicitly() {
+        Scene standard = stiffCurtain("implicit_euler");
+        Scene thirdParty = stiffCurtain("implicit_euler");
+        QCOMPARE(thirdParty.forces[0]->type(), std::string("springs"));
+        thirdParty.forces[0] = create<Force>("tendons");
+        Simulation expected(standard), seen(thirdParty);
+        runSeconds(expected, 2.0);
+        runSeconds(seen, 2.0);
+        QVERIFY(isFinite(seen.cloth()));
+        double largest = 0;
+        for (std::size_t p = 0; p < seen.cloth().particleCount(); ++p)
+            largest = std::max(largest, double((seen.cloth().x[p] - expected.cloth().x[p]).norm()));
+        QVERIFY2(largest < 2e-3, QByteArray::number(largest));
+        QVERIFY(measure(seen.cloth()).maxStrain < 0.05);
     }
 
     // No forces with derivatives: dv = h a exactly, the same scheme as semi-implicit Euler.

@@ -4,12 +4,15 @@
 // after every step, and against the analytic incline: a particle on a 30° slope slides
 // with a = g (sin 30° - mu cos 30°) when tan 30° > mu and sticks otherwise.
 
+#include "RenderMeshChecks.h"
 #include "TestSupport.h"
 
 #include <weft/Collider.h>
+#include <weft/Drawable.h>
 #include <weft/Force.h>
 #include <weft/Integrator.h>
 #include <weft/Registry.h>
+#include <weft/Roles.h>
 #include <weft/Scene.h>
 #include <weft/Simulation.h>
 
@@ -101,10 +104,16 @@ private slots:
         auto plane = create<Collider>(*registry_, "plane");
         plane->params().set("normal", Vec3d(0, 2, 0));
         QCOMPARE(plane->signedDistance(Vec3(3, -7, 1)), Real(3));
-        const ColliderShape shape = plane->shape();
-        QCOMPARE(shape.kind, ColliderShape::Kind::Plane);
-        QCOMPARE(shape.center, Vec3(0, -10, 0));
-        QCOMPARE(shape.normal, Vec3(0, 1, 0));
+        // Drawn as ground through its point: every vertex on the plane, normals along (0, 1, 0).
+        const Drawable* drawable = roleOf<Drawable>(*plane);
+        QVERIFY(drawable);
+        const RenderMesh mesh = drawable->renderMesh();
+        QCOMPARE(mesh.surface, RenderMesh::Surface::Ground);
+        QVERIFY(test::drawsSurfaceOf(mesh, *plane, 1e-3f));
+        Vec3 centre = Vec3::Zero();
+        for (const Vec3& p : mesh.positions) centre += p / Real(mesh.positions.size());
+        QVERIFY((centre - Vec3(0, -10, 0)).norm() < 1e-3f);
+        for (const Vec3& n : mesh.normals) QVERIFY((n - Vec3(0, 1, 0)).norm() < 1e-6f);
         plane->params().set("point", Vec3d(0, 0, 0));
         plane->params().set("normal", Vec3d(1, 1, 0));
         QVERIFY(std::abs(plane->signedDistance(Vec3(1, 0, 0)) - Real(1 / std::sqrt(2.0))) < 1e-6f);

@@ -4,18 +4,22 @@
 // figures worked by hand, on a cloth falling onto the sphere after every step, and against
 // the incline law at a point of the sphere whose tangent plane slopes by 30°.
 
+#include "RenderMeshChecks.h"
 #include "TestSupport.h"
 
 #include <weft/Collider.h>
+#include <weft/Drawable.h>
 #include <weft/Force.h>
 #include <weft/Integrator.h>
 #include <weft/Registry.h>
+#include <weft/Roles.h>
 #include <weft/Scene.h>
 #include <weft/Simulation.h>
 
 #include <QtTest>
 #include <cmath>
 #include <memory>
+#include <numbers>
 
 using namespace weft;
 
@@ -79,10 +83,19 @@ private slots:
             QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
             QVERIFY2(!p.spec.group.empty(), p.spec.name.c_str());
         }
-        const ColliderShape shape = sphere->shape();
-        QCOMPARE(shape.kind, ColliderShape::Kind::Sphere);
-        QCOMPARE(shape.center, kCenter);
-        QCOMPARE(shape.radius, Real(1));
+        // Drawn as itself: every vertex on the surface, normals outward, and the area of the
+        // tessellation within 1 % of 4 pi r^2.
+        const Drawable* drawable = roleOf<Drawable>(*sphere);
+        QVERIFY(drawable);
+        const RenderMesh mesh = drawable->renderMesh();
+        QCOMPARE(mesh.surface, RenderMesh::Surface::Solid);
+        QVERIFY(test::drawsSurfaceOf(mesh, *sphere, 1e-5f));
+        QVERIFY(std::abs(test::renderMeshArea(mesh) / (4 * std::numbers::pi) - 1) < 0.01);
+        const auto revision = drawable->renderRevision();
+        sphere->params().set("radius", 2.0);
+        QVERIFY(drawable->renderRevision() != revision);
+        QVERIFY(test::drawsSurfaceOf(drawable->renderMesh(), *sphere, 1e-5f));
+        sphere->params().set("radius", 1.0);
         // |p - c| - r: 2 m above the centre is 1 m outside; the centre is 1 m inside.
         QCOMPARE(sphere->signedDistance(kCenter + Vec3(0, 2, 0)), Real(1));
         QCOMPARE(sphere->signedDistance(kCenter), Real(-1));

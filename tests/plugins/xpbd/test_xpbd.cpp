@@ -4,6 +4,7 @@
 // their actions and colliders act within the step; springs torn between steps leave the
 // constraints; the chains cover every spring once.
 
+#include "IntegratorStages.h"
 #include "TestSupport.h"
 
 #include <weft/Cloth.h>
@@ -94,7 +95,10 @@ private slots:
         QCOMPARE(params.getInt("iterations"), std::int64_t(1));
         QCOMPARE(params.getBool("tethers"), true);
         QCOMPARE(params.getReal("damping_rate"), 0.0);
-        QVERIFY(integrator->resolvesConstraints());
+        // It runs the constraints and colliders inside its iterations, so the Simulation
+        // does not run them again after it.
+        const StepContext::Trace stages = test::stagesRunBy(*integrator);
+        QVERIFY(stages.projected && stages.resolved);
         QVERIFY_THROWS_EXCEPTION(ParameterError,
                                  integrator->params().set("iterations", std::int64_t(0)));
     }

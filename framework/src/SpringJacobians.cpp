@@ -1,4 +1,5 @@
-// The spring force's derivatives, for implicit integrators.
+// The derivatives of the report's spring force, for implicit integrators: used by the
+// `springs` force and by integrators for any spring source without derivatives of its own.
 //
 // For spring (i, j) with x = xj - xi, l = |x|, d = x / l, u = vj - vi and
 // f_i = (k (l - L0) + c (u . d)) d, differentiating with dd/dx_j = (I - d d^T) / l gives
@@ -9,23 +10,21 @@
 // definite) gets it left out, as Baraff and Witkin do, and the transverse stiffness term
 // clamped at zero while the spring is compressed.
 
-#include "SpringForce.h"
-
 #include <weft/Cloth.h>
-#include <weft/ForceJacobian.h>
 #include <weft/Parallel.h>
+#include <weft/SpringJacobians.h>
 
 namespace weft {
 
-bool SpringForce::addJacobians(const StepContext& context, const Cloth& cloth,
-                               ForceJacobian& jacobian) const {
+void addSpringJacobians(const Cloth& cloth, double stiffnessScale, double dampingScale,
+                        int threads, ForceJacobian& jacobian) {
     const SpringArrays& s = cloth.springs;
-    const Real kScale = static_cast<Real>(stiffnessScale_);
-    const Real cScale = static_cast<Real>(dampingScale_);
+    const Real kScale = static_cast<Real>(stiffnessScale);
+    const Real cScale = static_cast<Real>(dampingScale);
     const bool definite = jacobian.definite;
     const std::size_t first = jacobian.pairs.size();
     jacobian.pairs.resize(first + s.size());
-    parallelFor(context.threads, s.size(), [&](std::size_t begin, std::size_t end) {
+    parallelFor(threads, s.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t e = begin; e < end; ++e) {
             ForceJacobian::Pair& pair = jacobian.pairs[first + e];
             pair.i = s.i[e];
@@ -54,7 +53,6 @@ bool SpringForce::addJacobians(const StepContext& context, const Cloth& cloth,
             pair.dfdv = c * along;
         }
     }, 1024);
-    return true;
 }
 
 }  // namespace weft

@@ -1,0 +1,23 @@
+// The roles' destructors are their key functions: defined here, the roles' type information
+// lives in libweft alone, so dynamic_cast finds a role in a component made by any plugin.
+
+#include <weft/Drawable.h>
+#include <weft/Overlay.h>
+#include <weft/Pinning.h>
+#include <weft/SpringSource.h>
+
+#include <algorithm>
+
+namespace weft {
+
+Pinning::~Pinning() = default;
+SpringSource::~SpringSource() = default;
+Drawable::~Drawable() = default;
+Overlay::~Overlay() = default;
+
+bool Pinning::holds(Index vertex) const {
+    const std::vector<Index> pinned = pinnedVertices();
+    return std::find(pinned.begin(), pinned.end(), vertex) != pinned.end();
+}
+
+}  // namespace weft
