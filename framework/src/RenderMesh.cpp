@@ -32,10 +32,14 @@ RenderMesh sphereRenderMesh(const Vec3& centre, Real radius, int slices, int sta
     RenderMesh mesh;
     for (int i = 0; i <= stacks; ++i) {
         const Real theta = kPi * Real(i) / Real(stacks);
+        // Exactly at the poles: sin(pi) in float is not 0, and would turn the last ring of
+        // triangles inside out.
+        const bool pole = i == 0 || i == stacks;
+        const Real ring = pole ? Real(0) : std::sin(theta);
+        const Real height = i == 0 ? Real(1) : i == stacks ? Real(-1) : std::cos(theta);
         for (int j = 0; j <= slices; ++j) {
             const Real phi = 2 * kPi * Real(j) / Real(slices);
-            const Vec3 n(std::sin(theta) * std::cos(phi), std::cos(theta),
-                         std::sin(theta) * std::sin(phi));
+            const Vec3 n(ring * std::cos(phi), height, ring * std::sin(phi));
             mesh.addVertex(centre + radius * n, n);
         }
     }
@@ -43,8 +47,10 @@ RenderMesh sphereRenderMesh(const Vec3& centre, Real radius, int slices, int sta
         for (int j = 0; j < slices; ++j) {
             const auto a = static_cast<std::uint32_t>(i * (slices + 1) + j);
             const auto b = a + static_cast<std::uint32_t>(slices) + 1;
-            mesh.triangles.push_back({a, b, a + 1});
-            mesh.triangles.push_back({a + 1, b, b + 1});
+            // Going down a stack (b) and round a slice (a + 1) is counter-clockwise seen
+            // from outside. At the poles one of the two has no area: left out.
+            if (i > 0) mesh.triangles.push_back({a, a + 1, b});
+            if (i + 1 < stacks) mesh.triangles.push_back({a + 1, b + 1, b});
         }
     }
     return mesh;

@@ -2,9 +2,13 @@
 
 static void registerNothing(weft::ComponentRegistrar&) {}
 
-// A plugin built against a future ABI: the loader must stop at the version field.
+// A plugin built against a future ABI, one that this Weft will never have (the tests name
+// its number): the loader must stop at the version field.
+constexpr std::uint32_t kFutureAbiVersion = 43;
+static_assert(kFutureAbiVersion != weft::kPluginAbiVersion);
+
 extern "C" WEFT_PLUGIN_EXPORT const weft::PluginManifest* weft_plugin_entry() {
-    static const weft::PluginManifest manifest{weft::kPluginAbiVersion + 41, "weft 99.0.0", "fake_wrong_abi",
+    static const weft::PluginManifest manifest{kFutureAbiVersion, "weft 99.0.0", "fake_wrong_abi",
                                                "1.0.0", "Another ABI version", &registerNothing};
     return &manifest;
 }

@@ -62,7 +62,8 @@ private slots:
         const PluginFileInfo& info = registry.loadFile(fakePlugin("fake_wrong_abi"));
         QCOMPARE(info.status, PluginStatus::AbiMismatch);
         QVERIFY2(contains(info.message, "ABI version 43"), info.message.c_str());
-        QVERIFY2(contains(info.message, "expects 2"), info.message.c_str());
+        QVERIFY2(contains(info.message, "expects " + std::to_string(kPluginAbiVersion)),
+                 info.message.c_str());
         QVERIFY(registry.components().empty());
     }
 
