@@ -39,13 +39,14 @@ void Wind::addOverlay(const Cloth& cloth, OverlayShapes& shapes) const {
     const double strength = force_.norm();
     if (!(strength > 0) || cloth.particleCount() == 0) return;
     // The force is newtons per particle, far too small to draw to scale: the arrow shows its
-    // direction, half the cloth's size long, from above the cloth's middle.
+    // direction, a third of the cloth's size long, centred just above the cloth.
     Eigen::AlignedBox<Real, 3> box;
     for (const Vec3& x : cloth.x) box.extend(x);
     const Real size = std::max(box.diagonal().norm(), Real(0.1));
     const Vec3 direction = (force_ / strength).cast<Real>();
-    const Vec3 from = box.center() + Vec3(0, Real(0.6) * size, 0) - Real(0.25) * size * direction;
-    shapes.arrows.push_back({from, from + Real(0.5) * size * direction, Vec3(0.4f, 0.75f, 0.95f)});
+    const Vec3 above(box.center().x(), box.max().y() + Real(0.08) * size, box.center().z());
+    const Vec3 from = above - Real(size / 6) * direction;
+    shapes.arrows.push_back({from, from + Real(size / 3) * direction, Vec3(0.4f, 0.75f, 0.95f)});
 }
 
 }  // namespace weft::wind
