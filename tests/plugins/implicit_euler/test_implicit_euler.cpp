@@ -3,6 +3,7 @@
 // explicit step cannot carry kept stable at dt = 1/60 s with the energy never above where it
 // started (backward Euler only dissipates), free fall, and pins.
 
+#include "CreateComponent.h"
 #include "StepRig.h"
 #include "TestSupport.h"
 
@@ -19,15 +20,9 @@
 #include <memory>
 
 using namespace weft;
+using test::create;
 
 namespace {
-
-template <class T>
-std::shared_ptr<T> create(const std::string& type) {
-    auto component = std::dynamic_pointer_cast<T>(test::plugins().create(type));
-    if (!component) qFatal("plugin type '%s' did not give the expected kind", type.c_str());
-    return component;
-}
 
 void runSeconds(Simulation& simulation, double seconds) {
     const long steps = std::lround(seconds / simulation.timeStep());

@@ -3,6 +3,7 @@
 // edit the list, `move` carries a pin to its target in `duration` at displacement/duration,
 // the grid selectors name the right vertices, and bad indices or selectors are reported.
 
+#include "CreateComponent.h"
 #include "TestSupport.h"
 
 #include <weft/ClothBuilder.h>
@@ -19,15 +20,9 @@
 #include <set>
 
 using namespace weft;
+using test::create;
 
 namespace {
-
-template <class T>
-std::shared_ptr<T> create(const Registry& registry, const std::string& type) {
-    auto component = std::dynamic_pointer_cast<T>(registry.create(type));
-    if (!component) qFatal("plugin type '%s' did not give the expected kind", type.c_str());
-    return component;
-}
 
 // A rows x cols cloth of 10 g particles hanging in the xy plane, 1 m wide and 1 m tall,
 // with the grid's springs, gravity and semi-implicit Euler without viscosity (so that the

@@ -4,6 +4,8 @@
 // after every step, and against the analytic incline: a particle on a 30° slope slides
 // with a = g (sin 30° - mu cos 30°) when tan 30° > mu and sticks otherwise.
 
+#include "CreateComponent.h"
+#include "RecordingCollider.h"
 #include "TestSupport.h"
 
 #include <weft/Collider.h>
@@ -19,29 +21,11 @@
 #include <numbers>
 
 using namespace weft;
+using test::create;
 
 namespace {
 
 constexpr double kG = 9.81;
-
-template <class T>
-std::shared_ptr<T> create(const Registry& registry, const std::string& type) {
-    auto component = std::dynamic_pointer_cast<T>(registry.create(type));
-    if (!component) qFatal("plugin type '%s' did not give the expected kind", type.c_str());
-    return component;
-}
-
-// Listed before the plane, it keeps the state the integrator left, so that a test can
-// compare what the plane changed.
-class Recorder final : public Collider {
-public:
-    void resolve(const StepContext&, Cloth& cloth) override {
-        x = cloth.x;
-        v = cloth.v;
-    }
-    Real signedDistance(const Vec3&) const override { return 1; }
-    std::vector<Vec3> x, v;
-};
 
 void resolveOnce(Collider& collider, Cloth& cloth, Real dt) {
     StepContext context;
@@ -216,7 +200,7 @@ private slots:
         grid.origin = Vec3d(-0.5, -9.5, -0.5);
         const double dt = 5e-4;
         Scene scene = fallingScene(*registry_, grid, dt);
-        auto recorder = std::make_shared<Recorder>();
+        auto recorder = std::make_shared<test::RecordingCollider>();
         auto plane = create<Collider>(*registry_, "plane");
         plane->params().set("response", response.toStdString());
         plane->params().set("thickness", thickness);

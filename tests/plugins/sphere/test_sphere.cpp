@@ -4,6 +4,8 @@
 // figures worked by hand, on a cloth falling onto the sphere after every step, and against
 // the incline law at a point of the sphere whose tangent plane slopes by 30°.
 
+#include "CreateComponent.h"
+#include "RecordingCollider.h"
 #include "TestSupport.h"
 
 #include <weft/Collider.h>
@@ -18,29 +20,12 @@
 #include <memory>
 
 using namespace weft;
+using test::create;
 
 namespace {
 
 constexpr double kG = 9.81;
 const Vec3 kCenter(0, -3, 0);
-
-template <class T>
-std::shared_ptr<T> create(const Registry& registry, const std::string& type) {
-    auto component = std::dynamic_pointer_cast<T>(registry.create(type));
-    if (!component) qFatal("plugin type '%s' did not give the expected kind", type.c_str());
-    return component;
-}
-
-// Listed before the sphere, it keeps the state the integrator left.
-class Recorder final : public Collider {
-public:
-    void resolve(const StepContext&, Cloth& cloth) override {
-        x = cloth.x;
-        v = cloth.v;
-    }
-    Real signedDistance(const Vec3&) const override { return 1; }
-    std::vector<Vec3> x, v;
-};
 
 void resolveOnce(Collider& collider, Cloth& cloth, Real dt) {
     StepContext context;
@@ -186,7 +171,7 @@ private slots:
         scene.integrator = eulerWithoutViscosity(*registry_, 5e-4);
         scene.forces.push_back(create<Force>(*registry_, "gravity"));
         scene.forces.push_back(create<Force>(*registry_, "springs"));
-        auto recorder = std::make_shared<Recorder>();
+        auto recorder = std::make_shared<test::RecordingCollider>();
         auto sphere = create<Collider>(*registry_, "sphere");
         sphere->params().set("response", response.toStdString());
         scene.colliders = {recorder, sphere};

@@ -4,6 +4,7 @@
 // are left alone, velocities carry every displacement as dx / h, and a soft curtain held to
 // 10 % in a running simulation stays within it.
 
+#include "CreateComponent.h"
 #include "TestSupport.h"
 
 #include <weft/Cloth.h>
@@ -21,15 +22,9 @@
 #include <random>
 
 using namespace weft;
+using test::create;
 
 namespace {
-
-template <class T>
-std::shared_ptr<T> create(const std::string& type) {
-    auto component = std::dynamic_pointer_cast<T>(test::plugins().create(type));
-    if (!component) qFatal("plugin type '%s' did not give the expected kind", type.c_str());
-    return component;
-}
 
 constexpr Real kH = 0.01f;  // the substep given to project()
 

@@ -3,6 +3,7 @@
 // `kinds` filter spares non-structural springs, and a hanging chain whose load grows slowly
 // tears at its top spring (which carries N m g) at the load that statics predicts.
 
+#include "CreateComponent.h"
 #include "TestSupport.h"
 
 #include <weft/Constraint.h>
@@ -19,15 +20,9 @@
 #include <utility>
 
 using namespace weft;
+using test::create;
 
 namespace {
-
-template <class T>
-std::shared_ptr<T> create(const Registry& registry, const std::string& type) {
-    auto component = std::dynamic_pointer_cast<T>(registry.create(type));
-    if (!component) qFatal("plugin type '%s' did not give the expected kind", type.c_str());
-    return component;
-}
 
 void postStepOnce(Constraint& constraint, Cloth& cloth) {
     StepContext context;

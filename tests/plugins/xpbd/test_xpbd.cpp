@@ -4,6 +4,7 @@
 // their actions and colliders act within the step; springs torn between steps leave the
 // constraints; the chains cover every spring once.
 
+#include "CreateComponent.h"
 #include "TestSupport.h"
 
 #include <weft/Cloth.h>
@@ -19,15 +20,9 @@
 #include <memory>
 
 using namespace weft;
+using test::create;
 
 namespace {
-
-template <class T>
-std::shared_ptr<T> create(const std::string& type) {
-    auto component = std::dynamic_pointer_cast<T>(test::plugins().create(type));
-    if (!component) qFatal("plugin type '%s' did not give the expected kind", type.c_str());
-    return component;
-}
 
 constexpr int kMasses = 10;
 constexpr double kMass = 0.1, kStiffness = 1000, kRest = 0.1, kG = 9.81;
