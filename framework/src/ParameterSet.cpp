@@ -1,5 +1,6 @@
 #include <weft/ParameterSet.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace weft {
@@ -33,6 +34,18 @@ ParamBuilder& ParamBuilder::help(std::string help) {
 }
 ParamBuilder& ParamBuilder::filter(std::string fileFilter) {
     spec().fileFilter = std::move(fileFilter);
+    return *this;
+}
+
+ParamBuilder& ParamBuilder::oldSpelling(std::string old, std::string choice) {
+    const ParamSpec& s = spec();
+    auto isChoice = [&s](const std::string& name) {
+        return std::find(s.choices.begin(), s.choices.end(), name) != s.choices.end();
+    };
+    if (s.type != ParamType::Enum || !isChoice(choice) || isChoice(old))
+        throw std::logic_error("parameter '" + s.name + "': '" + old +
+                               "' cannot be an old spelling of its choice '" + choice + "'");
+    set_.oldSpellings_.push_back({s.name, std::move(old), std::move(choice)});
     return *this;
 }
 
@@ -145,21 +158,57 @@ const Parameter& ParameterSet::require(const std::string& name) const {
 
 ParamValue ParameterSet::get(const std::string& name) const { return require(name).get(); }
 
+const ParameterSet::OldSpelling* ParameterSet::findOldSpelling(const std::string& name,
+                                                               const ParamValue& value) const {
+    const auto* text = std::get_if<std::string>(&value);
+    if (!text) return nullptr;
+    for (const OldSpelling& o : oldSpellings_)
+        if (o.parameter == name && o.old == *text) return &o;
+    return nullptr;
+}
+
+void ParameterSet::noteSpelling(const std::string& name, const OldSpelling* used) {
+    std::erase_if(used_, [&name](const OldSpelling& o) { return o.parameter == name; });
+    if (used) used_.push_back(*used);
+}
+
 void ParameterSet::set(const std::string& name, const ParamValue& value) {
     const Parameter& p = require(name);
-    p.set(checkValue(p.spec, value, owner_));
+    const OldSpelling* old = findOldSpelling(name, value);
+    p.set(checkValue(p.spec, old ? ParamValue(old->choice) : value, owner_));
+    noteSpelling(name, old);
     ++revision_;
 }
 
 void ParameterSet::setFromString(const std::string& name, const std::string& text) {
     const Parameter& p = require(name);
+    if (p.spec.type == ParamType::Enum) {
+        // parseValue would refuse an old spelling: an enum's text is the choice's name, which
+        // set() checks, blanks around it trimmed as parseValue trims them.
+        const auto first = text.find_first_not_of(" \t");
+        const auto last = text.find_last_not_of(" \t");
+        const std::string choice =
+            first == std::string::npos ? std::string() : text.substr(first, last - first + 1);
+        set(name, choice);
+        return;
+    }
     p.set(parseValue(p.spec, text, owner_));
     ++revision_;
 }
 
 void ParameterSet::resetToDefaults() {
     for (const Parameter& p : params_) p.set(p.spec.defaultValue);
+    used_.clear();
     ++revision_;
+}
+
+std::vector<std::string> ParameterSet::notes() const {
+    std::vector<std::string> result;
+    for (const OldSpelling& o : used_)
+        result.push_back((owner_.empty() ? o.parameter : owner_ + "." + o.parameter) + ": '" +
+                         o.old + "' is the old name of '" + o.choice + "'; it loads as '" +
+                         o.choice + "', and saving writes '" + o.choice + "'");
+    return result;
 }
 
 double ParameterSet::getReal(const std::string& name) const { return std::get<double>(get(name)); }

@@ -171,6 +171,66 @@ private slots:
         QVERIFY(o.params.revision() > 3);
     }
 
+    // A choice renamed (response: seed became stop) keeps its old spelling: set() and
+    // setFromString() take it for the new one and leave a note naming the parameter, while
+    // reading, listing and the error for a bad value give only the current names. Setting
+    // the current spelling, or resetting, drops the note; a refused value keeps it.
+    void anOldSpellingSetsItsChoiceWithANote() {
+        enum class Response { Stop, Contact };
+        Response response = Response::Stop;
+        ParameterSet params;
+        params.setOwner("ground");
+        params.enumeration("response", response, {"stop", "contact"}, Response::Contact)
+            .oldSpelling("seed", "stop");
+        QVERIFY(params.notes().empty());
+        params.set("response", std::string("seed"));
+        QCOMPARE(response, Response::Stop);
+        QCOMPARE(params.getString("response"), std::string("stop"));
+        QCOMPARE(params.find("response")->spec.choices,
+                 (std::vector<std::string>{"stop", "contact"}));
+        QCOMPARE(params.notes(), (std::vector<std::string>{
+                                     "ground.response: 'seed' is the old name of 'stop'; it loads "
+                                     "as 'stop', and saving writes 'stop'"}));
+        QCOMPARE(params.revision(), std::uint64_t(1));
+        params.set("response", std::string("contact"));
+        QVERIFY(params.notes().empty());
+        params.setFromString("response", " seed ");
+        QCOMPARE(response, Response::Stop);
+        QCOMPARE(params.notes().size(), std::size_t(1));
+        params.setFromString("response", "stop");
+        QVERIFY(params.notes().empty());
+        params.set("response", std::string("seed"));
+        try {
+            params.set("response", std::string("sed"));
+            QFAIL("no error for 'sed'");
+        } catch (const ParameterError& e) {
+            QCOMPARE(std::string(e.what()),
+                     std::string("ground.response: 'sed' is not one of stop, contact"));
+        }
+        QCOMPARE(response, Response::Stop);
+        QCOMPARE(params.notes().size(), std::size_t(1));
+        params.resetToDefaults();
+        QCOMPARE(response, Response::Contact);
+        QVERIFY(params.notes().empty());
+    }
+
+    void anOldSpellingOfNoChoiceIsAProgrammingError() {
+        enum class Response { Stop, Contact };
+        Response response = Response::Stop;
+        double real = 0;
+        ParameterSet params;
+        const std::vector<std::string> choices{"stop", "contact"};
+        // Of a choice that does not exist, or spelled as another choice, or not of an enum.
+        QVERIFY_THROWS_EXCEPTION(
+            std::logic_error,
+            params.enumeration("a", response, choices, Response::Stop).oldSpelling("seed", "halt"));
+        QVERIFY_THROWS_EXCEPTION(std::logic_error,
+                                 params.enumeration("b", response, choices, Response::Stop)
+                                     .oldSpelling("contact", "stop"));
+        QVERIFY_THROWS_EXCEPTION(std::logic_error,
+                                 params.real("c", real, 1.0).oldSpelling("one", "1"));
+    }
+
     void duplicateDeclarationIsAProgrammingError() {
         Owner o;
         double other = 0;

@@ -2,7 +2,8 @@
 // The parameters of one component, declared in its constructor and bound to its members:
 //
 //     params().real("dt", dt_, 1e-3).range(1e-6, 0.1).unit("s").help("Time step.");
-//     params().enumeration("response", response_, {"seed", "contact"});
+//     params().enumeration("response", response_, {"stop", "contact"}, Kind::Stop)
+//         .oldSpelling("seed", "stop");
 //
 // Every write goes through set(), which validates and bumps the revision counter, so a
 // panel can notice a value changed behind its back (by the simulation, or by an undo).
@@ -29,6 +30,10 @@ public:
     ParamBuilder& group(std::string group);
     ParamBuilder& help(std::string help);
     ParamBuilder& filter(std::string fileFilter);
+    // An enum's choice that was once spelled `old`: set() still takes that spelling for
+    // `choice`, so that older scenes load, and keeps a note saying so (ParameterSet::notes).
+    // Only `choice` is listed and written back.
+    ParamBuilder& oldSpelling(std::string old, std::string choice);
 
 private:
     ParamSpec& spec();
@@ -86,6 +91,11 @@ public:
     // For a component that changed a parameter's member directly (pins moved by an action).
     void touch() { ++revision_; }
 
+    // What a front end should tell the user about the values set: one line for each enum
+    // whose value was last given by an old spelling, "OWNER.NAME: 'seed' is the old name of
+    // 'stop'; ...". Setting the current spelling, or resetting, drops the parameter's line.
+    std::vector<std::string> notes() const;
+
 private:
     friend class ParamBuilder;
     ParamBuilder add(Parameter parameter);
@@ -93,9 +103,18 @@ private:
                              std::function<int()> get, std::function<void(int)> set);
     const Parameter& require(const std::string& name) const;
 
+    struct OldSpelling {
+        std::string parameter, old, choice;
+    };
+    // The old spelling that `value` is for parameter `name`, or nullptr.
+    const OldSpelling* findOldSpelling(const std::string& name, const ParamValue& value) const;
+    void noteSpelling(const std::string& name, const OldSpelling* used);
+
     std::string owner_;
     std::vector<Parameter> params_;
     std::uint64_t revision_ = 0;
+    std::vector<OldSpelling> oldSpellings_;
+    std::vector<OldSpelling> used_;  // the old spellings that gave current values
 };
 
 }  // namespace weft
