@@ -1,5 +1,5 @@
 # The report's figure 1: a curtain hanging from its two top corners under gravity.
-# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the seed's
+# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the report's
 # viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Curtain

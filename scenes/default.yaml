@@ -1,6 +1,6 @@
 # The scene the README runs: the report's curtain in a light breeze, above the sphere and
 # the report's ground (y = -10), released after three seconds.
-# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the seed's
+# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the report's
 # viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Curtain in the wind

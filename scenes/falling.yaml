@@ -1,7 +1,7 @@
 # The report's figure 3: the curtain hangs, then at t = 1 s its pins get their mass back
-# (the report's key `p`) and it falls onto the report's ground, y = -10, where the seed's
-# rule stops every particle that reaches it.
-# xpbd at 60 Hz with the report's springs; damping_rate 0.8 1/s is the seed's viscosity,
+# (the report's key `p`) and it falls onto the report's ground, y = -10, where the report's
+# rule (`response: stop`) stops every particle that reaches it.
+# xpbd at 60 Hz with the report's springs; damping_rate 0.8 1/s is the report's viscosity,
 # 0.9998 per step of 0.25 ms.
 weft: 1
 name: Falling curtain
@@ -13,7 +13,7 @@ forces:
   - {type: springs}
   - {type: gravity}
 colliders:
-  - {type: plane, point: [0, -10, 0], normal: [0, 1, 0], response: seed}
+  - {type: plane, point: [0, -10, 0], normal: [0, 1, 0], response: stop}
 constraints:
   - {type: pins, select: top_corners}
 events:

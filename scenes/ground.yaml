@@ -1,6 +1,6 @@
 # A cloth held upright just above the ground and let go in a light breeze: it lands on its
 # lower edge and folds over onto the ground, where contact friction keeps it from sliding.
-# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the seed's
+# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the report's
 # viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Cloth on the ground

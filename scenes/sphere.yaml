@@ -1,5 +1,5 @@
 # A square cloth dropped onto a sphere: it drapes over it and slides into folds.
-# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 1 1/s is the seed's
+# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 1 1/s is the report's
 # viscosity, 0.9998 per step of 0.2 ms.
 weft: 1
 name: Drape over a sphere

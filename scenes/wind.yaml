@@ -1,5 +1,5 @@
 # A flag pinned along its left edge (column 0: vertices r * 24) in a gusty wind along +x.
-# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the seed's
+# Stiff cloth (structural k = 1e5 N/m) on xpbd at 60 Hz; damping_rate 0.8 1/s is the report's
 # viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Flag in gusty wind

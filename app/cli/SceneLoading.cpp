@@ -48,13 +48,17 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
         std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
         return nullptr;
     }
-    // Loaded, with what the builder worked around (degenerate triangles dropped, ...).
-    const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
-    for (const std::string& note : loaded->simulation->buildNotes()) {
-        Diagnostic d = locateProblem(loaded->scene, note, part);
+    // Loaded, with what was read under an old name (response: seed, now stop) and what the
+    // builder worked around (degenerate triangles dropped, ...).
+    auto warn = [&loaded](const std::string& note, const std::string& fallbackKey) {
+        Diagnostic d = locateProblem(loaded->scene, note, fallbackKey);
         d.message = "warning: " + d.message;
         std::cerr << d.toString() << "\n";
-    }
+    };
+    for (const Component* component : loaded->scene.components())
+        for (const std::string& note : component->params().notes()) warn(note, component->name());
+    const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
+    for (const std::string& note : loaded->simulation->buildNotes()) warn(note, part);
     return loaded;
 }
 

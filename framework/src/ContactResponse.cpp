@@ -4,10 +4,11 @@
 
 namespace weft {
 
-void ContactResponse::declare(ParameterSet& params, const std::string& seedHelp) {
-    params.enumeration("response", kind, {"seed", "contact"}, Kind::Seed)
+void ContactResponse::declare(ParameterSet& params, const std::string& stopHelp) {
+    params.enumeration("response", kind, {"stop", "contact"}, Kind::Stop)
+        .oldSpelling("seed", "stop")
         .group("Response")
-        .help("seed: " + seedHelp + "; contact: put them back on the surface with restitution and friction.");
+        .help("stop: " + stopHelp + "; contact: put them back on the surface with restitution and friction.");
     params.real("mu", mu, 0.3).range(0, 10).group("Response")
         .help("Coulomb friction coefficient of the contact response.");
     params.real("restitution", restitution, 0.0).range(0, 1).group("Response")

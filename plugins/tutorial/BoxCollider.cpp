@@ -68,7 +68,7 @@ void BoxCollider::resolve(const weft::StepContext& context, weft::Cloth& cloth) 
     const Vec3 h = halfExtents_.cast<Real>();
     const Real thickness = static_cast<Real>(response_.thickness);
     const Vec3 reach = h + Vec3::Constant(thickness);
-    const bool seed = response_.kind == weft::ContactResponse::Kind::Seed;
+    const bool stop = response_.kind == weft::ContactResponse::Kind::Stop;
     const Real mu = static_cast<Real>(response_.mu);
     const Real e = static_cast<Real>(response_.restitution);
     const std::size_t count = cloth.particleCount();
@@ -96,7 +96,7 @@ void BoxCollider::resolve(const weft::StepContext& context, weft::Cloth& cloth) 
             n = away / distance;
         }
         cloth.x[p] = c + surface + thickness * n;
-        if (seed) {
+        if (stop) {
             cloth.v[p].setZero();
             cloth.force[p].setZero();
         } else {

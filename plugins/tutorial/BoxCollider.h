@@ -5,7 +5,7 @@
 // back on the surface where it is nearest: through the face it penetrates least when it is
 // inside, along the direction from the nearest surface point when it is within the thickness
 // outside (round edges and corners). Then the response that every collider shares
-// (ContactResponse.h): `seed` stops it, as the seed's sphere does; `contact` removes the
+// (ContactResponse.h): `stop` stops it, as the report's sphere does; `contact` removes the
 // approaching normal velocity, or reflects it by the restitution, and applies Coulomb
 // friction along the surface.
 //

@@ -117,6 +117,26 @@ private slots:
                  qPrintable(mesh.err));
     }
 
+    // `response: seed`, the old name of `stop`, on line 12 with its value at column 62: the
+    // scene loads, and validate and run say where the old name is and what it now reads as.
+    // Set to a current name, the parameter has nothing more to say.
+    void anOldChoiceNameLoadsWithAWarning() {
+        const QRegularExpression warning("cli_old_response.yaml:12:62: warning: ground.response: "
+                                         "'seed' is the old name of 'stop'");
+        const auto validate = runCli({"validate", scene("cli_old_response.yaml")});
+        QCOMPARE(validate.exitCode, 0);
+        QVERIFY2(validate.out.contains(": ok: 9 particles"), qPrintable(validate.out));
+        QVERIFY2(validate.err.contains(warning), qPrintable(validate.err));
+        const auto run =
+            runCli({"run", scene("cli_old_response.yaml"), "--steps", "10", "--quiet"});
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(run.err.contains(warning), qPrintable(run.err));
+        const auto current = runCli(
+            {"validate", scene("cli_old_response.yaml"), "--set", "ground.response=stop"});
+        QCOMPARE(current.exitCode, 0);
+        QVERIFY2(!current.err.contains("warning"), qPrintable(current.err));
+    }
+
     void validateAcceptsAGoodScene() {
         const auto r = runCli({"validate", scene("cli_small.yaml")});
         QCOMPARE(r.exitCode, 0);

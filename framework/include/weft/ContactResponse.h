@@ -1,6 +1,7 @@
 #pragma once
-// The response that colliders share: the seed's rule or a contact with restitution and
-// Coulomb friction, with the same four parameters on every collider.
+// The response that colliders share: the report's rule (`stop`: a particle that reaches the
+// surface is stopped there) or a contact with restitution and Coulomb friction, with the same
+// four parameters on every collider.
 
 #include <weft/ParameterSet.h>
 #include <weft/Types.h>
@@ -10,15 +11,17 @@
 namespace weft {
 
 struct ContactResponse {
-    enum class Kind { Seed, Contact };
-    Kind kind = Kind::Seed;
+    // Seed is the old name of Stop, kept for the plugins written against it.
+    enum class Kind { Stop, Contact, Seed = Stop };
+    Kind kind = Kind::Stop;
     double mu = 0.3;           // Coulomb friction coefficient
     double restitution = 0;    // fraction of the approaching normal speed given back
     double thickness = 0;      // m, distance from the surface at which particles are held
 
-    // Declares response, mu, restitution and thickness in group "Response". seedHelp says
-    // what the seed's rule does for this collider.
-    void declare(ParameterSet& params, const std::string& seedHelp);
+    // Declares response, mu, restitution and thickness in group "Response". stopHelp says
+    // what `stop` does for this collider. `response: seed`, the old name of `stop`, still
+    // loads, with a note (ParameterSet::notes).
+    void declare(ParameterSet& params, const std::string& stopHelp);
 };
 
 // The contact response of a particle already put back on the surface; n is the outward unit

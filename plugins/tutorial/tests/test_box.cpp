@@ -1,5 +1,5 @@
 // The tutorial's box collider: the signed distance and the push back to the nearest face
-// worked out by hand, both responses (the seed's stop; contact with restitution and
+// worked out by hand, both responses (the report's stop; contact with restitution and
 // friction), its action and refusals; then with the standard plugins in a Simulation: a
 // cloth dropped on the box ends on its top face, one dropped beside it falls past in exact
 // free fall, and on the top Coulomb friction stops a sliding particle after v0² / (2 mu g)
@@ -102,7 +102,7 @@ private slots:
         }
         QCOMPARE(params.getVec3("center"), Vec3d(0, -1, 0));
         QCOMPARE(params.getVec3("half_extents"), Vec3d(0.5, 0.5, 0.5));
-        QCOMPARE(params.getString("response"), std::string("seed"));
+        QCOMPARE(params.getString("response"), std::string("stop"));
         QCOMPARE(params.getReal("mu"), 0.3);
         const ColliderShape shape = handBox()->shape();
         QCOMPARE(shape.kind, ColliderShape::Kind::Box);
@@ -125,10 +125,10 @@ private slots:
         QVERIFY(std::abs(box->signedDistance(Vec3(1, 0, -1.7f)) - Real(-0.3)) < 1e-6f);
     }
 
-    // The seed's rule: inside goes to the nearest face and stops. (1.2, 0.4, 0.1) is 0.1 m
+    // The stop rule: inside goes to the nearest face and stops. (1.2, 0.4, 0.1) is 0.1 m
     // under the top (0.8 m from +x, 1.9 m from +z): to (1.2, 0.5, 0.1). (1.95, 0, 0) is 5 cm
     // inside the +x face: to (2, 0, 0). Outside or pinned: untouched.
-    void seedRuleByHand() {
+    void stopRuleByHand() {
         auto box = handBox();
         Cloth cloth;
         cloth.addParticle(Vec3(1.2f, 0.4f, 0.1f), 1);
@@ -216,7 +216,7 @@ private slots:
     // x and z, at rest.
     void droppedClothEndsOnTheTopFace_data() {
         QTest::addColumn<QString>("response");
-        QTest::newRow("seed") << "seed";
+        QTest::newRow("stop") << "stop";
         QTest::newRow("contact") << "contact";
     }
     void droppedClothEndsOnTheTopFace() {

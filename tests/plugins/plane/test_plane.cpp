@@ -1,7 +1,7 @@
-// The plane plugin: the seed's ground rule (on or below the plane: velocity 0, position
-// kept) and the contact response (back to the surface, restitution, Coulomb friction),
-// checked on hand-placed particles against figures worked by hand, on falling cloths
-// after every step, and against the analytic incline: a particle on a 30° slope slides
+// The plane plugin: the report's ground rule, `stop` (on or below the plane: velocity 0,
+// position kept) and the contact response (back to the surface, restitution, Coulomb
+// friction), checked on hand-placed particles against figures worked by hand, on falling
+// cloths after every step, and against the analytic incline: a particle on a 30° slope slides
 // with a = g (sin 30° - mu cos 30°) when tan 30° > mu and sticks otherwise.
 
 #include "CreateComponent.h"
@@ -13,6 +13,7 @@
 #include <weft/Integrator.h>
 #include <weft/Registry.h>
 #include <weft/Scene.h>
+#include <weft/SceneIO.h>
 #include <weft/Simulation.h>
 
 #include <QtTest>
@@ -65,11 +66,11 @@ private slots:
             QVERIFY2(registry_->find(needed), needed);
     }
 
-    void defaultsAreTheSeedsGround() {
+    void defaultsAreTheReportsGround() {
         auto plane = create<Collider>(*registry_, "plane");
         QCOMPARE(plane->params().getVec3("point"), Vec3d(0, -10, 0));
         QCOMPARE(plane->params().getVec3("normal"), Vec3d(0, 1, 0));
-        QCOMPARE(plane->params().getString("response"), std::string("seed"));
+        QCOMPARE(plane->params().getString("response"), std::string("stop"));
         QCOMPARE(plane->params().getReal("mu"), 0.3);
         QCOMPARE(plane->params().getReal("restitution"), 0.0);
         QCOMPARE(plane->params().getReal("thickness"), 0.0);
@@ -77,6 +78,28 @@ private slots:
             QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
             QVERIFY2(!p.spec.group.empty(), p.spec.name.c_str());
         }
+    }
+
+    // A scene written with `response: seed`, the old name of `stop`, loads as `stop` with a
+    // note naming the parameter, and saves the current name: read back, it has no note.
+    void theOldResponseNameLoadsAndSavesAsStop() {
+        const std::string text = "weft: 1\ncloth: {grid: {}}\n"
+                                 "integrator: {type: semi_implicit_euler}\n"
+                                 "colliders:\n  - {type: plane, name: ground, response: seed}\n";
+        const Scene scene = parseScene(text, "old.yaml", *registry_);
+        QCOMPARE(scene.colliders.size(), std::size_t(1));
+        const ParameterSet& params = scene.colliders[0]->params();
+        QCOMPARE(params.getString("response"), std::string("stop"));
+        QCOMPARE(params.notes().size(), std::size_t(1));
+        QVERIFY2(params.notes()[0].starts_with("ground.response: 'seed' is the old name of 'stop'"),
+                 params.notes()[0].c_str());
+        const std::string saved = sceneToYaml(scene);
+        QVERIFY2(saved.find("response: stop") != std::string::npos, saved.c_str());
+        QVERIFY2(saved.find("seed") == std::string::npos, saved.c_str());
+        const Scene again = parseScene(saved, "saved.yaml", *registry_);
+        QCOMPARE(again.colliders.size(), std::size_t(1));
+        QCOMPARE(again.colliders[0]->params().getString("response"), std::string("stop"));
+        QVERIFY(again.colliders[0]->params().notes().empty());
     }
 
     // normal (0, 2, 0) through (0, -10, 0): the distance of (3, -7, 1) is 3. normal (1, 1, 0)
@@ -109,7 +132,7 @@ private slots:
 
     // The report's rule: y <= -10 gets velocity 0 and keeps its position; above, nothing
     // changes; a pinned particle is never touched.
-    void seedRuleStopsWithoutMoving() {
+    void stopRuleStopsWithoutMoving() {
         auto plane = create<Collider>(*registry_, "plane");
         Cloth cloth;
         cloth.addParticle(Vec3(0, -10, 0), 1);     // exactly on the plane
@@ -170,12 +193,12 @@ private slots:
         QVERIFY((cloth.v[1] - Vec3(0, 0.5f, 0)).norm() < 1e-6f);  // bounced: e 1 m/s
     }
 
-    // A flat 6 x 6 cloth, 1 m square, 0.5 m above the seed's ground tilted by 20° about z
+    // A flat 6 x 6 cloth, 1 m square, 0.5 m above the report's ground tilted by 20° about z
     // (normal (sin 20°, cos 20°, 0) through (0, -10, 0)): its +x edge lands first, then the
     // rest, and it slides off down the slope (dt = 0.5 ms, 1.5 s). After every step:
     //  - contact: no particle is below the surface (plane + thickness) by more than 10 µm
     //    (float resolution at |y| = 10 is 1 µm);
-    //  - seed: a particle that the integrator left at or below the plane has velocity 0
+    //  - stop: a particle that the integrator left at or below the plane has velocity 0
     //    and the position the integrator gave it, one that it left above is untouched.
     //    Since the rule never moves a particle, the bound is one step's travel: a particle
     //    ends at most dt |v| deeper than it was before the step, v being the velocity it
@@ -184,7 +207,7 @@ private slots:
     void fallingClothStaysOnTheGround_data() {
         QTest::addColumn<QString>("response");
         QTest::addColumn<double>("thickness");
-        QTest::newRow("seed") << "seed" << 0.0;
+        QTest::newRow("stop") << "stop" << 0.0;
         QTest::newRow("contact") << "contact" << 0.0;
         QTest::newRow("contact, 2 cm thick") << "contact" << 0.02;
     }
@@ -208,7 +231,7 @@ private slots:
         plane->params().set("normal", Vec3d(std::sin(tilt), std::cos(tilt), 0));
         scene.colliders = {recorder, plane};
         Simulation sim(scene);
-        const bool seed = response == "seed";
+        const bool stop = response == "stop";
         const Real h = Real(thickness);
 
         std::vector<Real> depth(sim.cloth().particleCount(), 0);
@@ -222,7 +245,7 @@ private slots:
                 const Real after = plane->signedDistance(cloth.x[p]);
                 if (before <= h) touched[p] = 1;
                 deepest = std::max(deepest, double(-after));
-                if (!seed) {
+                if (!stop) {
                     QVERIFY2(after >= h - 1e-5f, qPrintable(QString("step %1 particle %2: %3 m")
                                                                 .arg(s).arg(p).arg(after)));
                     continue;
@@ -251,9 +274,9 @@ private slots:
     // stay at rest), so the discrete free fall is exact: after step n, v = n dt g and the
     // drop is dt² g n (n + 1) / 2. At dt = 1 ms it first reaches the ground at the
     // smallest n with dt² g n (n + 1) / 2 >= 0.5, at most one step's travel dt v deep; from
-    // then on the seed's rule sinks it by dt² g = 9.81 µm per step, each step's sum rounded
+    // then the stop rule sinks it by dt² g = 9.81 µm per step, each step's sum rounded
     // to the float spacing at |y| = 10 (2^-20 m = 0.95 µm), so by at most half of that.
-    void seedGroundDepthFollowsTheDerivedBound() {
+    void stopGroundDepthFollowsTheDerivedBound() {
         GridSpec grid;
         grid.rows = 3;
         grid.cols = 3;

@@ -1,7 +1,7 @@
-// The sphere plugin: the seed's rule (inside: velocity and force 0, moved onto the surface
-// along the centre-to-particle direction) and the contact response (onto the surface,
-// restitution, Coulomb friction along the outward normal), on hand-placed particles with
-// figures worked by hand, on a cloth falling onto the sphere after every step, and against
+// The sphere plugin: the report's rule, `stop` (inside: velocity and force 0, moved onto the
+// surface along the centre-to-particle direction) and the contact response (onto the
+// surface, restitution, Coulomb friction along the outward normal), on hand-placed particles
+// with figures worked by hand, on a cloth falling onto the sphere after every step, and against
 // the incline law at a point of the sphere whose tangent plane slopes by 30°.
 
 #include "CreateComponent.h"
@@ -59,7 +59,7 @@ private slots:
         auto sphere = create<Collider>(*registry_, "sphere");
         QCOMPARE(sphere->params().getVec3("center"), Vec3d(0, -3, 0));
         QCOMPARE(sphere->params().getReal("radius"), 1.0);
-        QCOMPARE(sphere->params().getString("response"), std::string("seed"));
+        QCOMPARE(sphere->params().getString("response"), std::string("stop"));
         for (const Parameter& p : sphere->params().all()) {
             QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
             QVERIFY2(!p.spec.group.empty(), p.spec.name.c_str());
@@ -90,7 +90,7 @@ private slots:
     // The report's rule: a particle at c + (0.3, 0.4, 0) (0.5 m from the centre) goes to
     // c + (0.6, 0.8, 0), exactly on the surface, with velocity and force 0; one at the very
     // centre goes straight up to c + (0, 1, 0); outside or pinned: untouched.
-    void seedRulePutsParticlesOnTheSurface() {
+    void stopRulePutsParticlesOnTheSurface() {
         auto sphere = create<Collider>(*registry_, "sphere");
         Cloth cloth;
         cloth.addParticle(kCenter + Vec3(0.3f, 0.4f, 0), 1);
@@ -148,11 +148,11 @@ private slots:
     // A flat 9 x 9 cloth, 2 m square, centred 0.5 m above the top of the sphere, falls onto
     // it and drapes (dt = 0.5 ms, 1.5 s). Both rules put every particle that entered the
     // sphere back on its surface, so after every step no particle is inside by more than
-    // 10 µm (float resolution at |x| = 3 is 0.24 µm). The seed's rule also leaves each of
+    // 10 µm (float resolution at |x| = 3 is 0.24 µm). The stop rule also leaves each of
     // them at rest with zero force, exactly on the surface.
     void fallingClothStaysOutside_data() {
         QTest::addColumn<QString>("response");
-        QTest::newRow("seed") << "seed";
+        QTest::newRow("stop") << "stop";
         QTest::newRow("contact") << "contact";
     }
     void fallingClothStaysOutside() {
@@ -176,7 +176,7 @@ private slots:
         sphere->params().set("response", response.toStdString());
         scene.colliders = {recorder, sphere};
         Simulation sim(scene);
-        const bool seed = response == "seed";
+        const bool stop = response == "stop";
 
         std::vector<char> touched(sim.cloth().particleCount(), 0);
         double deepest = 0;
@@ -191,7 +191,7 @@ private slots:
                 const bool inside = (recorder->x[p] - kCenter).norm() < 1.0f;
                 if (!inside) continue;
                 touched[p] = 1;
-                if (seed) {
+                if (stop) {
                     QCOMPARE(cloth.v[p], Vec3(Vec3::Zero()));
                     QCOMPARE(cloth.force[p], Vec3(Vec3::Zero()));
                     QVERIFY(std::abs(after) < 1e-5f);
