@@ -46,7 +46,7 @@ void PlaneCollider::resolve(const StepContext& context, Cloth& cloth) {
     const Real offset = static_cast<Real>(unitNormal().dot(point_));
     const Real h = static_cast<Real>(response_.thickness);
     const std::size_t count = cloth.particleCount();
-    if (response_.kind == ContactResponse::Kind::Seed) {
+    if (response_.kind == ContactResponse::Kind::Stop) {
         for (std::size_t p = 0; p < count; ++p) {
             if (cloth.invMass[p] == Real(0)) continue;
             if (n.dot(cloth.x[p]) - offset <= h) cloth.v[p].setZero();

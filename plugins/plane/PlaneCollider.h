@@ -1,6 +1,6 @@
 #pragma once
 // An infinite plane, solid on the side opposite its normal. The seed's ground is the
-// plane y = -10 with the `seed` response: a particle on or below it gets velocity 0 and
+// plane y = -10 with the `stop` response: a particle on or below it gets velocity 0 and
 // keeps its position. The `contact` response projects particles back to the surface and
 // applies restitution and Coulomb friction.
 

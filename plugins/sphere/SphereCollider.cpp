@@ -40,7 +40,7 @@ RenderMesh SphereCollider::renderMesh() const {
 void SphereCollider::resolve(const StepContext& context, Cloth& cloth) {
     const Vec3 c = center_.cast<Real>();
     const Real reach = static_cast<Real>(radius_ + response_.thickness);
-    const bool seed = response_.kind == ContactResponse::Kind::Seed;
+    const bool stop = response_.kind == ContactResponse::Kind::Stop;
     const Real mu = static_cast<Real>(response_.mu);
     const Real e = static_cast<Real>(response_.restitution);
     const std::size_t count = cloth.particleCount();
@@ -53,7 +53,7 @@ void SphereCollider::resolve(const StepContext& context, Cloth& cloth) {
         // A particle exactly at the centre has no direction of its own; up is as good as any.
         const Vec3 n = distance > Real(0) ? Vec3(offset / distance) : Vec3::UnitY();
         cloth.x[p] = c + reach * n;
-        if (seed) {
+        if (stop) {
             cloth.v[p].setZero();
             cloth.force[p].setZero();
         } else {
