@@ -253,18 +253,8 @@ bool EditorDocument::editPins(Component& component, const PinEdit& edit, QString
         if (error) *error = QString("%1 does not hold pins.").arg(QString::fromStdString(component.name()));
         return false;
     }
-    try {
-        controller_.locked([&] {
-            Simulation& simulation = controller_.simulation();
-            edit(*pins, simulation.cloth(), simulation.time());
-        });
-    } catch (const ParameterError& e) {
-        if (error) *error = QString::fromStdString(e.what());
-        return false;
-    }
-    controller_.refresh();
-    notifyParameterChanged(component, std::string());
-    return true;
+    return changeRunningState(component, [&](Cloth& cloth, double time) { edit(*pins, cloth, time); },
+                              error);
 }
 
 bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) {
@@ -311,11 +301,21 @@ bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) 
 
 bool EditorDocument::invokeAction(Component& component, const std::string& action, const ActionArgs& args,
                                   QString* error) {
+    return changeRunningState(component,
+                              [&](Cloth& cloth, double time) {
+                                  ActionContext context{cloth, time};
+                                  component.invoke(action, context, args);
+                              },
+                              error);
+}
+
+bool EditorDocument::changeRunningState(Component& component,
+                                        const std::function<void(Cloth& cloth, double time)>& change,
+                                        QString* error) {
     try {
         controller_.locked([&] {
             Simulation& simulation = controller_.simulation();
-            ActionContext context{simulation.cloth(), simulation.time()};
-            component.invoke(action, context, args);
+            change(simulation.cloth(), simulation.time());
         });
     } catch (const ParameterError& e) {
         if (error) *error = QString::fromStdString(e.what());

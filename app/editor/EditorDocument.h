@@ -118,6 +118,11 @@ Q_SIGNALS:
     void fileStateChanged();  // path or modified flag
 
 private:
+    // Runs a change of the component on the running cloth between two steps, then shows it;
+    // false with *error when the component refused (a ParameterError).
+    bool changeRunningState(Component& component,
+                            const std::function<void(Cloth& cloth, double time)>& change,
+                            QString* error);
     bool replaceScene(std::shared_ptr<Scene> scene, const QString& path, QString* error);
 
     Registry& registry_;
