@@ -19,7 +19,7 @@ void validateClass(const char* name, const SpringClassSpec& springClass) {
         std::ostringstream text;
         text << "cloth springs." << name << "." << parameter << " must be finite and >= 0 (got "
              << value << ")";
-        throw BuildError(text.str());
+        throw BuildError("cloth", text.str());
     };
     if (!std::isfinite(springClass.stiffness) || springClass.stiffness < 0)
         fail("stiffness", springClass.stiffness);
@@ -35,7 +35,7 @@ void addAuthoredSprings(Cloth& cloth, const std::vector<AuthoredSpring>& list) {
             std::ostringstream text;
             text << "cloth springs.list entry " << e << " [" << s.i << ", " << s.j << ", "
                  << s.stiffness << ", " << s.restLength << ", " << s.damping << "]: " << what;
-            throw BuildError(text.str());
+            throw BuildError("cloth", text.str());
         };
         for (Index p : {s.i, s.j})
             if (p < 0 || std::size_t(p) >= n)
@@ -63,7 +63,7 @@ void checkGridFits(const GridSpec& grid, const ClothSpec& spec) {
          << std::int64_t(grid.rows) * std::int64_t(grid.cols) << " vertices would need about "
          << formatBytes(needed) << " of memory (" << std::fixed << std::setprecision(0) << needed
          << " bytes); this machine has " << formatBytes(available);
-    throw BuildError(text.str());
+    throw BuildError("cloth.grid", text.str());
 }
 
 std::string pointText(const Vec3& p) {
@@ -79,10 +79,10 @@ std::string pointText(const Vec3& p) {
 void checkSinglePrecision(const Cloth& cloth) {
     for (std::size_t p = 0; p < cloth.particleCount(); ++p)
         if (!cloth.x[p].allFinite())
-            throw BuildError("cloth: vertex " + std::to_string(p) + " is at " +
-                             pointText(cloth.x[p]) +
-                             " in single precision; sizes, origins and mesh coordinates must "
-                             "stay within +-3.4e38 m");
+            throw BuildError("cloth", "cloth: vertex " + std::to_string(p) + " is at " +
+                                          pointText(cloth.x[p]) +
+                                          " in single precision; sizes, origins and mesh "
+                                          "coordinates must stay within +-3.4e38 m");
     const SpringArrays& s = cloth.springs;
     for (std::size_t k = 0; k < s.size(); ++k) {
         if (std::isfinite(s.restLength[k]) && s.restLength[k] > 0 &&
@@ -94,7 +94,7 @@ void checkSinglePrecision(const Cloth& cloth) {
              << s.restLength[k] << " m, stiffness " << s.stiffness[k] << " N/m and damping "
              << s.damping[k]
              << " N s/m in single precision; each must be finite and the rest length > 0";
-        throw BuildError(text.str());
+        throw BuildError("cloth", text.str());
     }
     for (std::size_t p = 0; p < cloth.particleCount(); ++p) {
         if (std::isnormal(cloth.mass[p]) && cloth.mass[p] > 0 && std::isfinite(cloth.invMass[p]))
@@ -103,7 +103,7 @@ void checkSinglePrecision(const Cloth& cloth) {
         text << "cloth: vertex " << p << " gets a mass of " << cloth.mass[p]
              << " kg in single precision; the cloth's mass, density or vertex_mass must give "
                 "every particle between 1.2e-38 and 3.4e38 kg";
-        throw BuildError(text.str());
+        throw BuildError("cloth", text.str());
     }
 }
 
@@ -118,8 +118,8 @@ Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirecto
     const bool hasGrid = spec.grid.has_value();
     const bool hasMesh = !spec.mesh.empty();
     if (hasGrid == hasMesh)
-        throw BuildError(hasGrid ? "cloth: give either a grid or a mesh, not both"
-                                 : "cloth: neither a grid nor a mesh is given");
+        throw BuildError("cloth", hasGrid ? "cloth: give either a grid or a mesh, not both"
+                                          : "cloth: neither a grid nor a mesh is given");
     validateClass("structural", spec.structural);
     validateClass("shear", spec.shear);
     validateClass("bend", spec.bend);
@@ -139,7 +139,8 @@ Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirecto
     assignMasses(cloth, spec.mass);
 
     const std::string problem = cloth.checkConsistency();
-    if (!problem.empty()) throw BuildError("cloth: the built cloth is inconsistent: " + problem);
+    if (!problem.empty())
+        throw BuildError("cloth", "cloth: the built cloth is inconsistent: " + problem);
     checkSinglePrecision(cloth);
     return cloth;
 }

@@ -43,14 +43,14 @@ const Action* Component::findAction(const std::string& name) const {
 void Component::invoke(const std::string& action, ActionContext& context, const ActionArgs& args) {
     const Action* a = findAction(action);
     if (!a) {
-        std::string message = name() + ": no action '" + action + "'";
+        std::string detail = "no action '" + action + "'";
         if (actions_.empty()) {
-            message += " (it has no actions)";
+            detail += " (it has no actions)";
         } else {
-            message += "; its actions are";
-            for (std::size_t k = 0; k < actions_.size(); ++k) message += (k ? ", " : " ") + actions_[k].name;
+            detail += "; its actions are";
+            for (std::size_t k = 0; k < actions_.size(); ++k) detail += (k ? ", " : " ") + actions_[k].name;
         }
-        throw ParameterError(message);
+        throw ParameterError(name(), "", detail);
     }
     const std::string owner = name() + "." + action;
     ActionArgs checked;
@@ -60,7 +60,8 @@ void Component::invoke(const std::string& action, ActionContext& context, const 
     }
     for (const auto& [argName, value] : args) {
         (void)value;
-        if (!checked.count(argName)) throw ParameterError(owner + ": no argument '" + argName + "'");
+        if (!checked.count(argName))
+            throw ParameterError(name(), action, "no argument '" + argName + "'");
     }
     a->run(context, checked);
 }

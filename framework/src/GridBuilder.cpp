@@ -14,7 +14,7 @@ namespace weft {
 namespace {
 
 void validateGrid(const GridSpec& grid) {
-    auto fail = [](const std::string& what) { throw BuildError("cloth grid: " + what); };
+    auto fail = [](const std::string& what) { throw BuildError("cloth", "cloth grid: " + what); };
     if (grid.rows < 2) fail("rows must be at least 2 (got " + std::to_string(grid.rows) + ")");
     if (grid.cols < 2) fail("cols must be at least 2 (got " + std::to_string(grid.cols) + ")");
     const std::int64_t count = std::int64_t(grid.rows) * std::int64_t(grid.cols);
@@ -80,9 +80,10 @@ Cloth buildGridGeometry(const GridSpec& grid) {
 void addGridSprings(Cloth& cloth, const GridSpec& grid, const ClothSpec& spec) {
     validateGrid(grid);
     if (cloth.particleCount() != std::size_t(grid.rows) * std::size_t(grid.cols))
-        throw BuildError("cloth grid: the cloth has " + std::to_string(cloth.particleCount()) +
-                         " particles, the grid " + std::to_string(grid.rows) + " x " +
-                         std::to_string(grid.cols));
+        throw BuildError("cloth", "cloth grid: the cloth has " +
+                                      std::to_string(cloth.particleCount()) +
+                                      " particles, the grid " + std::to_string(grid.rows) + " x " +
+                                      std::to_string(grid.cols));
     const int rows = grid.rows, cols = grid.cols;
     auto add = [&](Index a, Index b, const SpringClassSpec& springClass, SpringKind kind) {
         cloth.springs.add(a, b, (cloth.x[b] - cloth.x[a]).norm(), Real(springClass.stiffness),

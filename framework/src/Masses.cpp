@@ -45,9 +45,9 @@ std::vector<double> lumpedAreas(const Cloth& cloth) {
         const auto& tri = cloth.triangles.v[t];
         for (Index c : tri)
             if (c < 0 || std::size_t(c) >= area.size())
-                throw BuildError("cloth masses: triangle " + std::to_string(t) +
-                                 " uses vertex " + std::to_string(c) + " of " +
-                                 std::to_string(area.size()));
+                throw BuildError("cloth", "cloth masses: triangle " + std::to_string(t) +
+                                              " uses vertex " + std::to_string(c) + " of " +
+                                              std::to_string(area.size()));
         const Vec3d p0 = cloth.x[tri[0]].cast<double>();
         const Vec3d e1 = cloth.x[tri[1]].cast<double>() - p0;
         const Vec3d e2 = cloth.x[tri[2]].cast<double>() - p0;
@@ -61,7 +61,7 @@ void requirePositive(const char* name, double value, const char* unit) {
     if (!std::isfinite(value) || value <= 0) {
         std::ostringstream text;
         text << "cloth " << name << " must be finite and > 0 " << unit << " (got " << value << ")";
-        throw BuildError(text.str());
+        throw BuildError("cloth", text.str());
     }
 }
 
@@ -90,7 +90,8 @@ std::vector<double> totalMasses(const Cloth& cloth, double total) {
 
 std::vector<double> densityMasses(const Cloth& cloth, double density) {
     if (cloth.triangles.empty())
-        throw BuildError("cloth density needs triangles to measure area; this cloth has none "
+        throw BuildError("cloth",
+                         "cloth density needs triangles to measure area; this cloth has none "
                          "(use mass or vertex_mass)");
     std::vector<double> masses = lumpedAreas(cloth);
     for (double& m : masses) m *= density;
@@ -104,8 +105,9 @@ std::vector<double> perVertexMasses(const Cloth& cloth, const MassSpec& spec) {
         return std::vector<double>(n, spec.value);
     }
     if (spec.perVertex.size() != n)
-        throw BuildError("cloth vertex_mass lists " + std::to_string(spec.perVertex.size()) +
-                         " masses for " + std::to_string(n) + " particles");
+        throw BuildError("cloth", "cloth vertex_mass lists " +
+                                      std::to_string(spec.perVertex.size()) + " masses for " +
+                                      std::to_string(n) + " particles");
     return spec.perVertex;
 }
 
@@ -113,7 +115,7 @@ std::vector<double> perVertexMasses(const Cloth& cloth, const MassSpec& spec) {
 
 void assignMasses(Cloth& cloth, const MassSpec& spec) {
     const std::size_t n = cloth.particleCount();
-    if (n == 0) throw BuildError("cloth masses: the cloth has no particles");
+    if (n == 0) throw BuildError("cloth", "cloth masses: the cloth has no particles");
     std::vector<double> masses;
     switch (spec.mode) {
     case MassSpec::Mode::Total:
@@ -140,7 +142,7 @@ void assignMasses(Cloth& cloth, const MassSpec& spec) {
                  << " kg; every mass must be finite and > 0";
             if (spec.mode == MassSpec::Mode::Density)
                 text << " (a particle on no triangle has no area to weigh)";
-            throw BuildError(text.str());
+            throw BuildError("cloth", text.str());
         }
         cloth.mass[p] = m;
         cloth.invMass[p] = Real(1) / m;

@@ -67,15 +67,16 @@ public:
             for (int k = 0; k < 3; ++k) {
                 const unsigned vi = face.mIndices[k];
                 if (vi >= mesh.mNumVertices)
-                    throw BuildError("mesh file '" + file_.string() + "': a face of mesh '" +
-                                     mesh.mName.C_Str() + "' uses vertex " + std::to_string(vi) +
-                                     " of " + std::to_string(mesh.mNumVertices));
+                    throw BuildError("cloth.mesh", "mesh file '" + file_.string() +
+                                                       "': a face of mesh '" + mesh.mName.C_Str() +
+                                                       "' uses vertex " + std::to_string(vi) +
+                                                       " of " + std::to_string(mesh.mNumVertices));
                 const aiVector3D q = transform * mesh.mVertices[vi];
                 p[k] = Vec3(q.x, q.y, q.z);
                 if (!p[k].allFinite())
-                    throw BuildError("mesh file '" + file_.string() + "': vertex " +
-                                     std::to_string(vi) + " of mesh '" + mesh.mName.C_Str() +
-                                     "' is not finite");
+                    throw BuildError("cloth.mesh", "mesh file '" + file_.string() + "': vertex " +
+                                                       std::to_string(vi) + " of mesh '" +
+                                                       mesh.mName.C_Str() + "' is not finite");
                 t[k] = uvs ? Vec2(uvs[vi].x, uvs[vi].y) : Vec2::Zero();
             }
             // A triangle without area (a repeated corner, or three corners in a line) has no
@@ -126,7 +127,8 @@ private:
         const auto found = index_.find(key);
         if (found != index_.end()) return found->second;
         if (cloth_.x.size() >= std::size_t(std::numeric_limits<Index>::max()))
-            throw BuildError("mesh file '" + file_.string() + "' has too many vertices");
+            throw BuildError("cloth.mesh",
+                             "mesh file '" + file_.string() + "' has too many vertices");
         const Index created = cloth_.addParticle(p, Real(1), t);
         index_.emplace(key, created);
         return created;
@@ -171,32 +173,35 @@ std::size_t nonManifoldEdges(const Cloth& cloth) {
 // steps sort and compare positions: a NaN fails an assertion that aborts the program).
 void checkImportedMeshes(const aiScene& scene, const std::string& name) {
     if (scene.mNumMeshes > 0 && !scene.mMeshes)
-        throw BuildError("mesh file '" + name + "': assimp returned no mesh array");
+        throw BuildError("cloth.mesh", "mesh file '" + name + "': assimp returned no mesh array");
     for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
         const aiMesh* mesh = scene.mMeshes[m];
         if (!mesh || (mesh->mNumFaces > 0 && !mesh->mFaces) ||
             (mesh->mNumVertices > 0 && !mesh->mVertices))
-            throw BuildError("mesh file '" + name + "': mesh " + std::to_string(m) +
-                             " lacks its faces or vertices");
+            throw BuildError("cloth.mesh", "mesh file '" + name + "': mesh " + std::to_string(m) +
+                                               " lacks its faces or vertices");
         for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
             const aiVector3D& q = mesh->mVertices[v];
             if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
-                throw BuildError("mesh file '" + name + "': vertex " + std::to_string(v) +
-                                 " of mesh '" + mesh->mName.C_Str() + "' is not finite (" +
-                                 std::to_string(q.x) + ", " + std::to_string(q.y) + ", " +
-                                 std::to_string(q.z) + ")");
+                throw BuildError("cloth.mesh",
+                                 "mesh file '" + name + "': vertex " + std::to_string(v) +
+                                     " of mesh '" + mesh->mName.C_Str() + "' is not finite (" +
+                                     std::to_string(q.x) + ", " + std::to_string(q.y) + ", " +
+                                     std::to_string(q.z) + ")");
         }
         for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
             const aiFace& face = mesh->mFaces[f];
             if (face.mNumIndices > 0 && !face.mIndices)
-                throw BuildError("mesh file '" + name + "': face " + std::to_string(f) +
-                                 " of mesh '" + mesh->mName.C_Str() + "' has no indices");
+                throw BuildError("cloth.mesh", "mesh file '" + name + "': face " +
+                                                   std::to_string(f) + " of mesh '" +
+                                                   mesh->mName.C_Str() + "' has no indices");
             for (unsigned k = 0; k < face.mNumIndices; ++k)
                 if (face.mIndices[k] >= mesh->mNumVertices)
-                    throw BuildError("mesh file '" + name + "': face " + std::to_string(f) +
-                                     " of mesh '" + mesh->mName.C_Str() + "' uses vertex " +
-                                     std::to_string(face.mIndices[k]) + "; the mesh has " +
-                                     std::to_string(mesh->mNumVertices));
+                    throw BuildError("cloth.mesh",
+                                     "mesh file '" + name + "': face " + std::to_string(f) +
+                                         " of mesh '" + mesh->mName.C_Str() + "' uses vertex " +
+                                         std::to_string(face.mIndices[k]) + "; the mesh has " +
+                                         std::to_string(mesh->mNumVertices));
         }
     }
 }
@@ -224,9 +229,10 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
     const std::string name = file.string();
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error))
-        throw BuildError("mesh file '" + name + "' does not exist or is not a regular file");
+        throw BuildError("cloth.mesh",
+                         "mesh file '" + name + "' does not exist or is not a regular file");
     if (std::filesystem::file_size(file, error) == 0 && !error)
-        throw BuildError("mesh file '" + name + "' is empty (0 bytes)");
+        throw BuildError("cloth.mesh", "mesh file '" + name + "' is empty (0 bytes)");
 
     // Assimp trusts a PLY header; one that does not match its data hangs or crashes it.
     if (looksLikePly(file)) checkPlyLayout(file);
@@ -240,9 +246,11 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
         scene = importer.ApplyPostProcessing(aiProcess_Triangulate |
                                              aiProcess_JoinIdenticalVertices);
     if (!scene)
-        throw BuildError("cannot read mesh file '" + name + "': " + importer.GetErrorString());
+        throw BuildError("cloth.mesh",
+                         "cannot read mesh file '" + name + "': " + importer.GetErrorString());
     if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
-        throw BuildError("mesh file '" + name + "' is incomplete (assimp could not read it all)");
+        throw BuildError("cloth.mesh",
+                         "mesh file '" + name + "' is incomplete (assimp could not read it all)");
 
     Cloth cloth;
     Welder welder(cloth, file);
@@ -253,13 +261,14 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
         if (!used[m]) welder.addMesh(*scene->mMeshes[m], aiMatrix4x4());
 
     if (welder.faces == 0)
-        throw BuildError("mesh file '" + name + "' has no triangles (a cloth needs faces)");
+        throw BuildError("cloth.mesh",
+                         "mesh file '" + name + "' has no triangles (a cloth needs faces)");
     if (cloth.triangles.empty())
-        throw BuildError("mesh file '" + name + "' has no triangle with an area: its " +
-                         plural(welder.faces, "triangle") +
-                         (welder.faces == 1 ? " is" : " are") +
-                         " degenerate (the first has corners " + cornersText(welder.firstFlat) +
-                         ")");
+        throw BuildError(
+            "cloth.mesh",
+            "mesh file '" + name + "' has no triangle with an area: its " +
+                plural(welder.faces, "triangle") + (welder.faces == 1 ? " is" : " are") +
+                " degenerate (the first has corners " + cornersText(welder.firstFlat) + ")");
     if (notes) {
         const std::string prefix = "mesh file '" + name + "': ";
         if (welder.flat > 0)

@@ -65,8 +65,9 @@ void addMeshSprings(Cloth& cloth, const ClothSpec& spec) {
         const auto& tri = cloth.triangles.v[t];
         for (Index c : tri)
             if (c < 0 || std::size_t(c) >= n)
-                throw BuildError("cloth mesh: triangle " + std::to_string(t) + " uses vertex " +
-                                 std::to_string(c) + " of " + std::to_string(n));
+                throw BuildError("cloth", "cloth mesh: triangle " + std::to_string(t) +
+                                              " uses vertex " + std::to_string(c) + " of " +
+                                              std::to_string(n));
         for (int k = 0; k < 3; ++k) {
             const Index a = tri[k], b = tri[(k + 1) % 3], opposite = tri[(k + 2) % 3];
             if (a == b) continue;

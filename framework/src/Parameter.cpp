@@ -24,15 +24,39 @@ const char* paramTypeName(ParamType type) {
 
 namespace {
 
+std::string errorText(const std::string& component, const std::string& parameter,
+                      const std::string& detail) {
+    std::string key = component.empty() || parameter.empty() ? component + parameter
+                                                              : component + "." + parameter;
+    return key.empty() ? detail : key + ": " + detail;
+}
+
+}  // namespace
+
+ParameterError::ParameterError(const std::string& message)
+    : std::runtime_error(message),
+      fields_(std::make_shared<const Fields>(Fields{{}, {}, message})) {}
+
+ParameterError::ParameterError(std::string component, std::string parameter,
+                               const std::string& detail)
+    : std::runtime_error(errorText(component, parameter, detail)),
+      fields_(std::make_shared<const Fields>(
+          Fields{std::move(component), std::move(parameter), detail})) {}
+
+namespace {
+
 std::string formatNumber(double value) {
     std::ostringstream out;
     out << std::setprecision(15) << value;
     return out.str();
 }
 
+// `owner` is a component's name or NAME.ACTION (component names hold no '.'): the action's
+// name goes with the argument, so that the error's component is the component.
 [[noreturn]] void fail(const ParamSpec& spec, const std::string& owner, const std::string& what) {
-    const std::string prefix = owner.empty() ? spec.name : owner + "." + spec.name;
-    throw ParameterError(prefix + ": " + what);
+    const auto dot = owner.find('.');
+    if (dot == std::string::npos) throw ParameterError(owner, spec.name, what);
+    throw ParameterError(owner.substr(0, dot), owner.substr(dot + 1) + "." + spec.name, what);
 }
 
 std::string rangeText(const ParamSpec& spec) {

@@ -132,15 +132,16 @@ std::vector<std::string> ParameterSet::names() const {
 
 const Parameter& ParameterSet::require(const std::string& name) const {
     if (const Parameter* p = find(name)) return *p;
-    std::string message = (owner_.empty() ? std::string() : owner_ + ": ") + "no parameter '" + name + "'";
+    std::string detail = "no parameter '" + name + "'";
     if (params_.empty()) {
-        message += " (it has no parameters)";
+        detail += " (it has no parameters)";
     } else {
-        message += "; its parameters are";
+        detail += "; its parameters are";
         for (std::size_t k = 0; k < params_.size(); ++k)
-            message += (k ? ", " : " ") + params_[k].spec.name;
+            detail += (k ? ", " : " ") + params_[k].spec.name;
     }
-    throw ParameterError(message);
+    // The parameter does not exist: the error concerns the component alone.
+    throw ParameterError(owner_, "", detail);
 }
 
 ParamValue ParameterSet::get(const std::string& name) const { return require(name).get(); }

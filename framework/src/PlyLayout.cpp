@@ -97,7 +97,7 @@ public:
 
 private:
     [[noreturn]] void fail(const std::string& what) const {
-        throw BuildError("mesh file '" + name_ + "': " + what);
+        throw BuildError("cloth.mesh", "mesh file '" + name_ + "': " + what);
     }
 
     void readHeader() {

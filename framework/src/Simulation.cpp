@@ -18,23 +18,46 @@ double Simulation::timeStep() const { return scene_.integrator ? scene_.integrat
 
 namespace {
 
-// attach() for every component. A plugin that throws something other than the documented
-// ParameterError still gets a ParameterError that starts with its name, so that front ends
-// place it at the component in the scene file.
+// A ParameterError that left `component`'s attach() without naming a component is that
+// component's: the plugin author need not write its name. A plugin written before the error
+// had fields starts its message with `NAME.PARAM: ` or `NAME: ` instead; that prefix becomes
+// the fields and the message stays as it was.
+ParameterError ownedBy(const ParameterError& error, const Component& component) {
+    const std::string& name = component.name();
+    if (!error.parameter().empty()) return ParameterError(name, error.parameter(), error.detail());
+    const std::string& message = error.detail();
+    if (message.compare(0, name.size() + 2, name + ": ") == 0)
+        return ParameterError(name, "", message.substr(name.size() + 2));
+    if (message.compare(0, name.size() + 1, name + ".") == 0) {
+        const std::size_t start = name.size() + 1;
+        const auto colon = message.find(": ", start);
+        const std::string parameter =
+            colon == std::string::npos ? "" : message.substr(start, colon - start);
+        if (!parameter.empty() && parameter.find(' ') == std::string::npos)
+            return ParameterError(name, parameter, message.substr(colon + 2));
+    }
+    return ParameterError(name, "", message);
+}
+
+// attach() for every component. Whatever a plugin throws, a BuildError aside, leaves as a
+// ParameterError that names the component, so that front ends place it at the component in
+// the scene file.
 void attachAll(const Scene& scene, Cloth& cloth) {
     for (Component* c : scene.components()) {
         try {
             c->attach(cloth);
-        } catch (const ParameterError&) {
-            throw;
+        } catch (const ParameterError& e) {
+            if (!e.component().empty()) throw;
+            throw ownedBy(e, *c);
         } catch (const BuildError&) {
             throw;
         } catch (const std::exception& e) {
-            throw ParameterError(c->name() + ": attaching " + c->type() + " to the cloth failed: " +
-                                 e.what());
+            throw ParameterError(c->name(), "",
+                                 "attaching " + c->type() + " to the cloth failed: " + e.what());
         } catch (...) {
-            throw ParameterError(c->name() + ": attaching " + c->type() +
-                                 " to the cloth threw an exception that is not a std::exception");
+            throw ParameterError(c->name(), "",
+                                 "attaching " + c->type() + " to the cloth threw an exception "
+                                                            "that is not a std::exception");
         }
     }
 }
@@ -47,7 +70,7 @@ void Simulation::rebuild() {
     try {
         built = buildCloth(scene_.cloth, scene_.baseDirectory(), &notes);
     } catch (const std::bad_alloc&) {
-        throw BuildError("cloth: not enough memory to build the cloth");
+        throw BuildError("cloth", "cloth: not enough memory to build the cloth");
     }
     attachAll(scene_, built);
     notes_ = std::move(notes);

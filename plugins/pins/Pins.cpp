@@ -81,7 +81,7 @@ Pins::Pins() {
 Index Pins::checkedVertex(const Cloth& cloth, std::int64_t vertex, const std::string& what) const {
     const auto n = static_cast<std::int64_t>(cloth.particleCount());
     if (vertex < 0 || vertex >= n) {
-        throw ParameterError(name() + "." + what + ": vertex " + std::to_string(vertex) +
+        throw ParameterError(name(), what, "vertex " + std::to_string(vertex) +
                              " is out of range: the cloth has " + std::to_string(n) +
                              " particles (0 to " + std::to_string(n - 1) + ")");
     }
@@ -103,7 +103,7 @@ std::vector<Index> Pins::resolveVertices(const Cloth& cloth) const {
     const int rows = cloth.gridRows, cols = cloth.gridCols;
     if (rows <= 0 || cols <= 0 ||
         static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) != cloth.particleCount()) {
-        throw ParameterError(name() + ".select: '" + params().getString("select") +
+        throw ParameterError(name(), "select", "'" + params().getString("select") +
                              "' names grid vertices, but the cloth is not a grid (" +
                              std::to_string(cloth.particleCount()) +
                              " particles, no rows and columns); list them in `vertices` instead");
@@ -169,7 +169,7 @@ void Pins::pinVertex(Cloth& cloth, std::int64_t vertex) {
 void Pins::unpinVertex(Cloth& cloth, std::int64_t vertex) {
     const Index p = checkedVertex(cloth, vertex, "unpin");
     if (!holds(p)) {
-        throw ParameterError(name() + ".unpin: vertex " + std::to_string(vertex) +
+        throw ParameterError(name(), "unpin", "vertex " + std::to_string(vertex) +
                              " is not pinned by " + name());
     }
     const bool listed = std::find(vertices_.begin(), vertices_.end(), vertex) != vertices_.end();
@@ -198,7 +198,7 @@ void Pins::move(ActionContext& context, const ActionArgs& args) {
     } else {
         const Index p = checkedVertex(cloth, vertex, "move");
         if (!holds(p)) {
-            throw ParameterError(name() + ".move: vertex " + std::to_string(vertex) +
+            throw ParameterError(name(), "move", "vertex " + std::to_string(vertex) +
                                  " is not pinned by " + name() + "; pin it first");
         }
         moved.push_back(p);

@@ -21,8 +21,8 @@ PlaneCollider::PlaneCollider() {
 Vec3d PlaneCollider::unitNormal() const {
     const double length = normal_.norm();
     if (!(length > 0)) {
-        throw ParameterError(name() + ".normal: [0, 0, 0] has no direction; expected a non-zero "
-                                      "vector pointing out of the solid side");
+        throw ParameterError(name(), "normal", "[0, 0, 0] has no direction; expected a non-zero "
+                                               "vector pointing out of the solid side");
     }
     return normal_ / length;
 }

@@ -26,7 +26,7 @@ void SpringLayout::build(const Cloth& cloth, int parts) {
     const std::size_t n = cloth.particleCount();
     const std::size_t m = springs.size();
     if (m > std::size_t(std::numeric_limits<std::uint32_t>::max() / 2))
-        throw ParameterError("springs: " + std::to_string(m) +
+        throw ParameterError("springs", "", std::to_string(m) +
                              " springs exceed the layout's index range (at most 2^31 - 1)");
     parts = std::max(parts, 1);
     const auto partTotal = static_cast<std::size_t>(parts);

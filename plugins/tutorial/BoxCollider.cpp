@@ -37,7 +37,7 @@ BoxCollider::BoxCollider() {
 void BoxCollider::checkHalfExtents() const {
     if (!(halfExtents_.minCoeff() > 0)) {
         throw weft::ParameterError(
-            name() + ".half_extents: [" + std::to_string(halfExtents_.x()) + ", " +
+            name(), "half_extents", "[" + std::to_string(halfExtents_.x()) + ", " +
             std::to_string(halfExtents_.y()) + ", " + std::to_string(halfExtents_.z()) +
             "] is not a box; expected three half sizes greater than 0 m");
     }

@@ -47,8 +47,8 @@ Vortex::Vortex() {
 Vec3d Vortex::unitAxis() const {
     const double length = axis_.norm();
     if (!(length > 0)) {
-        throw weft::ParameterError(name() + ".axis: [0, 0, 0] has no direction; expected a "
-                                            "non-zero vector along the vortex axis");
+        throw weft::ParameterError(name(), "axis", "[0, 0, 0] has no direction; expected a "
+                                                   "non-zero vector along the vortex axis");
     }
     return axis_ / length;
 }

@@ -8,16 +8,31 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace weft {
 
-// A cloth that cannot be built; the message names the file and what is wrong.
+// A cloth that cannot be built; the message names the file and what is wrong. key() is the
+// part of the scene's `cloth:` it concerns, as Scene::sourceLocations names it ("cloth",
+// "cloth.mesh", "cloth.grid"), so that a front end points at it without reading the message.
 class BuildError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    // A message alone: the front end places it where it thinks best.
+    explicit BuildError(const std::string& message) : std::runtime_error(message) {}
+    BuildError(std::string key, const std::string& message)
+        : std::runtime_error(message), key_(std::make_shared<const std::string>(std::move(key))) {}
+
+    // Empty for a message alone.
+    const std::string& key() const {
+        static const std::string none;
+        return key_ ? *key_ : none;
+    }
+
+private:
+    std::shared_ptr<const std::string> key_;  // shared: copying the exception cannot throw
 };
 
 // What a builder worked around to give a sound cloth, as warnings for the user: triangles
