@@ -133,7 +133,7 @@ public:
             try {
                 simulation = std::make_unique<Simulation>(scene);
             } catch (const std::exception& e) {
-                std::cerr << locateProblem(scene, e.what(), "cloth").toString() << "\n";
+                std::cerr << locateProblem(scene, e, "cloth").toString() << "\n";
                 return false;
             }
             runs.push_back(runCase(scene, *simulation, preset.integrator, threads, done, total));

@@ -34,24 +34,24 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
         loaded->simulation = std::make_unique<Simulation>(loaded->scene);
     } catch (const BuildError& e) {
         const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
-        std::cerr << locateProblem(loaded->scene, e.what(), part).toString() << "\n";
+        std::cerr << locateProblem(loaded->scene, e, part).toString() << "\n";
         return nullptr;
     } catch (const ParameterError& e) {
-        std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
+        std::cerr << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
         return nullptr;
     } catch (const std::bad_alloc&) {
-        std::cerr << locateProblem(loaded->scene, "cloth: not enough memory to build the cloth")
+        std::cerr << locateAt(loaded->scene, "cloth", "cloth: not enough memory to build the cloth")
                          .toString()
                   << "\n";
         return nullptr;
     } catch (const std::exception& e) {
-        std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
+        std::cerr << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
         return nullptr;
     }
     // Loaded, with what the builder worked around (degenerate triangles dropped, ...).
     const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
     for (const std::string& note : loaded->simulation->buildNotes()) {
-        Diagnostic d = locateProblem(loaded->scene, note, part);
+        Diagnostic d = locateAt(loaded->scene, part, note);
         d.message = "warning: " + d.message;
         std::cerr << d.toString() << "\n";
     }

@@ -56,20 +56,21 @@ std::string rebase(const std::string& path, const std::filesystem::path& from, c
 
 bool EditorDocument::replaceScene(std::shared_ptr<Scene> scene, const QString& path, QString* error) {
     // Located in the file as `weft validate` locates them (file:line:column: message).
-    auto report = [&](const std::string& message, const char* part) {
-        if (error) *error = QString::fromStdString(locateProblem(*scene, message, part).toString());
+    auto report = [&](const Diagnostic& located) {
+        if (error) *error = QString::fromStdString(located.toString());
         return false;
     };
     try {
         controller_.setScene(scene);
     } catch (const BuildError& e) {
-        return report(e.what(), scene->cloth.mesh.empty() ? "cloth" : "cloth.mesh");
+        const char* part = scene->cloth.mesh.empty() ? "cloth" : "cloth.mesh";
+        return report(locateProblem(*scene, e, part));
     } catch (const ParameterError& e) {
-        return report(e.what(), "cloth");
+        return report(locateProblem(*scene, e, "cloth"));
     } catch (const std::bad_alloc&) {
-        return report("cloth: not enough memory to build the cloth", "cloth");
+        return report(locateAt(*scene, "cloth", "cloth: not enough memory to build the cloth"));
     } catch (const std::exception& e) {
-        return report(e.what(), "cloth");
+        return report(locateProblem(*scene, e, "cloth"));
     }
     scene_ = std::move(scene);
     filePath_ = path;
@@ -86,7 +87,7 @@ QStringList EditorDocument::buildNotes() const {
         QStringList notes;
         const char* part = scene_->cloth.mesh.empty() ? "cloth" : "cloth.mesh";
         for (const std::string& note : controller_.simulation().buildNotes())
-            notes << QString::fromStdString(locateProblem(*scene_, note, part).toString());
+            notes << QString::fromStdString(locateAt(*scene_, part, note).toString());
         return notes;
     });
 }

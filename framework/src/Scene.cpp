@@ -129,26 +129,36 @@ void Scene::setFromAssignment(const std::string& assignment) {
     component->params().setFromString(parameter, value);
 }
 
-std::vector<std::string> Scene::problems() const {
-    std::vector<std::string> found;
-    if (!integrator) found.push_back("the scene has no integrator");
+std::vector<SceneProblem> Scene::problems() const {
+    std::vector<SceneProblem> found;
+    if (!integrator)
+        found.push_back(
+            {SceneProblem::Kind::NoIntegrator, "the scene has no integrator", nullptr, {}});
     std::set<std::string> names;
     for (Component* c : components())
         if (!names.insert(c->name()).second)
-            found.push_back("two components are named '" + c->name() +
-                            "'; give one a distinct `name:`");
-    for (const SceneEvent& event : events) {
+            found.push_back({SceneProblem::Kind::DuplicateName,
+                             "two components are named '" + c->name() +
+                                 "'; give one a distinct `name:`",
+                             c, {}});
+    for (std::size_t e = 0; e < events.size(); ++e) {
+        const SceneEvent& event = events[e];
         Component* target = find(event.component);
         if (!target)
-            found.push_back("event at " + std::to_string(event.at) + " s names no component '" +
-                            event.component + "'; the scene has " + componentNames(*this));
+            found.push_back({SceneProblem::Kind::UnknownTarget,
+                             "event at " + std::to_string(event.at) + " s names no component '" +
+                                 event.component + "'; the scene has " + componentNames(*this),
+                             nullptr, e});
         else if (!target->findAction(event.action)) {
             std::string actions;
-            for (const Action& a : target->actions()) actions += (actions.empty() ? "" : ", ") + a.name;
-            found.push_back("event at " + std::to_string(event.at) + " s: " + event.component +
-                            " has no action '" + event.action + "'; " +
-                            (actions.empty() ? std::string("it has no actions")
-                                             : "its actions are " + actions));
+            for (const Action& a : target->actions())
+                actions += (actions.empty() ? "" : ", ") + a.name;
+            found.push_back({SceneProblem::Kind::UnknownAction,
+                             "event at " + std::to_string(event.at) + " s: " + event.component +
+                                 " has no action '" + event.action + "'; " +
+                                 (actions.empty() ? std::string("it has no actions")
+                                                  : "its actions are " + actions),
+                             target, e});
         }
     }
     return found;

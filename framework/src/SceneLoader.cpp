@@ -1041,54 +1041,30 @@ void Parser::parseEvents(const Field& f, Scene& scene) {
     }
 }
 
-// Scene::problems() is the one judge of a sound scene; to place each problem in the file,
-// it is asked again as the scene's parts are added one at a time: what a part adds is its.
+// Scene::problems() is the one judge of a sound scene; each problem says what it concerns,
+// and the parser knows where that was written.
 void Parser::addSceneProblems(const Scene& scene) {
-    Scene stage;
-    std::vector<std::string> known;
-    auto added = [&] {
-        std::vector<std::string> now = stage.problems();
-        std::vector<std::string> fresh;
-        std::multiset<std::string> old(known.begin(), known.end());
-        for (const std::string& p : now) {
-            const auto it = old.find(p);
-            if (it != old.end())
-                old.erase(it);
-            else
-                fresh.push_back(p);
-        }
-        known = std::move(now);
-        return fresh;
-    };
     auto at = [&](const Component* c) {
         const auto it = componentWhere_.find(c);
         return it == componentWhere_.end() ? rootWhere_ : it->second;
     };
-
-    stage.integrator = scene.integrator;
-    for (const std::string& p : added())
-        if (!integratorReported_) error(integratorWhere_, p);
-    for (const auto& c : scene.forces) {
-        stage.forces.push_back(c);
-        for (const std::string& p : added()) error(at(c.get()), p);
-    }
-    for (const auto& c : scene.colliders) {
-        stage.colliders.push_back(c);
-        for (const std::string& p : added()) error(at(c.get()), p);
-    }
-    for (const auto& c : scene.constraints) {
-        stage.constraints.push_back(c);
-        for (const std::string& p : added()) error(at(c.get()), p);
-    }
-    const std::vector<std::string> componentProblems = known;
-    for (std::size_t e = 0; e < scene.events.size(); ++e) {
-        const SceneEvent& event = scene.events[e];
-        stage.events = {event};
-        known = componentProblems;
-        const bool targetFailed =
-            !stage.find(event.component) && failedNames_.count(event.component);
-        for (const std::string& p : added())
-            if (!targetFailed) error(eventWhere_[e], p);
+    for (const SceneProblem& problem : scene.problems()) {
+        switch (problem.kind) {
+        case SceneProblem::Kind::NoIntegrator:
+            // Said already when the key is missing or its component could not be made.
+            if (!integratorReported_) error(integratorWhere_, problem.message);
+            break;
+        case SceneProblem::Kind::DuplicateName:
+            error(at(problem.component), problem.message);
+            break;
+        case SceneProblem::Kind::UnknownTarget:
+            // An event naming a component that could not be made says nothing new.
+            if (failedNames_.count(scene.events[*problem.event].component)) break;
+            [[fallthrough]];
+        case SceneProblem::Kind::UnknownAction:
+            error(eventWhere_[*problem.event], problem.message);
+            break;
+        }
     }
 }
 
@@ -1173,32 +1149,6 @@ Scene Parser::parse(const std::string& text) {
 }
 
 }  // namespace
-
-Diagnostic locateProblem(const Scene& scene, const std::string& message,
-                         const std::string& fallbackKey) {
-    // The longest key that the message starts with, followed by ':', '.' or ' '. Cloth
-    // keys also match without their "cloth." ("springs.list entry 3: ...").
-    auto startsWith = [&message](const std::string& prefix) {
-        return message.size() > prefix.size() && message.compare(0, prefix.size(), prefix) == 0 &&
-               std::string(":. ").find(message[prefix.size()]) != std::string::npos;
-    };
-    const std::string* best = nullptr;
-    for (const auto& [key, where] : scene.sourceLocations) {
-        (void)where;
-        const bool cloth = key.rfind("cloth.", 0) == 0;
-        if ((startsWith(key) || (cloth && startsWith(key.substr(6)))) && (!best || key.size() > best->size()))
-            best = &key;
-    }
-    const auto found = scene.sourceLocations.find(best ? *best : fallbackKey);
-    Diagnostic d;
-    d.file = scene.file.string();
-    d.message = message;
-    if (found != scene.sourceLocations.end()) {
-        d.line = found->second.line;
-        d.column = found->second.column;
-    }
-    return d;
-}
 
 Scene parseScene(const std::string& text, const std::string& file, const Registry& registry) {
     return Parser(file, registry).parse(text);

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,20 @@ struct SceneEvent {
     std::string component;   // component name
     std::string action;
     ActionArgs args;
+};
+
+// A reason a scene cannot run, with what it concerns, so that a front end can point at it.
+struct SceneProblem {
+    enum class Kind {
+        NoIntegrator,
+        DuplicateName,   // two components have one name: `component` is the later of them
+        UnknownTarget,   // an event names no component of the scene
+        UnknownAction,   // an event names an action its component does not have
+    };
+    Kind kind = Kind::NoIntegrator;
+    std::string message;
+    const Component* component = nullptr;  // the component it concerns, if any
+    std::optional<std::size_t> event;      // the event it concerns: an index into events
 };
 
 // Where something was written in the scene's file, 1-based.
@@ -72,8 +87,9 @@ public:
     void setFromAssignment(const std::string& assignment);
 
     // Problems that keep the scene from running: no integrator, duplicate component names,
-    // events naming unknown components or actions. Empty when the scene is sound.
-    std::vector<std::string> problems() const;
+    // events naming unknown components or actions, in that order. Empty when the scene is
+    // sound.
+    std::vector<SceneProblem> problems() const;
 };
 
 }  // namespace weft

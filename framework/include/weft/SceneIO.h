@@ -5,6 +5,7 @@
 #include <weft/Registry.h>
 #include <weft/Scene.h>
 
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -33,11 +34,17 @@ private:
     std::vector<Diagnostic> diagnostics_;
 };
 
-// Locates a problem found after loading (a BuildError, or a ParameterError from attach) in
-// the scene's file: the message's leading `NAME.PARAM`, `NAME` or "cloth" key picks the
-// place from scene.sourceLocations; `fallbackKey` is used when the message names none.
-Diagnostic locateProblem(const Scene& scene, const std::string& message,
+// Locates a problem found after loading in the scene's file, from what the exception says
+// it concerns: a ParameterError's component and parameter (NAME.PARAM, else NAME), a
+// BuildError's cloth key ("cloth.mesh", else "cloth"). The place comes from
+// scene.sourceLocations; `fallbackKey` is used for any other exception, and when the file
+// holds none of the keys. The message is the exception's what().
+Diagnostic locateProblem(const Scene& scene, const std::exception& problem,
                          const std::string& fallbackKey = "cloth");
+// A message placed at one key of scene.sourceLocations (a build note at "cloth.mesh"), or at
+// the nearest part of the file that holds it ("cloth"); line and column are 0 when the file
+// holds neither.
+Diagnostic locateAt(const Scene& scene, const std::string& key, const std::string& message);
 
 // The current scene format version (`weft: 1`).
 inline constexpr int kSceneFormatVersion = 1;
