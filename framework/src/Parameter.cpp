@@ -1,7 +1,8 @@
 #include <weft/Parameter.h>
 
+#include "ValueGrammar.h"
+
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -167,71 +168,32 @@ ParamValue checkValue(const ParamSpec& spec, const ParamValue& value, const std:
     failType(spec, value, owner);
 }
 
-namespace {
-
-std::string trim(const std::string& text) {
-    const auto first = text.find_first_not_of(" \t");
-    if (first == std::string::npos) return {};
-    const auto last = text.find_last_not_of(" \t");
-    return text.substr(first, last - first + 1);
-}
-
-std::optional<double> parseDouble(const std::string& text) {
-    const std::string t = trim(text);
-    if (t.empty()) return std::nullopt;
-    if (t == "nan" || t == "NaN" || t == ".nan") return std::nan("");
-    if (t == "inf" || t == ".inf" || t == "+inf") return HUGE_VAL;
-    if (t == "-inf" || t == "-.inf") return -HUGE_VAL;
-    double value = 0;
-    const char* begin = t.data();
-    if (*begin == '+') ++begin;
-    const auto [end, error] = std::from_chars(begin, t.data() + t.size(), value);
-    if (error != std::errc() || end != t.data() + t.size()) return std::nullopt;
-    return value;
-}
-
-// "1,2,3", "[1, 2, 3]" or "1 2 3" → the items.
-std::vector<std::string> splitList(const std::string& text) {
-    std::string t = trim(text);
-    if (t.size() >= 2 && t.front() == '[' && t.back() == ']') t = t.substr(1, t.size() - 2);
-    std::vector<std::string> items;
-    std::string item;
-    for (char c : t) {
-        if (c == ',' || c == ' ' || c == '\t') {
-            if (!item.empty()) items.push_back(item);
-            item.clear();
-        } else {
-            item += c;
-        }
-    }
-    if (!item.empty()) items.push_back(item);
-    return items;
-}
-
-}  // namespace
-
+// The command line's and the editor's text, read by the grammar the YAML loader reads
+// scalars by (ValueGrammar.h); a list is written on one line.
 ParamValue parseValue(const ParamSpec& spec, const std::string& text, const std::string& owner) {
-    const std::string t = trim(text);
+    const std::string t = detail::trimmed(text);
     auto bad = [&]() -> ParamValue {
         fail(spec, owner, "cannot read '" + text + "' as " + expectedText(spec));
     };
     switch (spec.type) {
     case ParamType::Bool:
-        if (t == "true" || t == "on" || t == "yes" || t == "1") return checkValue(spec, true, owner);
-        if (t == "false" || t == "off" || t == "no" || t == "0") return checkValue(spec, false, owner);
+        if (const auto b = detail::readBoolean(t)) return checkValue(spec, *b, owner);
         return bad();
     case ParamType::Int:
+        // A real stays a real so that checkValue can say why it is not an integer.
+        if (const auto i = detail::readInteger(t)) return checkValue(spec, *i, owner);
+        [[fallthrough]];
     case ParamType::Real: {
-        const auto d = parseDouble(t);
+        const auto d = detail::readReal(t);
         if (!d) return bad();
         return checkValue(spec, *d, owner);
     }
     case ParamType::Vec3: {
-        const auto items = splitList(t);
+        const auto items = detail::listItems(t);
         if (items.size() != 3) return bad();
         Vec3d v;
         for (int c = 0; c < 3; ++c) {
-            const auto d = parseDouble(items[c]);
+            const auto d = detail::readReal(items[static_cast<std::size_t>(c)]);
             if (!d) return bad();
             v[c] = *d;
         }
@@ -239,10 +201,10 @@ ParamValue parseValue(const ParamSpec& spec, const std::string& text, const std:
     }
     case ParamType::IntList: {
         IntList list;
-        for (const std::string& item : splitList(t)) {
-            const auto d = parseDouble(item);
-            if (!d || std::floor(*d) != *d) return bad();
-            list.push_back(static_cast<std::int64_t>(*d));
+        for (const std::string& item : detail::listItems(t)) {
+            const auto i = detail::readIntegral(item);
+            if (!i) return bad();
+            list.push_back(*i);
         }
         return checkValue(spec, list, owner);
     }

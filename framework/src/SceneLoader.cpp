@@ -2,6 +2,8 @@
 // the file it can still make sense of and reports all problems at once, each at the place
 // in the file that causes it, so that an author fixes a scene in one pass.
 
+#include "ValueGrammar.h"
+
 #include <weft/ClothBuilder.h>
 #include <weft/SceneIO.h>
 
@@ -9,9 +11,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -137,61 +137,8 @@ std::string describe(const YAML::Node& node) {
     return "'" + node.Scalar() + "'";
 }
 
-std::string lower(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return text;
-}
-
 // A quoted scalar is a string by YAML's rules, never a number or a boolean.
 bool isPlainScalar(const YAML::Node& node) { return node.IsScalar() && node.Tag() != "!"; }
-
-// YAML's real numbers (1, -2.5, 1e-3, .5, .inf, .nan). Returns false for anything else, or
-// when the value does not fit a double (`range` set then).
-bool parseRealText(const std::string& text, double& value, bool& range) {
-    range = false;
-    const std::string t = lower(text);
-    if (t == ".nan" || t == "nan") {
-        value = std::numeric_limits<double>::quiet_NaN();
-        return true;
-    }
-    if (t == ".inf" || t == "+.inf" || t == "inf" || t == "+inf") {
-        value = std::numeric_limits<double>::infinity();
-        return true;
-    }
-    if (t == "-.inf" || t == "-inf") {
-        value = -std::numeric_limits<double>::infinity();
-        return true;
-    }
-    if (t.empty() || t.find_first_of("0123456789") == std::string::npos) return false;
-    // from_chars would also read "infinity", "nan(...)" and hex forms; YAML has none of them.
-    if (t.find_first_not_of("0123456789+-.e") != std::string::npos) return false;
-    const char* begin = t.data();
-    const char* end = t.data() + t.size();
-    if (*begin == '+') ++begin;
-    const auto result = std::from_chars(begin, end, value);
-    if (result.ptr != end) return false;
-    if (result.ec == std::errc::result_out_of_range) {
-        range = true;
-        return false;
-    }
-    return result.ec == std::errc();
-}
-
-bool parseIntegerText(const std::string& text, std::int64_t& value) {
-    const char* begin = text.data();
-    const char* end = text.data() + text.size();
-    if (begin != end && *begin == '+') ++begin;
-    const auto result = std::from_chars(begin, end, value);
-    return result.ec == std::errc() && result.ptr == end && begin != end;
-}
-
-std::optional<bool> parseBoolText(const std::string& text) {
-    const std::string t = lower(text);
-    if (t == "true" || t == "yes" || t == "on") return true;
-    if (t == "false" || t == "no" || t == "off") return false;
-    return std::nullopt;
-}
 
 std::string numberText(double value) {
     std::ostringstream out;
@@ -313,9 +260,9 @@ void Parser::checkKeys(const Fields& fields, const std::vector<std::string>& val
 }
 
 std::optional<double> Parser::number(const Field& f, const std::string& what) {
-    double value = 0;
     bool range = false;
-    if (isPlainScalar(f.value) && parseRealText(f.value.Scalar(), value, range)) return value;
+    if (isPlainScalar(f.value))
+        if (const auto value = detail::readReal(f.value.Scalar(), &range)) return value;
     if (range)
         error(f.where(), what + ": " + f.value.Scalar() + " does not fit a double");
     else
@@ -352,23 +299,16 @@ std::optional<double> Parser::nonNegative(const Field& f, const std::string& wha
 
 std::optional<std::int64_t> Parser::integer(const YAML::Node& node, Where where,
                                             const std::string& what) {
-    if (isPlainScalar(node)) {
-        std::int64_t value = 0;
-        if (parseIntegerText(node.Scalar(), value)) return value;
-        // An integral real (`32.0`) is an exact integer.
-        double real = 0;
-        bool range = false;
-        if (parseRealText(node.Scalar(), real, range) && std::isfinite(real) &&
-            std::floor(real) == real && std::abs(real) < 9.0e15)
-            return static_cast<std::int64_t>(real);
-    }
+    // An integral real (`32.0`) is an exact integer.
+    if (isPlainScalar(node))
+        if (const auto value = detail::readIntegral(node.Scalar())) return value;
     error(where, what + ": expected an integer, got " + describe(node));
     return std::nullopt;
 }
 
 std::optional<bool> Parser::boolean(const Field& f, const std::string& what) {
     if (isPlainScalar(f.value))
-        if (const auto value = parseBoolText(f.value.Scalar())) return value;
+        if (const auto value = detail::readBoolean(f.value.Scalar())) return value;
     error(f.where(), what + ": expected true or false, got " + describe(f.value));
     return std::nullopt;
 }
@@ -413,8 +353,8 @@ std::optional<ParamValue> Parser::paramValue(const ParamSpec& spec, const Field&
         return std::nullopt;
     case ParamType::Int: {
         // A real stays a real so that checkValue can say why it is not an integer.
-        std::int64_t i = 0;
-        if (isPlainScalar(f.value) && parseIntegerText(f.value.Scalar(), i)) return ParamValue(i);
+        if (isPlainScalar(f.value))
+            if (const auto i = detail::readInteger(f.value.Scalar())) return ParamValue(*i);
         if (const auto d = number(f, what)) return ParamValue(*d);
         return std::nullopt;
     }
@@ -692,7 +632,7 @@ void Parser::parseSpringClass(const Field* f, const std::string& name, SpringCla
     }
     const std::string what = "cloth.springs." + name;
     if (isPlainScalar(f->value)) {
-        if (const auto on = parseBoolText(f->value.Scalar())) {
+        if (const auto on = detail::readBoolean(f->value.Scalar())) {
             spec.enabled = *on;
             return;
         }
