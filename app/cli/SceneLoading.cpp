@@ -34,31 +34,32 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
         loaded->simulation = std::make_unique<Simulation>(loaded->scene);
     } catch (const BuildError& e) {
         const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
-        std::cerr << locateProblem(loaded->scene, e.what(), part).toString() << "\n";
+        std::cerr << locateProblem(loaded->scene, e, part).toString() << "\n";
         return nullptr;
     } catch (const ParameterError& e) {
-        std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
+        std::cerr << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
         return nullptr;
     } catch (const std::bad_alloc&) {
-        std::cerr << locateProblem(loaded->scene, "cloth: not enough memory to build the cloth")
+        std::cerr << locateAt(loaded->scene, "cloth", "cloth: not enough memory to build the cloth")
                          .toString()
                   << "\n";
         return nullptr;
     } catch (const std::exception& e) {
-        std::cerr << locateProblem(loaded->scene, e.what(), "cloth").toString() << "\n";
+        std::cerr << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
         return nullptr;
     }
-    // Loaded, with what was read under an old name (response: seed, now stop) and what the
-    // builder worked around (degenerate triangles dropped, ...).
-    auto warn = [&loaded](const std::string& note, const std::string& fallbackKey) {
-        Diagnostic d = locateProblem(loaded->scene, note, fallbackKey);
+    // Loaded, with what was read under an old name (response: seed, now stop), placed at the
+    // parameter, and what the builder worked around (degenerate triangles dropped, ...).
+    auto warn = [&loaded](const std::string& key, const std::string& note) {
+        Diagnostic d = locateAt(loaded->scene, key, note);
         d.message = "warning: " + d.message;
         std::cerr << d.toString() << "\n";
     };
     for (const Component* component : loaded->scene.components())
-        for (const std::string& note : component->params().notes()) warn(note, component->name());
+        for (const ParameterSet::Note& note : component->params().notes())
+            warn(component->name() + "." + note.parameter, note.text);
     const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
-    for (const std::string& note : loaded->simulation->buildNotes()) warn(note, part);
+    for (const std::string& note : loaded->simulation->buildNotes()) warn(part, note);
     return loaded;
 }
 

@@ -188,9 +188,11 @@ private slots:
         QCOMPARE(params.getString("response"), std::string("stop"));
         QCOMPARE(params.find("response")->spec.choices,
                  (std::vector<std::string>{"stop", "contact"}));
-        QCOMPARE(params.notes(), (std::vector<std::string>{
-                                     "ground.response: 'seed' is the old name of 'stop'; it loads "
-                                     "as 'stop', and saving writes 'stop'"}));
+        QCOMPARE(params.notes().size(), std::size_t(1));
+        QCOMPARE(params.notes()[0].parameter, std::string("response"));
+        QCOMPARE(params.notes()[0].text,
+                 std::string("ground.response: 'seed' is the old name of 'stop'; it loads as "
+                             "'stop', and saving writes 'stop'"));
         QCOMPARE(params.revision(), std::uint64_t(1));
         params.set("response", std::string("contact"));
         QVERIFY(params.notes().empty());

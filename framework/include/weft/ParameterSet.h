@@ -91,10 +91,15 @@ public:
     // For a component that changed a parameter's member directly (pins moved by an action).
     void touch() { ++revision_; }
 
-    // What a front end should tell the user about the values set: one line for each enum
-    // whose value was last given by an old spelling, "OWNER.NAME: 'seed' is the old name of
-    // 'stop'; ...". Setting the current spelling, or resetting, drops the parameter's line.
-    std::vector<std::string> notes() const;
+    // What a front end should tell the user about the values set: one note for each enum
+    // whose value was last given by an old spelling, with the parameter it concerns (so that
+    // a loader can place it) and its text, "OWNER.NAME: 'seed' is the old name of 'stop';
+    // ...". Setting the current spelling, or resetting, drops the parameter's note.
+    struct Note {
+        std::string parameter;
+        std::string text;
+    };
+    std::vector<Note> notes() const;
 
 private:
     friend class ParamBuilder;

@@ -94,8 +94,8 @@ private slots:
         const ParameterSet& params = scene.colliders[0]->params();
         QCOMPARE(params.getString("response"), std::string("stop"));
         QCOMPARE(params.notes().size(), std::size_t(1));
-        QVERIFY2(params.notes()[0].starts_with("ground.response: 'seed' is the old name of 'stop'"),
-                 params.notes()[0].c_str());
+        QVERIFY2(params.notes()[0].text.starts_with("ground.response: 'seed' is the old name of 'stop'"),
+                 params.notes()[0].text.c_str());
         const std::string saved = sceneToYaml(scene);
         QVERIFY2(saved.find("response: stop") != std::string::npos, saved.c_str());
         QVERIFY2(saved.find("seed") == std::string::npos, saved.c_str());
