@@ -48,7 +48,8 @@ std::vector<std::string> Arguments::values(const std::string& option) const {
     return found == options_.end() ? std::vector<std::string>{} : found->second;
 }
 
-std::optional<long long> Arguments::integer(const std::string& option, long long min, long long max) const {
+std::optional<long long> Arguments::integer(const std::string& option, long long min,
+                                            long long max) const {
     const auto text = value(option);
     if (!text) return std::nullopt;
     long long n = 0;
@@ -56,8 +57,8 @@ std::optional<long long> Arguments::integer(const std::string& option, long long
     if (error != std::errc() || end != text->data() + text->size())
         throw UsageError(option + " expects an integer, got '" + *text + "'");
     if (n < min || n > max)
-        throw UsageError(option + " must be between " + std::to_string(min) + " and " + std::to_string(max) +
-                         ", got " + *text);
+        throw UsageError(option + " must be between " + std::to_string(min) + " and " +
+                         std::to_string(max) + ", got " + *text);
     return n;
 }
 
@@ -69,8 +70,8 @@ std::optional<double> Arguments::real(const std::string& option, double min, dou
     if (error != std::errc() || end != text->data() + text->size() || !std::isfinite(d))
         throw UsageError(option + " expects a number, got '" + *text + "'");
     if (d < min || d > max)
-        throw UsageError(option + " must be between " + std::to_string(min) + " and " + std::to_string(max) +
-                         ", got " + *text);
+        throw UsageError(option + " must be between " + std::to_string(min) + " and " +
+                         std::to_string(max) + ", got " + *text);
     return d;
 }
 

@@ -49,12 +49,14 @@ std::vector<std::string> splitList(const std::string& option, const std::string&
     std::size_t start = 0;
     for (;;) {
         const std::size_t comma = text.find(',', start);
-        items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos
+                                                                      : comma - start));
         if (comma == std::string::npos) break;
         start = comma + 1;
     }
     for (const std::string& item : items)
-        if (item.empty()) throw UsageError(option + " expects a comma-separated list, got '" + text + "'");
+        if (item.empty())
+            throw UsageError(option + " expects a comma-separated list, got '" + text + "'");
     return items;
 }
 
@@ -90,10 +92,13 @@ std::map<std::string, fs::path> findPresets(const fs::path& directory) {
     std::error_code error;
     for (const auto& entry : fs::directory_iterator(directory, error)) {
         const std::string name = entry.path().filename().string();
-        if (!entry.is_regular_file() || !name.starts_with("drape_") || !name.ends_with(".yaml")) continue;
+        if (!entry.is_regular_file() || !name.starts_with("drape_") || !name.ends_with(".yaml"))
+            continue;
         presets[name.substr(6, name.size() - 6 - 5)] = entry.path();
     }
-    if (error) throw UsageError("cannot read the preset folder " + directory.string() + ": " + error.message());
+    if (error)
+        throw UsageError("cannot read the preset folder " + directory.string() + ": " +
+                         error.message());
     return presets;
 }
 
@@ -124,8 +129,9 @@ public:
                 return false;
             }
             if (!scene.integrator || scene.integrator->type() != preset.integrator) {
-                std::cerr << "weft bench: " << preset.file.string() << ": the preset of '" << preset.integrator
-                          << "' uses the integrator '" << (scene.integrator ? scene.integrator->type() : "")
+                std::cerr << "weft bench: " << preset.file.string() << ": the preset of '"
+                          << preset.integrator << "' uses the integrator '"
+                          << (scene.integrator ? scene.integrator->type() : "")
                           << "'; a preset is named drape_<its integrator type>.yaml\n";
                 return false;
             }
@@ -145,8 +151,8 @@ public:
     void finish() { progress_.finish(); }
 
 private:
-    CaseRun runCase(Scene& scene, Simulation& simulation, const std::string& integrator, int threads,
-                    int done, int total) {
+    CaseRun runCase(Scene& scene, Simulation& simulation, const std::string& integrator,
+                    int threads, int done, int total) {
         CaseRun run;
         BenchResult& r = run.result;
         r.scene = scene.name;
@@ -159,7 +165,8 @@ private:
         r.simulatedSeconds = double(r.steps) * dt;
         simulation.setThreads(threads);
 
-        const std::string label = r.scene + " " + integrator + " threads=" + std::to_string(threads);
+        const std::string label =
+            r.scene + " " + integrator + " threads=" + std::to_string(threads);
         // Untimed warm-up: the caches, the first allocations and the worker threads.
         const long long warmUp = std::min(r.steps, std::max(10LL, r.steps / 10));
         std::vector<double> walls;
@@ -172,13 +179,17 @@ private:
                     simulation.step();
                     if ((s & 255) == 0) {
                         const double fraction =
-                            (double(done) + (double(repeat) + double(s) / double(r.steps)) / options_.repeat) /
+                            (double(done) +
+                             (double(repeat) + double(s) / double(r.steps)) / options_.repeat) /
                             double(total);
-                        progress_.update(fraction, label + ", repeat " + std::to_string(repeat + 1) + "/" +
+                        progress_.update(fraction, label + ", repeat " +
+                                                       std::to_string(repeat + 1) + "/" +
                                                        std::to_string(options_.repeat));
                     }
                 }
-                walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                              start)
+                                    .count());
             }
         } catch (const SimulationError& e) {
             run.failure = e.what();
@@ -206,16 +217,19 @@ int benchCommand(const std::vector<std::string>& rawArgs) {
     std::optional<Arguments> parsed;
     try {
         parsed.emplace(rawArgs,
-                       std::set<std::string>{"--sizes", "--integrators", "--threads", "--seconds", "--repeat",
-                                             "--presets", "--plugin-dir"},
+                       std::set<std::string>{"--sizes", "--integrators", "--threads", "--seconds",
+                                             "--repeat", "--presets", "--plugin-dir"},
                        std::set<std::string>{"--quiet"});
         const Arguments& args = *parsed;
-        if (!args.positionals().empty()) throw UsageError("bench takes no scene file: it runs drape-N");
+        if (!args.positionals().empty())
+            throw UsageError("bench takes no scene file: it runs drape-N");
         options.sizes = integerList(args, "--sizes", 2, 2048, options.sizes);
         options.threads = integerList(args, "--threads", 1, 256, options.threads);
-        if (const auto list = args.value("--integrators")) options.integrators = splitList("--integrators", *list);
+        if (const auto list = args.value("--integrators"))
+            options.integrators = splitList("--integrators", *list);
         options.seconds = args.real("--seconds", 1e-6, 1e6).value_or(options.seconds);
-        options.repeat = static_cast<int>(args.integer("--repeat", 1, 1000).value_or(options.repeat));
+        options.repeat =
+            static_cast<int>(args.integer("--repeat", 1, 1000).value_or(options.repeat));
         options.quiet = args.has("--quiet");
         options.presets = args.value("--presets").value_or(defaultPresetDirectory().string());
     } catch (const UsageError& e) {
@@ -236,17 +250,19 @@ int benchCommand(const std::vector<std::string>& rawArgs) {
                 if (loaded(integrator))
                     presets.push_back({integrator, file});
                 else if (!options.quiet)
-                    std::cerr << "weft bench: note: skipping " << file.string() << ": no integrator '"
-                              << integrator << "' is loaded\n";
+                    std::cerr << "weft bench: note: skipping " << file.string()
+                              << ": no integrator '" << integrator << "' is loaded\n";
             }
         } else {
             for (const std::string& integrator : options.integrators) {
                 const auto found = available.find(integrator);
                 if (found == available.end())
-                    throw UsageError("no preset drape_" + integrator + ".yaml in " + options.presets.string());
+                    throw UsageError("no preset drape_" + integrator + ".yaml in " +
+                                     options.presets.string());
                 if (!loaded(integrator))
-                    throw UsageError("the preset " + found->second.string() + " needs the integrator '" +
-                                     integrator + "', which no loaded plugin provides");
+                    throw UsageError("the preset " + found->second.string() +
+                                     " needs the integrator '" + integrator +
+                                     "', which no loaded plugin provides");
                 presets.push_back({integrator, found->second});
             }
         }
@@ -276,8 +292,8 @@ int benchCommand(const std::vector<std::string>& rawArgs) {
                     std::cout << benchLine(run.result) << std::endl;
                 else
                     std::cerr << "weft bench: " << run.result.scene << " " << run.result.integrator
-                              << " threads=" << run.result.threads << ": simulation failed: " << run.failure
-                              << "\n";
+                              << " threads=" << run.result.threads
+                              << ": simulation failed: " << run.failure << "\n";
             }
         }
     }

@@ -8,7 +8,9 @@
 
 namespace weft::cli {
 
-double BenchResult::msPerStep() const { return steps > 0 ? 1000.0 * wallSeconds / double(steps) : 0.0; }
+double BenchResult::msPerStep() const {
+    return steps > 0 ? 1000.0 * wallSeconds / double(steps) : 0.0;
+}
 
 double BenchResult::particleStepsPerSecond() const {
     return wallSeconds > 0 ? double(particles) * double(steps) / wallSeconds : 0.0;
@@ -54,13 +56,14 @@ std::string benchLine(const BenchResult& r) {
 }
 
 std::string benchTable(const std::vector<BenchResult>& results) {
-    const std::vector<std::string> header = {"scene",   "integrator", "threads",   "particles",
-                                             "springs", "steps",      "wall s",    "ms/step",
-                                             "p-steps/s", "ns/p-step", "speed-up", "cost x",
+    const std::vector<std::string> header = {"scene",      "integrator", "threads",  "particles",
+                                             "springs",    "steps",      "wall s",   "ms/step",
+                                             "p-steps/s",  "ns/p-step",  "speed-up", "cost x",
                                              "max strain", "mean strain"};
     std::vector<std::vector<std::string>> rows;
     for (const BenchResult& r : results) {
-        const double nsPerParticleStep = r.particleStepsPerSecond() > 0 ? 1e9 / r.particleStepsPerSecond() : 0;
+        const double nsPerParticleStep =
+            r.particleStepsPerSecond() > 0 ? 1e9 / r.particleStepsPerSecond() : 0;
         // Same scene and integrator on one thread, and the smallest scene of this integrator
         // at this thread count; "-" when that case was not run.
         std::string speedUp = "-", cost = "-";
@@ -69,13 +72,15 @@ std::string benchTable(const std::vector<BenchResult>& results) {
             if (o.integrator != r.integrator) continue;
             if (o.scene == r.scene && o.threads == 1 && r.wallSeconds > 0)
                 speedUp = fixed(o.wallSeconds / r.wallSeconds, 2);
-            if (o.threads == r.threads && (!smallest || o.particles < smallest->particles)) smallest = &o;
+            if (o.threads == r.threads && (!smallest || o.particles < smallest->particles))
+                smallest = &o;
         }
         if (smallest && smallest->particleStepsPerSecond() > 0 && r.particleStepsPerSecond() > 0)
             cost = fixed(smallest->particleStepsPerSecond() / r.particleStepsPerSecond(), 2);
-        rows.push_back({r.scene, r.integrator, std::to_string(r.threads), std::to_string(r.particles),
-                        std::to_string(r.springs), std::to_string(r.steps), fixed(r.wallSeconds, 3),
-                        general(r.msPerStep(), 3), compactScientific(r.particleStepsPerSecond(), 2),
+        rows.push_back({r.scene, r.integrator, std::to_string(r.threads),
+                        std::to_string(r.particles), std::to_string(r.springs),
+                        std::to_string(r.steps), fixed(r.wallSeconds, 3), general(r.msPerStep(), 3),
+                        compactScientific(r.particleStepsPerSecond(), 2),
                         general(nsPerParticleStep, 3), speedUp, cost, general(r.maxStrain, 3),
                         general(r.meanAbsStrain, 3)});
     }

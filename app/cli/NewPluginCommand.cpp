@@ -31,16 +31,16 @@ constexpr std::array<std::string_view, 106> kReservedNames = {
     "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
     "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
     "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
-    "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
-    "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
-    "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
-    "reinterpret_cast", "requires", "restrict", "return", "short", "signed", "sizeof", "static",
-    "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
-    "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
-    "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq",
+    "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if",
+    "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr",
+    "operator", "or", "or_eq", "private", "protected", "public", "register", "reinterpret_cast",
+    "requires", "restrict", "return", "short", "signed", "sizeof", "static", "static_assert",
+    "static_cast", "struct", "switch", "template", "this", "thread_local", "throw", "true", "try",
+    "typedef", "typeid", "typename", "union", "unsigned", "using", "virtual", "void", "volatile",
+    "wchar_t", "while", "xor", "xor_eq",
     // CMake's reserved target names
-    "all", "clean", "depend", "edit_cache", "help", "install", "list_install_components",
-    "package", "package_source", "preinstall", "rebuild_cache", "test", "weft"};
+    "all", "clean", "depend", "edit_cache", "help", "install", "list_install_components", "package",
+    "package_source", "preinstall", "rebuild_cache", "test", "weft"};
 
 // Why `name` cannot name a plugin, or nothing.
 std::optional<std::string> nameProblem(const std::string& name) {
@@ -90,8 +90,8 @@ int newPluginCommand(const std::vector<std::string>& rawArgs) {
         const auto& positionals = parsed->positionals();
         if (positionals.empty() || positionals.size() > 2)
             throw UsageError(
-                    "usage: weft new-plugin NAME --kind force|integrator|collider|constraint "
-                    "[DIR]");
+                "usage: weft new-plugin NAME --kind force|integrator|collider|constraint "
+                "[DIR]");
         name = positionals[0];
         if (const auto problem = nameProblem(name)) throw UsageError(*problem);
         const auto kindText = parsed->value("--kind");
@@ -151,8 +151,8 @@ int newPluginCommand(const std::vector<std::string>& rawArgs) {
     const fs::path build = target / "build";
     const fs::path prefix = ownPrefix();
     const bool installed =
-            !prefix.empty() &&
-            fs::exists(prefix / "lib" / "cmake" / "Weft" / "WeftConfig.cmake", error);
+        !prefix.empty() &&
+        fs::exists(prefix / "lib" / "cmake" / "Weft" / "WeftConfig.cmake", error);
     std::cout << "weft new-plugin: wrote the " << componentKindName(kind) << " plugin '" << name
               << "' in " << target.string() << ":\n";
     for (const TemplateFile& file : files)
@@ -167,8 +167,8 @@ int newPluginCommand(const std::vector<std::string>& rawArgs) {
               << "  weft plugins --plugin-dir " << quoted(build / "plugins") << "\n";
     if (!installed)
         std::cout
-                << "(this weft runs from a build tree: install it first with cmake --install BUILD "
-                   "--prefix PREFIX)\n";
+            << "(this weft runs from a build tree: install it first with cmake --install BUILD "
+               "--prefix PREFIX)\n";
     return kExitSuccess;
 }
 

@@ -507,8 +507,7 @@ struct KindTexts {
 KindTexts textsFor(ComponentKind kind) {
     switch (kind) {
     case ComponentKind::Force:
-        return {kForceHeader, kForceSource, kForceTest,
-                "The same force on every free particle."};
+        return {kForceHeader, kForceSource, kForceTest, "The same force on every free particle."};
     case ComponentKind::Integrator:
         return {kIntegratorHeader, kIntegratorSource, kIntegratorTest,
                 "Explicit Euler: positions with the old velocities, then velocities."};

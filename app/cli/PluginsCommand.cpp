@@ -63,7 +63,8 @@ void writeSpecJson(JsonWriter& json, const ParamSpec& spec) {
 }
 
 std::string specLine(const ParamSpec& spec) {
-    std::string line = spec.name + " (" + paramTypeName(spec.type) + ") = " + formatValue(spec.defaultValue);
+    std::string line =
+        spec.name + " (" + paramTypeName(spec.type) + ") = " + formatValue(spec.defaultValue);
     if (spec.min || spec.max)
         line += "  range [" + (spec.min ? formatValue(*spec.min) : std::string("-inf")) + ", " +
                 (spec.max ? formatValue(*spec.max) : std::string("inf")) + "]";
@@ -106,10 +107,11 @@ void printText(const Registry& registry) {
     }
     std::cout << "\nComponent types:\n";
     for (const ComponentInfo* info : registry.components()) {
-        std::cout << "\n  " << info->type << " [" << componentKindName(info->kind) << "] " << info->description
-                  << "\n";
+        std::cout << "\n  " << info->type << " [" << componentKindName(info->kind) << "] "
+                  << info->description << "\n";
         const auto component = createForListing(registry, *info);
-        for (const Parameter& p : component->params().all()) std::cout << "    " << specLine(p.spec) << "\n";
+        for (const Parameter& p : component->params().all())
+            std::cout << "    " << specLine(p.spec) << "\n";
         for (const Action& a : component->actions()) {
             std::cout << "    action " << a.name;
             if (!a.help.empty()) std::cout << "  -- " << a.help;
@@ -189,7 +191,8 @@ void printJson(const Registry& registry) {
 int pluginsCommand(const std::vector<std::string>& rawArgs) {
     std::optional<Arguments> parsed;
     try {
-        parsed.emplace(rawArgs, std::set<std::string>{"--plugin-dir"}, std::set<std::string>{"--json"});
+        parsed.emplace(rawArgs, std::set<std::string>{"--plugin-dir"},
+                       std::set<std::string>{"--json"});
         if (!parsed->positionals().empty()) throw UsageError("plugins takes no file");
     } catch (const UsageError& e) {
         std::cerr << "weft plugins: " << e.what() << "\n";
@@ -204,7 +207,8 @@ int pluginsCommand(const std::vector<std::string>& rawArgs) {
         return kExitBadInput;
     }
     bool allLoaded = true;
-    for (const PluginFileInfo& file : registry->files()) allLoaded &= file.status == PluginStatus::Loaded;
+    for (const PluginFileInfo& file : registry->files())
+        allLoaded &= file.status == PluginStatus::Loaded;
     return allLoaded ? kExitSuccess : kExitBadInput;
 }
 

@@ -18,7 +18,8 @@ void ProgressBar::update(double fraction, const std::string& status) {
     const int filled = static_cast<int>(std::clamp(fraction, 0.0, 1.0) * kWidth);
     std::string bar(filled, '#');
     bar.resize(kWidth, '.');
-    std::fprintf(stderr, "\r[%s] %3d%% %s\033[K", bar.c_str(), static_cast<int>(fraction * 100), status.c_str());
+    std::fprintf(stderr, "\r[%s] %3d%% %s\033[K", bar.c_str(), static_cast<int>(fraction * 100),
+                 status.c_str());
     std::fflush(stderr);
 }
 

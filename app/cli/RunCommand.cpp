@@ -10,8 +10,8 @@
 
 #include <weft/ObjWriter.h>
 #include <weft/Simulation.h>
-#include <weft/StepFailureText.h>
 #include <weft/Stats.h>
+#include <weft/StepFailureText.h>
 
 #include <chrono>
 #include <cmath>
@@ -22,8 +22,8 @@ namespace weft::cli {
 
 namespace {
 
-constexpr double kDefaultDuration = 2.0;     // simulated seconds
-constexpr double kDefaultFrameRate = 30.0;   // exported frames per simulated second
+constexpr double kDefaultDuration = 2.0;    // simulated seconds
+constexpr double kDefaultFrameRate = 30.0;  // exported frames per simulated second
 
 std::string frameFileName(int frame) {
     char name[32];
@@ -37,8 +37,8 @@ int runCommand(const std::vector<std::string>& rawArgs) {
     std::optional<Arguments> parsed;
     try {
         parsed.emplace(rawArgs,
-                       std::set<std::string>{"--duration", "--steps", "--set", "--export", "--every",
-                                             "--stats", "--threads", "--plugin-dir"},
+                       std::set<std::string>{"--duration", "--steps", "--set", "--export",
+                                             "--every", "--stats", "--threads", "--plugin-dir"},
                        std::set<std::string>{"--quiet"});
         if (parsed->positionals().size() != 1) throw UsageError("run takes one scene file");
         if (parsed->has("--duration") && parsed->has("--steps"))
@@ -84,7 +84,8 @@ int runCommand(const std::vector<std::string>& rawArgs) {
         std::error_code error;
         std::filesystem::create_directories(*exportDir, error);
         if (error) {
-            std::cerr << "weft run: cannot create export folder " << *exportDir << ": " << error.message() << "\n";
+            std::cerr << "weft run: cannot create export folder " << *exportDir << ": "
+                      << error.message() << "\n";
             return kExitBadInput;
         }
     }
@@ -94,7 +95,8 @@ int runCommand(const std::vector<std::string>& rawArgs) {
     auto emitFrame = [&] {
         if (exportDir)
             writeObj(std::filesystem::path(*exportDir) / frameFileName(frame), simulation.cloth(),
-                     "weft frame " + std::to_string(frame) + ", t = " + std::to_string(simulation.time()) + " s");
+                     "weft frame " + std::to_string(frame) +
+                         ", t = " + std::to_string(simulation.time()) + " s");
         if (statsFile) table.record(simulation, frame);
         ++frame;
     };
@@ -109,8 +111,8 @@ int runCommand(const std::vector<std::string>& rawArgs) {
             if ((exportDir || statsFile) && s % every == 0) emitFrame();
             if ((s & 63) == 0)
                 progress.update(double(s) / double(steps),
-                                "t = " + std::to_string(simulation.time()).substr(0, 6) + " s, step " +
-                                    std::to_string(s) + "/" + std::to_string(steps));
+                                "t = " + std::to_string(simulation.time()).substr(0, 6) +
+                                    " s, step " + std::to_string(s) + "/" + std::to_string(steps));
         }
     } catch (const SimulationError& e) {
         progress.finish();
@@ -127,7 +129,8 @@ int runCommand(const std::vector<std::string>& rawArgs) {
         exitCode = kExitSimulationFailed;
     }
     progress.finish();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     if (statsFile) {
         try {
@@ -141,12 +144,15 @@ int runCommand(const std::vector<std::string>& rawArgs) {
 
     const ClothStats stats = measure(simulation.cloth());
     const double stepsPerSecond = wall > 0 ? double(simulation.steps()) / wall : 0.0;
-    std::printf("%s: simulated %.4g s in %lld steps, wall %.3f s (%.0f steps/s), %zu particles, %zu springs, "
+    std::printf("%s: simulated %.4g s in %lld steps, wall %.3f s (%.0f steps/s), %zu particles, "
+                "%zu springs, "
                 "max strain %.4g, torn springs %zu%s\n",
-                loaded->scene.name.c_str(), simulation.time(), static_cast<long long>(simulation.steps()), wall,
-                stepsPerSecond, simulation.cloth().particleCount(), simulation.cloth().springs.size(),
+                loaded->scene.name.c_str(), simulation.time(),
+                static_cast<long long>(simulation.steps()), wall, stepsPerSecond,
+                simulation.cloth().particleCount(), simulation.cloth().springs.size(),
                 stats.maxStrain, stats.tornSprings,
-                exportDir ? (", " + std::to_string(frame) + " frames in " + *exportDir).c_str() : "");
+                exportDir ? (", " + std::to_string(frame) + " frames in " + *exportDir).c_str()
+                          : "");
     return kExitSuccess;
 }
 

@@ -13,7 +13,8 @@ namespace weft::cli {
 int validateCommand(const std::vector<std::string>& rawArgs) {
     std::optional<Arguments> parsed;
     try {
-        parsed.emplace(rawArgs, std::set<std::string>{"--plugin-dir", "--set"}, std::set<std::string>{"--quiet"});
+        parsed.emplace(rawArgs, std::set<std::string>{"--plugin-dir", "--set"},
+                       std::set<std::string>{"--quiet"});
         if (parsed->positionals().size() != 1) throw UsageError("validate takes one scene file");
     } catch (const UsageError& e) {
         std::cerr << "weft validate: " << e.what() << "\n";

@@ -16,10 +16,10 @@ namespace weft::editor {
 struct ClothFrame {
     std::vector<Vec3> positions;
     std::vector<Vec2> uv;
-    std::vector<std::uint8_t> pinned;               // 1 where invMass is 0
+    std::vector<std::uint8_t> pinned;  // 1 where invMass is 0
     std::vector<std::array<Index, 3>> triangles;
     std::vector<std::array<Index, 2>> springs;
-    std::vector<Real> springStrain;                 // (l - L0) / L0, per spring
+    std::vector<Real> springStrain;  // (l - L0) / L0, per spring
     // What the enabled components draw through their roles (SceneDrawing): the Drawable
     // ones' surfaces, the Overlay ones' lines, arrows and points.
     std::vector<std::shared_ptr<const RenderMesh>> surfaces;

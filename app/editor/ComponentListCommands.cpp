@@ -10,7 +10,8 @@ QString label(const char* verb, const Component& component) {
 }
 }  // namespace
 
-AddComponentCommand::AddComponentCommand(EditorDocument& document, std::shared_ptr<Component> component)
+AddComponentCommand::AddComponentCommand(EditorDocument& document,
+                                         std::shared_ptr<Component> component)
     : document_(document), component_(std::move(component)) {
     setText(label("Add", *component_));
 }
@@ -37,13 +38,16 @@ void AddComponentCommand::undo() {
     document_.notifyComponentsChanged();
 }
 
-RemoveComponentCommand::RemoveComponentCommand(EditorDocument& document, std::shared_ptr<Component> component)
+RemoveComponentCommand::RemoveComponentCommand(EditorDocument& document,
+                                               std::shared_ptr<Component> component)
     : document_(document), component_(std::move(component)) {
     setText(label("Remove", *component_));
 }
 
 void RemoveComponentCommand::redo() {
-    document_.controller().locked([&] { index_ = document_.controller().scene().remove(*component_); });
+    document_.controller().locked([&] {
+        index_ = document_.controller().scene().remove(*component_);
+    });
     document_.notifyComponentsChanged();
 }
 
@@ -57,8 +61,8 @@ void RemoveComponentCommand::undo() {
     document_.notifyComponentsChanged();
 }
 
-MoveComponentCommand::MoveComponentCommand(EditorDocument& document, std::shared_ptr<Component> component,
-                                           int from, int to)
+MoveComponentCommand::MoveComponentCommand(EditorDocument& document,
+                                           std::shared_ptr<Component> component, int from, int to)
     : document_(document), component_(std::move(component)), from_(from), to_(to) {
     setText(label("Move", *component_));
 }

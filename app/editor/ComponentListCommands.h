@@ -37,7 +37,8 @@ private:
 
 class MoveComponentCommand : public QUndoCommand {
 public:
-    MoveComponentCommand(EditorDocument& document, std::shared_ptr<Component> component, int from, int to);
+    MoveComponentCommand(EditorDocument& document, std::shared_ptr<Component> component, int from,
+                         int to);
     void undo() override;
     void redo() override;
 

@@ -17,7 +17,8 @@
 
 namespace weft::editor {
 
-EditorDocument::EditorDocument(Registry& registry, QObject* parent) : QObject(parent), registry_(registry) {
+EditorDocument::EditorDocument(Registry& registry, QObject* parent)
+    : QObject(parent), registry_(registry) {
     connect(&undoStack_, &QUndoStack::cleanChanged, this, [this] { Q_EMIT fileStateChanged(); });
 }
 
@@ -35,7 +36,8 @@ QString diagnosticsText(const SceneError& e) {
     return lines.join('\n');
 }
 
-std::shared_ptr<Scene> loadSceneFile(const QString& path, const Registry& registry, QString* error) {
+std::shared_ptr<Scene> loadSceneFile(const QString& path, const Registry& registry,
+                                     QString* error) {
     try {
         return std::make_shared<Scene>(loadScene(path.toStdString(), registry));
     } catch (const SceneError& e) {
@@ -48,15 +50,19 @@ std::shared_ptr<Scene> loadSceneFile(const QString& path, const Registry& regist
 
 // A path of the scene written relative to `from` (the old scene folder), rewritten relative to
 // `to`, so that a scene saved elsewhere still finds its mesh and texture.
-std::string rebase(const std::string& path, const std::filesystem::path& from, const std::filesystem::path& to) {
+std::string rebase(const std::string& path, const std::filesystem::path& from,
+                   const std::filesystem::path& to) {
     if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
     const auto absolute = std::filesystem::weakly_canonical(from / path);
-    return std::filesystem::path(absolute).lexically_relative(std::filesystem::weakly_canonical(to)).string();
+    return std::filesystem::path(absolute)
+        .lexically_relative(std::filesystem::weakly_canonical(to))
+        .string();
 }
 
 }  // namespace
 
-bool EditorDocument::replaceScene(std::shared_ptr<Scene> scene, const QString& path, QString* error) {
+bool EditorDocument::replaceScene(std::shared_ptr<Scene> scene, const QString& path,
+                                  QString* error) {
     // Located in the file as `weft validate` locates them (file:line:column: message).
     auto report = [&](const Diagnostic& located) {
         if (error) *error = QString::fromStdString(located.toString());
@@ -143,8 +149,8 @@ bool EditorDocument::saveAs(const QString& path, QString* error) {
     return true;
 }
 
-bool EditorDocument::setParameter(Component& component, const std::string& name, const ParamValue& value,
-                                  QString* error) {
+bool EditorDocument::setParameter(Component& component, const std::string& name,
+                                  const ParamValue& value, QString* error) {
     ParamValue before;
     try {
         controller_.locked([&] {
@@ -177,7 +183,8 @@ Component* EditorDocument::addComponent(const std::string& type, QString* error)
         // A name that no other component has, so that --set and events can tell them apart.
         controller_.locked([&] {
             std::string name = component->type();
-            for (int k = 2; scene_->find(name); ++k) name = component->type() + "_" + std::to_string(k);
+            for (int k = 2; scene_->find(name); ++k)
+                name = component->type() + "_" + std::to_string(k);
             if (name != component->type()) component->setName(name);
             component->attach(controller_.simulation().cloth());
         });
@@ -210,7 +217,8 @@ void EditorDocument::moveComponent(Component& component, int delta) {
         }
         to = std::clamp(from + delta, 0, std::max(0, count - 1));
     });
-    if (shared && from >= 0 && to != from) undoStack_.push(new MoveComponentCommand(*this, shared, from, to));
+    if (shared && from >= 0 && to != from)
+        undoStack_.push(new MoveComponentCommand(*this, shared, from, to));
 }
 
 void EditorDocument::setEnabled(Component& component, bool enabled) {
@@ -218,13 +226,15 @@ void EditorDocument::setEnabled(Component& component, bool enabled) {
     if (current != enabled) undoStack_.push(new SetEnabledCommand(*this, component, enabled));
 }
 
-std::vector<WithRole<Pinning>> EditorDocument::pinningComponents(std::optional<Index> holding) const {
+std::vector<WithRole<Pinning>> EditorDocument::pinningComponents(
+    std::optional<Index> holding) const {
     if (!scene_) return {};
     return controller_.locked([&] {
         std::vector<WithRole<Pinning>> found = withRole<Pinning>(scene_->components());
         if (holding)
-            std::stable_partition(found.begin(), found.end(),
-                                  [&](const WithRole<Pinning>& p) { return p.role->holds(*holding); });
+            std::stable_partition(found.begin(), found.end(), [&](const WithRole<Pinning>& p) {
+                return p.role->holds(*holding);
+            });
         return found;
     });
 }
@@ -251,11 +261,13 @@ std::string EditorDocument::pinningType() const {
 bool EditorDocument::editPins(Component& component, const PinEdit& edit, QString* error) {
     Pinning* pins = roleOf<Pinning>(component);
     if (!pins) {
-        if (error) *error = QString("%1 does not hold pins.").arg(QString::fromStdString(component.name()));
+        if (error)
+            *error =
+                QString("%1 does not hold pins.").arg(QString::fromStdString(component.name()));
         return false;
     }
-    return changeRunningState(component, [&](Cloth& cloth, double time) { edit(*pins, cloth, time); },
-                              error);
+    return changeRunningState(
+        component, [&](Cloth& cloth, double time) { edit(*pins, cloth, time); }, error);
 }
 
 bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) {
@@ -290,8 +302,9 @@ bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) 
         undoStack_.endMacro();
         return pins != nullptr;
     }
-    const bool held = controller_.locked(
-        [&] { return !candidates.empty() && candidates.front().role->holds(vertex); });
+    const bool held = controller_.locked([&] {
+        return !candidates.empty() && candidates.front().role->holds(vertex);
+    });
     if (!held) {
         if (error) *error = QString("Vertex %1 is not held by a pinning component.").arg(vertex);
         return false;
@@ -300,19 +313,20 @@ bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) 
     return true;
 }
 
-bool EditorDocument::invokeAction(Component& component, const std::string& action, const ActionArgs& args,
-                                  QString* error) {
-    return changeRunningState(component,
-                              [&](Cloth& cloth, double time) {
-                                  ActionContext context{cloth, time};
-                                  component.invoke(action, context, args);
-                              },
-                              error);
+bool EditorDocument::invokeAction(Component& component, const std::string& action,
+                                  const ActionArgs& args, QString* error) {
+    return changeRunningState(
+        component,
+        [&](Cloth& cloth, double time) {
+            ActionContext context{cloth, time};
+            component.invoke(action, context, args);
+        },
+        error);
 }
 
-bool EditorDocument::changeRunningState(Component& component,
-                                        const std::function<void(Cloth& cloth, double time)>& change,
-                                        QString* error) {
+bool EditorDocument::changeRunningState(
+    Component& component, const std::function<void(Cloth& cloth, double time)>& change,
+    QString* error) {
     try {
         controller_.locked([&] {
             Simulation& simulation = controller_.simulation();
@@ -390,8 +404,8 @@ PluginReloadReport EditorDocument::reloadPlugin(const QString& file) {
     report.message = QString("Reloaded %1%2: %3 component(s) replaced")
                          .arg(fileName, version.isEmpty() ? QString() : " " + version)
                          .arg(report.replaced);
-    report.message += report.notes.isEmpty() ? QString(".")
-                                             : QString("; %1 note(s).").arg(report.notes.size());
+    report.message +=
+        report.notes.isEmpty() ? QString(".") : QString("; %1 note(s).").arg(report.notes.size());
     return report;
 }
 

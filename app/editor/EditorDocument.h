@@ -50,8 +50,8 @@ public:
     bool newFromPreset(const QString& path, QString* error);
     bool save(QString* error);  // to filePath(); false with an error when untitled
     bool saveAs(const QString& path, QString* error);
-    QString filePath() const { return filePath_; }   // empty while untitled
-    QString displayName() const;                     // file name, or "Untitled"
+    QString filePath() const { return filePath_; }  // empty while untitled
+    QString displayName() const;                    // file name, or "Untitled"
     bool isModified() const { return !undoStack_.isClean(); }
     // Warnings about the current cloth: what the builder worked around (triangles without
     // area dropped, non-manifold edges), each as file:line:column: message. A scene that

@@ -5,8 +5,8 @@
 
 namespace weft::editor {
 
-void buildShaderProgram(QOpenGLShaderProgram& program, const char* name,
-                        const char* vertexSource, const char* fragmentSource) {
+void buildShaderProgram(QOpenGLShaderProgram& program, const char* name, const char* vertexSource,
+                        const char* fragmentSource) {
     const auto fail = [&](const char* stage) {
         throw std::runtime_error(std::string("viewport: the ") + name + " " + stage +
                                  " failed: " + program.log().toStdString());

@@ -11,8 +11,8 @@ using GlFunctions = QOpenGLFunctions_3_3_Core;
 
 // Compiles and links; throws std::runtime_error naming the program and quoting the
 // driver's log when either fails.
-void buildShaderProgram(QOpenGLShaderProgram& program, const char* name,
-                        const char* vertexSource, const char* fragmentSource);
+void buildShaderProgram(QOpenGLShaderProgram& program, const char* name, const char* vertexSource,
+                        const char* fragmentSource);
 
 // GLSL: `vec3 shade(vec3 base, vec3 normal, vec3 viewPosition, bool twoSided)`, in view
 // space. A light above and to the left of the eye, a dim fill from the right and a little

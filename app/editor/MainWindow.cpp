@@ -89,11 +89,12 @@ void MainWindow::reportPluginProblems() {
     for (const PluginFileInfo& file : registry_.files()) {
         if (file.status == PluginStatus::Loaded) continue;
         ++failed;
-        std::fprintf(stderr, "weft-editor: plugin %s: %s: %s\n", file.file.c_str(), pluginStatusName(file.status),
-                     file.message.c_str());
+        std::fprintf(stderr, "weft-editor: plugin %s: %s: %s\n", file.file.c_str(),
+                     pluginStatusName(file.status), file.message.c_str());
     }
     if (failed)
-        statusBar()->showMessage(tr("%n plugin file(s) failed to load: see Plugins > Plugins…", nullptr, failed),
+        statusBar()->showMessage(tr("%n plugin file(s) failed to load: see Plugins > Plugins…",
+                                    nullptr, failed),
                                  10000);
 }
 
@@ -110,9 +111,9 @@ void MainWindow::createDocks() {
     panelDock->setWidget(parameterPanel_);
     addDockWidget(Qt::RightDockWidgetArea, panelDock);
 
-    connect(sceneTree_, &SceneTreePanel::componentSelected, parameterPanel_, &ParameterPanel::setComponent);
+    connect(sceneTree_, &SceneTreePanel::componentSelected, parameterPanel_,
+            &ParameterPanel::setComponent);
 }
-
 
 void MainWindow::createMenus() {
     SimulationController& controller = document_->controller();
@@ -147,21 +148,22 @@ void MainWindow::createMenus() {
     playAction_ = simulation->addAction(tr("&Play"));
     playAction_->setCheckable(true);
     playAction_->setShortcut(Qt::Key_Space);
-    connect(playAction_, &QAction::toggled, this, [&controller](bool on) { controller.setPlaying(on); });
+    connect(playAction_, &QAction::toggled, this,
+            [&controller](bool on) { controller.setPlaying(on); });
     QAction* step = simulation->addAction(tr("&Step"), QKeySequence(Qt::Key_Period), this,
                                           [&controller] { controller.stepOnce(); });
     QAction* reset = simulation->addAction(tr("&Reset"), QKeySequence(Qt::Key_R), this,
                                            [&controller] { controller.reset(); });
     simulation->addSeparator();
-    simulation->addAction(tr("Release &Pins"), QKeySequence(Qt::Key_P), this, [this] { viewport_->releaseAllPins(); });
+    simulation->addAction(tr("Release &Pins"), QKeySequence(Qt::Key_P), this,
+                          [this] { viewport_->releaseAllPins(); });
     simulation->addAction(tr("Select Next Pin to &Move"), QKeySequence(Qt::Key_M), this,
                           [this] { viewport_->selectNextPin(); });
     simulation->addSeparator();
     QMenu* threads = simulation->addMenu(tr("&Threads"));
     for (int count : {1, 2}) {
-        threads->addAction(tr("%n thread(s)", nullptr, count), this, [&controller, count] {
-            controller.setThreads(count);
-        });
+        threads->addAction(tr("%n thread(s)", nullptr, count), this,
+                           [&controller, count] { controller.setThreads(count); });
     }
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -184,7 +186,8 @@ void MainWindow::createMenus() {
     toggle(tr("&Overlays"), options.overlays, QKeySequence(Qt::Key_O));
     view->addSeparator();
     toggle(tr("&Keep Pinned After Drag"), options.keepPinnedAfterDrag, QKeySequence(Qt::Key_K));
-    view->addAction(tr("&Frame Cloth"), QKeySequence(Qt::Key_F), this, [this] { viewport_->frameCloth(); });
+    view->addAction(tr("&Frame Cloth"), QKeySequence(Qt::Key_F), this,
+                    [this] { viewport_->frameCloth(); });
 
     QMenu* plugins = menuBar()->addMenu(tr("&Plugins"));
     plugins->addAction(tr("&Plugins…"), this, &MainWindow::showPlugins);
@@ -206,15 +209,16 @@ void MainWindow::updateTitle() {
 
 void MainWindow::updateStatus() {
     const SimulationStats s = document_->controller().stats();
-    statusLabel_->setText(QString("t = %1 s   %2 steps/s   %3 ms/step   %4 particles   %5 springs   "
-                                  "%6 torn   max strain %7 %")
-                              .arg(s.time, 0, 'f', 3)
-                              .arg(s.stepsPerSecond, 0, 'f', 0)
-                              .arg(s.msPerStep, 0, 'f', 3)
-                              .arg(s.particles)
-                              .arg(s.springs)
-                              .arg(s.tornSprings)
-                              .arg(100.0 * s.maxStrain, 0, 'f', 2));
+    statusLabel_->setText(
+        QString("t = %1 s   %2 steps/s   %3 ms/step   %4 particles   %5 springs   "
+                "%6 torn   max strain %7 %")
+            .arg(s.time, 0, 'f', 3)
+            .arg(s.stepsPerSecond, 0, 'f', 0)
+            .arg(s.msPerStep, 0, 'f', 3)
+            .arg(s.particles)
+            .arg(s.springs)
+            .arg(s.tornSprings)
+            .arg(100.0 * s.maxStrain, 0, 'f', 2));
 }
 
 bool MainWindow::openFile(const QString& path, bool quiet) {
@@ -258,12 +262,14 @@ bool MainWindow::saveFileAs(const QString& path, bool quiet) {
 }
 
 void MainWindow::openDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open Scene"), presetDirectory(), kSceneFilter);
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open Scene"), presetDirectory(), kSceneFilter);
     if (!path.isEmpty()) openFile(path);
 }
 
 bool MainWindow::saveAsDialog() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Scene As"), document_->filePath(), kSceneFilter);
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Scene As"), document_->filePath(),
+                                                kSceneFilter);
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += ".yaml";
     return saveFileAs(path);
@@ -271,9 +277,11 @@ bool MainWindow::saveAsDialog() {
 
 bool MainWindow::maybeSave() {
     if (!document_->isModified()) return true;
-    const auto answer = QMessageBox::warning(
-        this, tr("Unsaved changes"), tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
-        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    const auto answer =
+        QMessageBox::warning(this, tr("Unsaved changes"),
+                             tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
+                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                             QMessageBox::Save);
     if (answer == QMessageBox::Save) return saveFile();
     return answer == QMessageBox::Discard;
 }
@@ -301,9 +309,12 @@ void MainWindow::updateRecentMenu() {
     recentMenu_->clear();
     const QStringList files = QSettings().value(kRecentKey).toStringList();
     for (const QString& path : files)
-        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
-            if (maybeSave()) openFile(path);
-        })->setToolTip(path);
+        recentMenu_
+            ->addAction(QFileInfo(path).fileName(), this,
+                        [this, path] {
+                            if (maybeSave()) openFile(path);
+                        })
+            ->setToolTip(path);
     recentMenu_->setEnabled(!files.isEmpty());
 }
 
@@ -350,8 +361,8 @@ void MainWindow::onPluginReloaded(const QString& file, const PluginReloadReport&
     // Not modal: the scene keeps running its old build behind it, and a watched rebuild
     // that fails again updates the same box.
     if (!reloadFailure_) {
-        reloadFailure_ = new QMessageBox(QMessageBox::Warning, tr("Plugin not reloaded"),
-                                         QString(), QMessageBox::Ok, this);
+        reloadFailure_ = new QMessageBox(QMessageBox::Warning, tr("Plugin not reloaded"), QString(),
+                                         QMessageBox::Ok, this);
         reloadFailure_->setModal(false);
     }
     reloadFailure_->setText(tr("%1 was not reloaded.").arg(QFileInfo(file).fileName()));

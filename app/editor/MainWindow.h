@@ -81,7 +81,7 @@ private:
     PluginWatcher* watcher_ = nullptr;
     PluginsDialog* pluginsDialog_ = nullptr;  // while it is open
     QMessageBox* reloadFailure_ = nullptr;
-    Component* reselect_ = nullptr;           // the new instance of the selected component
+    Component* reselect_ = nullptr;  // the new instance of the selected component
 };
 
 }  // namespace weft::editor

@@ -37,8 +37,7 @@ void OrbitCamera::orbit(float deltaYaw, float deltaPitch) {
 void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeight) {
     if (viewportHeight <= 0) return;
     // The height of the view at the target's depth, spread over the viewport's pixels.
-    const float worldPerPixel =
-        2.0f * distance_ * std::tan(radians(fovY_) / 2.0f) / viewportHeight;
+    const float worldPerPixel = 2.0f * distance_ * std::tan(radians(fovY_) / 2.0f) / viewportHeight;
     // The scene follows the cursor, so the target moves the other way; widget y points down.
     target_ += (-dxPixels * right() + dyPixels * up()) * worldPerPixel;
 }

@@ -26,13 +26,13 @@ public:
     const Vec3& target() const { return target_; }
     void setTarget(const Vec3& target) { target_ = target; }
     float distance() const { return distance_; }
-    void setDistance(float distance);  // clamped to [kMinDistance, kMaxDistance]
-    float yaw() const { return yaw_; }            // radians
-    float pitch() const { return pitch_; }        // radians, positive looks down at the target
-    void setAngles(float yaw, float pitch);       // pitch clamped to +-kMaxPitch
-    float fieldOfView() const { return fovY_; }   // vertical, degrees
+    void setDistance(float distance);            // clamped to [kMinDistance, kMaxDistance]
+    float yaw() const { return yaw_; }           // radians
+    float pitch() const { return pitch_; }       // radians, positive looks down at the target
+    void setAngles(float yaw, float pitch);      // pitch clamped to +-kMaxPitch
+    float fieldOfView() const { return fovY_; }  // vertical, degrees
     void setFieldOfView(float degrees);
-    float aspect() const { return aspect_; }      // width / height
+    float aspect() const { return aspect_; }  // width / height
     void setAspect(float aspect);
 
     // Turns around the target by angles in radians (pitch clamped).

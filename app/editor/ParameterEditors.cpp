@@ -310,8 +310,7 @@ ParamValue Vec3Editor::value() const {
 
 // --- StringEditor ------------------------------------------------------------------------
 
-StringEditor::StringEditor(const ParamSpec& spec, QWidget* parent)
-    : ParameterEditor(spec, parent) {
+StringEditor::StringEditor(const ParamSpec& spec, QWidget* parent) : ParameterEditor(spec, parent) {
     auto* row = tightRow(this);
     edit_ = new QLineEdit(this);
     row->addWidget(edit_);
@@ -361,8 +360,9 @@ void FileEditor::browse() {
     }
     QString filter = QString::fromStdString(spec().fileFilter);
     filter += (filter.isEmpty() ? QString() : QStringLiteral(";;")) + tr("All files (*)");
-    const QString chosen = QFileDialog::getOpenFileName(
-        this, tr("Choose %1").arg(QString::fromStdString(spec().name)), start, filter);
+    const QString chosen =
+        QFileDialog::getOpenFileName(this, tr("Choose %1").arg(QString::fromStdString(spec().name)),
+                                     start, filter);
     if (chosen.isEmpty()) return;
     {
         const QSignalBlocker block(edit_);

@@ -330,8 +330,9 @@ void ParameterPanel::runAction(Action action) {
     if (component_ != target) return;  // the selection changed while the dialog was open
     QString error;
     if (!document_.invokeAction(*component_, action.name, arguments, &error)) {
-        QMessageBox::warning(this, tr("%1: %2").arg(QString::fromStdString(owner_),
-                                                    QString::fromStdString(action.name)),
+        QMessageBox::warning(this,
+                             tr("%1: %2").arg(QString::fromStdString(owner_),
+                                              QString::fromStdString(action.name)),
                              error);
     }
     refresh();

@@ -32,16 +32,16 @@ Ray rayThroughPixel(const Mat4& viewProjection, const Vec2& viewportSize, const 
 
 std::optional<Vec2> projectToPixel(const Mat4& viewProjection, const Vec2& viewportSize,
                                    const Vec3& point) {
-    const Eigen::Vector4f clip = viewProjection * Eigen::Vector4f(point.x(), point.y(),
-                                                                  point.z(), 1.0f);
+    const Eigen::Vector4f clip =
+        viewProjection * Eigen::Vector4f(point.x(), point.y(), point.z(), 1.0f);
     if (!(clip.w() > 0)) return std::nullopt;
     const float x = clip.x() / clip.w(), y = clip.y() / clip.w();
     return Vec2((x + 1.0f) / 2.0f * viewportSize.x(), (1.0f - y) / 2.0f * viewportSize.y());
 }
 
-std::optional<Index> nearestParticle(const std::vector<Vec3>& positions,
-                                     const Mat4& viewProjection, const Vec2& viewportSize,
-                                     const Vec2& pixel, float radiusPixels) {
+std::optional<Index> nearestParticle(const std::vector<Vec3>& positions, const Mat4& viewProjection,
+                                     const Vec2& viewportSize, const Vec2& pixel,
+                                     float radiusPixels) {
     // Projections closer to each other than this count as equally close.
     constexpr float kTie = 0.5f;
     std::optional<Index> best;

@@ -15,7 +15,7 @@
 namespace weft::editor {
 
 struct Ray {
-    Vec3 origin = Vec3::Zero();     // on the near plane
+    Vec3 origin = Vec3::Zero();       // on the near plane
     Vec3 direction = -Vec3::UnitZ();  // unit
     Vec3 at(float t) const { return origin + t * direction; }
 };
@@ -35,9 +35,9 @@ std::optional<Vec2> projectToPixel(const Mat4& viewProjection, const Vec2& viewp
 
 // The particle whose projection is nearest to `pixel`, if it lies within `radiusPixels`;
 // of particles projecting equally close (a fold seen edge-on) the one nearer the eye.
-std::optional<Index> nearestParticle(const std::vector<Vec3>& positions,
-                                     const Mat4& viewProjection, const Vec2& viewportSize,
-                                     const Vec2& pixel, float radiusPixels);
+std::optional<Index> nearestParticle(const std::vector<Vec3>& positions, const Mat4& viewProjection,
+                                     const Vec2& viewportSize, const Vec2& pixel,
+                                     float radiusPixels);
 
 // The plane through the grabbed particle that faces the camera: dragging on it moves the
 // particle parallel to the screen, at the depth it was grabbed at.

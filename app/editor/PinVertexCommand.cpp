@@ -4,7 +4,8 @@
 
 namespace weft::editor {
 
-PinVertexCommand::PinVertexCommand(EditorDocument& document, Component& pins, Index vertex, bool pinned)
+PinVertexCommand::PinVertexCommand(EditorDocument& document, Component& pins, Index vertex,
+                                   bool pinned)
     : document_(document), pins_(pins), vertex_(vertex), pinned_(pinned) {
     setText(QString("%1 vertex %2").arg(pinned ? "Pin" : "Unpin").arg(vertex));
 }

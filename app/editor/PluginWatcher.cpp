@@ -43,8 +43,9 @@ void PluginWatcher::setWatched(const QString& file, bool on) {
     pending_.remove(path);
     watcher_.removePath(path);
     const QStringList rest = files_.keys();
-    const bool folderStillNeeded = std::any_of(
-        rest.begin(), rest.end(), [&](const QString& other) { return folderOf(other) == folder; });
+    const bool folderStillNeeded = std::any_of(rest.begin(), rest.end(), [&](const QString& other) {
+        return folderOf(other) == folder;
+    });
     if (!folderStillNeeded) watcher_.removePath(folder);
 }
 

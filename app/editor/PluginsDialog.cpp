@@ -221,8 +221,8 @@ void PluginsDialog::browse() {
     QString start;
     if (!registry_.files().empty())
         start = QString::fromStdString(registry_.files().back().file.parent_path().string());
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Load plugin file"), start, tr("Plugins (*.so);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load plugin file"), start,
+                                                      tr("Plugins (*.so);;All files (*)"));
     if (!path.isEmpty()) loadPluginFile(path);
 }
 

@@ -22,10 +22,22 @@ struct PluginReloadReport;
 class PluginsDialog : public QDialog {
     Q_OBJECT
 public:
-    enum FilesColumn { FileColumn, StatusColumn, PluginColumn, VersionColumn, TypesColumn,
-                       MessageColumn, FilesColumnCount };
-    enum TypesTableColumn { TypeColumn, KindColumn, OriginColumn, DescriptionColumn,
-                            TypesTableColumnCount };
+    enum FilesColumn {
+        FileColumn,
+        StatusColumn,
+        PluginColumn,
+        VersionColumn,
+        TypesColumn,
+        MessageColumn,
+        FilesColumnCount
+    };
+    enum TypesTableColumn {
+        TypeColumn,
+        KindColumn,
+        OriginColumn,
+        DescriptionColumn,
+        TypesTableColumnCount
+    };
 
     explicit PluginsDialog(Registry& registry, QWidget* parent = nullptr);
     // With Reload and "Watch for rebuilds" for the selected file.

@@ -48,8 +48,8 @@ void ReloadComponentsCommand::exchange(bool toNewBuild) {
                 attachKeepingParticles(*incoming, cloth);
             } catch (const std::exception& e) {
                 // The scene stays sound with the instance that runs now.
-                qWarning("%s: %s stays as it is: %s", qPrintable(text()),
-                         outgoing->name().c_str(), e.what());
+                qWarning("%s: %s stays as it is: %s", qPrintable(text()), outgoing->name().c_str(),
+                         e.what());
                 continue;
             }
             scene.remove(*outgoing);

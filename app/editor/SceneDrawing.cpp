@@ -18,8 +18,9 @@ void SceneDrawing::gather(const Scene& scene, const Cloth& cloth,
         try {
             if (const Drawable* drawable = roleOf<Drawable>(*component)) {
                 const std::uint64_t revision = drawable->renderRevision();
-                const auto known = std::find_if(surfaces_.begin(), surfaces_.end(),
-                                                [&](const Surface& s) { return s.owner.get() == component; });
+                const auto known =
+                    std::find_if(surfaces_.begin(), surfaces_.end(),
+                                 [&](const Surface& s) { return s.owner.get() == component; });
                 Surface surface;
                 if (known != surfaces_.end() && known->revision == revision) {
                     surface = *known;

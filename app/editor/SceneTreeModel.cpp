@@ -23,8 +23,7 @@ QString groupToolTip(ComponentKind kind) {
     case ComponentKind::Integrator:
         return SceneTreeModel::tr("Advances the cloth by one step. A scene has exactly one: "
                                   "adding an integrator replaces it.");
-    case ComponentKind::Force:
-        return SceneTreeModel::tr("Forces, evaluated in this order.");
+    case ComponentKind::Force: return SceneTreeModel::tr("Forces, evaluated in this order.");
     case ComponentKind::Collider:
         return SceneTreeModel::tr("Colliders, resolved in this order after each substep.");
     case ComponentKind::Constraint:
@@ -226,8 +225,8 @@ QModelIndex SceneTreeModel::groupIndex(ComponentKind kind) const {
 
 std::optional<ComponentKind> SceneTreeModel::kindAt(const QModelIndex& index) const {
     if (!index.isValid()) return std::nullopt;
-    const int g = index.internalId() == kGroupId ? index.row()
-                                                   : static_cast<int>(index.internalId() - 1);
+    const int g =
+        index.internalId() == kGroupId ? index.row() : static_cast<int>(index.internalId() - 1);
     if (g < 0 || g >= static_cast<int>(kGroupKinds.size())) return std::nullopt;
     return kGroupKinds[static_cast<std::size_t>(g)];
 }

@@ -24,9 +24,10 @@ public:
     enum Column { NameColumn, TypeColumn, ColumnCount };
 
     // The groups in the order of the tree (and of Scene::components()).
-    static constexpr std::array<ComponentKind, 4> kGroupKinds = {
-        ComponentKind::Integrator, ComponentKind::Force, ComponentKind::Collider,
-        ComponentKind::Constraint};
+    static constexpr std::array<ComponentKind, 4> kGroupKinds = {ComponentKind::Integrator,
+                                                                 ComponentKind::Force,
+                                                                 ComponentKind::Collider,
+                                                                 ComponentKind::Constraint};
     static QString groupTitle(ComponentKind kind);  // "Forces", from componentKindListKey
 
     explicit SceneTreeModel(EditorDocument& document, QObject* parent = nullptr);

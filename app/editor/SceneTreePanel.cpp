@@ -84,8 +84,8 @@ SceneTreePanel::SceneTreePanel(EditorDocument& document, QWidget* parent)
     connect(view_, &QTreeView::customContextMenuRequested, this, [this](const QPoint& at) {
         const QModelIndex index = view_->indexAt(at);
         if (index.isValid())
-            view_->selectionModel()->setCurrentIndex(
-                index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+            view_->selectionModel()->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect |
+                                                                QItemSelectionModel::Rows);
         rebuildAddMenu();
         QMenu menu(this);
         menu.addMenu(addMenu_);
@@ -109,8 +109,8 @@ void SceneTreePanel::selectComponent(Component* component) {
         view_->clearSelection();
         return;
     }
-    view_->selectionModel()->setCurrentIndex(
-        index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+    view_->selectionModel()->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect |
+                                                        QItemSelectionModel::Rows);
     view_->scrollTo(index);
 }
 
@@ -127,8 +127,8 @@ void SceneTreePanel::restoreSelection() {
     view_->expandAll();
     const QModelIndex index = model_->indexOf(selected_);
     if (index.isValid()) {
-        view_->selectionModel()->setCurrentIndex(
-            index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        view_->selectionModel()->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect |
+                                                            QItemSelectionModel::Rows);
         restoring_ = false;
         updateActions();
         return;

@@ -4,11 +4,15 @@
 
 namespace weft::editor {
 
-SetParameterCommand::SetParameterCommand(EditorDocument& document, Component& component, std::string name,
-                                         ParamValue before, ParamValue after)
-    : document_(document), component_(component), name_(std::move(name)), before_(std::move(before)),
+SetParameterCommand::SetParameterCommand(EditorDocument& document, Component& component,
+                                         std::string name, ParamValue before, ParamValue after)
+    : document_(document),
+      component_(component),
+      name_(std::move(name)),
+      before_(std::move(before)),
       after_(std::move(after)) {
-    setText(QString("Set %1.%2").arg(QString::fromStdString(component.name()), QString::fromStdString(name_)));
+    setText(QString("Set %1.%2")
+                .arg(QString::fromStdString(component.name()), QString::fromStdString(name_)));
 }
 
 void SetParameterCommand::apply(const ParamValue& value) {

@@ -128,7 +128,9 @@ void SimulationController::refresh() {
 
 void SimulationController::beginDrag(Index particle) {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!simulation_ || particle < 0 || std::size_t(particle) >= simulation_->cloth().particleCount()) return;
+    if (!simulation_ || particle < 0 ||
+        std::size_t(particle) >= simulation_->cloth().particleCount())
+        return;
     Cloth& cloth = simulation_->cloth();
     drag_ = Drag{particle, cloth.x[particle], cloth.invMass[particle]};
     cloth.invMass[particle] = 0;
@@ -195,16 +197,19 @@ void SimulationController::publishLocked() {
     frame.positions = cloth.x;
     frame.uv = cloth.uv;
     frame.pinned.resize(cloth.particleCount());
-    for (std::size_t p = 0; p < cloth.particleCount(); ++p) frame.pinned[p] = cloth.invMass[p] == 0 ? 1 : 0;
+    for (std::size_t p = 0; p < cloth.particleCount(); ++p)
+        frame.pinned[p] = cloth.invMass[p] == 0 ? 1 : 0;
     if (frame.topologyVersion != topologyVersion_) {
         frame.triangles = cloth.triangles.v;
         frame.springs.resize(cloth.springs.size());
-        for (std::size_t s = 0; s < cloth.springs.size(); ++s) frame.springs[s] = {cloth.springs.i[s], cloth.springs.j[s]};
+        for (std::size_t s = 0; s < cloth.springs.size(); ++s)
+            frame.springs[s] = {cloth.springs.i[s], cloth.springs.j[s]};
         frame.topologyVersion = topologyVersion_;
     }
     frame.springStrain.resize(cloth.springs.size());
     for (std::size_t s = 0; s < cloth.springs.size(); ++s)
-        frame.springStrain[s] = cloth.springs.kind[s] == SpringKind::Structural ? cloth.strain(s) : Real(0);
+        frame.springStrain[s] =
+            cloth.springs.kind[s] == SpringKind::Structural ? cloth.strain(s) : Real(0);
     drawing_.gather(*scene_, cloth, frame.surfaces, frame.overlay);
     frame.time = simulation_->time();
     frame.steps = simulation_->steps();
@@ -236,11 +241,11 @@ void SimulationController::setThreads(int threads) {
 }
 
 void SimulationController::workerLoop() {
-    double carried = 0;           // simulated time owed to the wall clock
+    double carried = 0;  // simulated time owed to the wall clock
     auto last = Clock::now();
-    auto windowStart = last;      // steps-per-second window
+    auto windowStart = last;  // steps-per-second window
     std::int64_t windowSteps = 0;
-    double windowBusy = 0;        // seconds spent stepping in the window
+    double windowBusy = 0;  // seconds spent stepping in the window
     while (!quit_) {
         const auto batchStart = Clock::now();
         if (!playing_) {
@@ -249,7 +254,8 @@ void SimulationController::workerLoop() {
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
             continue;
         }
-        carried = std::min(carried + std::chrono::duration<double>(batchStart - last).count(), kMaxCatchUp);
+        carried = std::min(carried + std::chrono::duration<double>(batchStart - last).count(),
+                           kMaxCatchUp);
         last = batchStart;
         int taken = 0;
         QString failure, failedType;

@@ -24,14 +24,14 @@
 namespace weft::editor {
 
 struct SimulationStats {
-    double time = 0;            // simulated seconds
+    double time = 0;  // simulated seconds
     std::int64_t steps = 0;
     double stepsPerSecond = 0;  // measured over the last second of wall time
     double msPerStep = 0;       // wall time spent stepping, per step
     std::size_t particles = 0;
     std::size_t springs = 0;
     std::size_t tornSprings = 0;
-    double maxStrain = 0;       // structural springs
+    double maxStrain = 0;  // structural springs
     bool playing = false;
 };
 
@@ -63,9 +63,9 @@ public:
 
     bool isPlaying() const { return playing_; }
     void setPlaying(bool playing);
-    void stepOnce();   // one step (pauses first)
-    void reset();      // back to the initial cloth, time 0
-    void rebuild();    // after the cloth description changed; throws like setScene
+    void stepOnce();  // one step (pauses first)
+    void reset();     // back to the initial cloth, time 0
+    void rebuild();   // after the cloth description changed; throws like setScene
     // Re-attaches one component after a parameter that attach() reads changed (pins).
     void reattach(Component& component);
     // Publishes a new frame of the current state: after an edit made inside locked() (an
@@ -86,7 +86,7 @@ public:
     void setThreads(int threads);
 
 Q_SIGNALS:
-    void frameReady();                                // queued to the receiver's thread
+    void frameReady();  // queued to the receiver's thread
     void playingChanged(bool playing);
     // A step failed (the state became non-finite, or a component threw) and the simulation
     // paused; componentType names the component to blame, when there is one.
@@ -94,8 +94,8 @@ Q_SIGNALS:
 
 private:
     void workerLoop();
-    void stepLocked();          // one step with the drag applied; mutex held
-    void publishLocked();       // copies the cloth into frame_; mutex held
+    void stepLocked();     // one step with the drag applied; mutex held
+    void publishLocked();  // copies the cloth into frame_; mutex held
     void applyDragLocked();
 
     mutable std::mutex mutex_;

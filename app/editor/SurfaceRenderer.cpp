@@ -107,7 +107,8 @@ std::unique_ptr<SurfaceRenderer::Uploaded> SurfaceRenderer::upload(
     indices.reserve(3 * mesh->triangles.size());
     const auto count = static_cast<std::uint32_t>(mesh->positions.size());
     for (const auto& t : mesh->triangles)
-        if (t[0] < count && t[1] < count && t[2] < count) indices.insert(indices.end(), t.begin(), t.end());
+        if (t[0] < count && t[1] < count && t[2] < count)
+            indices.insert(indices.end(), t.begin(), t.end());
 
     gpu->vao.create();
     gpu->vao.bind();
@@ -134,7 +135,8 @@ void SurfaceRenderer::drawGround(const RenderMesh& mesh, const Vec3& focus, floa
     Vec3 centre = Vec3::Zero();
     for (const Vec3& p : mesh.positions) centre += p;
     centre /= static_cast<Real>(std::max<std::size_t>(mesh.positions.size(), 1));
-    const Vec3 n = mesh.normals.empty() ? Vec3(Vec3::UnitY()) : Vec3(mesh.normals.front().normalized());
+    const Vec3 n =
+        mesh.normals.empty() ? Vec3(Vec3::UnitY()) : Vec3(mesh.normals.front().normalized());
     const Vec3 u = perpendicular(n), v = n.cross(u);
     const Vec3 under = focus - n * n.dot(focus - centre);
     program_.setUniformValue("uGrid", 1);

@@ -59,8 +59,9 @@ Viewport::Viewport(EditorDocument& document, QWidget* parent)
     // Pitched a little above the horizon, so that a ground under the cloth is seen.
     camera_.setAngles(0.0f, 0.25f);
 
-    connect(&document_.controller(), &SimulationController::frameReady, this,
-            [this] { update(); }, Qt::QueuedConnection);
+    connect(
+        &document_.controller(), &SimulationController::frameReady, this, [this] { update(); },
+        Qt::QueuedConnection);
     connect(&document_, &EditorDocument::sceneReplaced, this, &Viewport::onSceneReplaced);
     connect(&repaintTimer_, &QTimer::timeout, this, [this] { update(); });
     repaintTimer_.start(kRepaintMs);
@@ -225,8 +226,7 @@ void Viewport::onSceneReplaced() {
     reloadTexture();
 }
 
-std::optional<Index> Viewport::particleAt(const QPointF& position,
-                                          const ClothFrame& frame) const {
+std::optional<Index> Viewport::particleAt(const QPointF& position, const ClothFrame& frame) const {
     return nearestParticle(frame.positions, camera_.viewProjection(), viewportSize(),
                            toVec2(position), kPickRadius);
 }
@@ -323,8 +323,8 @@ void Viewport::grab(Index particle, const QPointF& position, const ClothFrame& f
     // particle does not jump to the cursor.
     const std::optional<Vec3> hit = intersect(ray, dragPlane_);
     grabOffset_ = hit ? Vec3(x - *hit) : Vec3(Vec3::Zero());
-    draggedWasPinned_ = static_cast<std::size_t>(particle) < frame.pinned.size() &&
-                        frame.pinned[particle];
+    draggedWasPinned_ =
+        static_cast<std::size_t>(particle) < frame.pinned.size() && frame.pinned[particle];
     dragged_ = particle;
     gesture_ = Gesture::Drag;
     document_.controller().beginDrag(particle);
@@ -356,8 +356,8 @@ void Viewport::finishDrag() {
 }
 
 void Viewport::togglePin(Index particle, const ClothFrame& frame) {
-    const bool pinned = static_cast<std::size_t>(particle) < frame.pinned.size() &&
-                        frame.pinned[particle];
+    const bool pinned =
+        static_cast<std::size_t>(particle) < frame.pinned.size() && frame.pinned[particle];
     QString error;
     if (!document_.setVertexPinned(particle, !pinned, &error)) {
         Q_EMIT statusMessage(error);
@@ -438,8 +438,9 @@ void Viewport::releaseAllPins() {
     // Edits lock by themselves: call them with no lock held.
     for (const WithRole<Pinning>& p : pins) {
         QString error;
-        if (!document_.editPins(*p.component, [](Pinning& role, Cloth& cloth, double) { role.release(cloth); },
-                                &error)) {
+        if (!document_.editPins(
+                *p.component, [](Pinning& role, Cloth& cloth, double) { role.release(cloth); },
+                &error)) {
             Q_EMIT statusMessage(error);
             return;
         }

@@ -56,14 +56,16 @@ int main(int argc, char** argv) {
     const QStringList positional = parser.positionalArguments();
     const bool opened =
         positional.isEmpty()
-            ? window.newFromPreset(QDir(weft::editor::MainWindow::presetDirectory()).filePath("default.yaml"))
+            ? window.newFromPreset(
+                  QDir(weft::editor::MainWindow::presetDirectory()).filePath("default.yaml"))
             : window.openFile(positional.front());
     if (opened && !parser.isSet(paused)) window.document().controller().setPlaying(true);
     if (parser.isSet(screenshot)) {
         const QString file = parser.value(screenshot);
         const int delay = static_cast<int>(1000 * parser.value(after).toDouble());
         QTimer::singleShot(delay, &window, [&window, file] {
-            if (!window.grab().save(file)) std::fprintf(stderr, "weft-editor: cannot save %s\n", qPrintable(file));
+            if (!window.grab().save(file))
+                std::fprintf(stderr, "weft-editor: cannot save %s\n", qPrintable(file));
             window.document().controller().setPlaying(false);
             QApplication::exit(0);
         });

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <stdexcept>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace weft {
@@ -14,7 +14,8 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& c
     const std::filesystem::path folder = file.has_parent_path() ? file.parent_path() : ".";
     std::string pattern = (folder / ("." + file.filename().string() + ".XXXXXX")).string();
     auto failure = [&](const std::string& what) {
-        return std::runtime_error("cannot write " + file.string() + ": " + what + ": " + std::strerror(errno));
+        return std::runtime_error("cannot write " + file.string() + ": " + what + ": " +
+                                  std::strerror(errno));
     };
     const int fd = mkstemp(pattern.data());
     if (fd < 0) throw failure("cannot create a temporary file in " + folder.string());

@@ -123,8 +123,7 @@ std::string Cloth::checkConsistency() const {
     for (std::size_t s = 0; s < m && s < springs.j.size(); ++s) {
         const Index a = springs.i[s], b = springs.j[s];
         if (a < 0 || b < 0 || std::size_t(a) >= n || std::size_t(b) >= n || a == b) {
-            out << "spring " << s << " joins " << a << " and " << b << " (" << n
-                << " particles); ";
+            out << "spring " << s << " joins " << a << " and " << b << " (" << n << " particles); ";
             break;
         }
     }

@@ -48,7 +48,8 @@ void Component::invoke(const std::string& action, ActionContext& context, const 
             detail += " (it has no actions)";
         } else {
             detail += "; its actions are";
-            for (std::size_t k = 0; k < actions_.size(); ++k) detail += (k ? ", " : " ") + actions_[k].name;
+            for (std::size_t k = 0; k < actions_.size(); ++k)
+                detail += (k ? ", " : " ") + actions_[k].name;
         }
         throw ParameterError(name(), "", detail);
     }
@@ -56,7 +57,8 @@ void Component::invoke(const std::string& action, ActionContext& context, const 
     ActionArgs checked;
     for (const ParamSpec& spec : a->args) {
         const auto given = args.find(spec.name);
-        checked[spec.name] = given == args.end() ? spec.defaultValue : checkValue(spec, given->second, owner);
+        checked[spec.name] =
+            given == args.end() ? spec.defaultValue : checkValue(spec, given->second, owner);
     }
     for (const auto& [argName, value] : args) {
         (void)value;

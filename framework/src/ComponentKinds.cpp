@@ -14,10 +14,18 @@ std::optional<double> Force::potentialEnergy(const Cloth&) const { return std::n
 Integrator::~Integrator() = default;
 
 Integrator::Integrator(double defaultDt, double maxDt, int defaultSubsteps) {
-    params().real("dt", dt_, defaultDt).range(1e-7, maxDt).unit("s").group("Time")
+    params()
+        .real("dt", dt_, defaultDt)
+        .range(1e-7, maxDt)
+        .unit("s")
+        .group("Time")
         .help("Length of one simulation step.");
-    params().integer("substeps", substeps_, defaultSubsteps).range(1, 1000).group("Time")
-        .help("Substeps per step, each of dt / substeps; constraints and colliders run after each.");
+    params()
+        .integer("substeps", substeps_, defaultSubsteps)
+        .range(1, 1000)
+        .group("Time")
+        .help(
+            "Substeps per step, each of dt / substeps; constraints and colliders run after each.");
 }
 
 Collider::~Collider() = default;

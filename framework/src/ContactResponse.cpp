@@ -8,12 +8,20 @@ void ContactResponse::declare(ParameterSet& params, const std::string& stopHelp)
     params.enumeration("response", kind, {"stop", "contact"}, Kind::Stop)
         .oldSpelling("seed", "stop")
         .group("Response")
-        .help("stop: " + stopHelp + "; contact: put them back on the surface with restitution and friction.");
-    params.real("mu", mu, 0.3).range(0, 10).group("Response")
+        .help("stop: " + stopHelp +
+              "; contact: put them back on the surface with restitution and friction.");
+    params.real("mu", mu, 0.3)
+        .range(0, 10)
+        .group("Response")
         .help("Coulomb friction coefficient of the contact response.");
-    params.real("restitution", restitution, 0.0).range(0, 1).group("Response")
+    params.real("restitution", restitution, 0.0)
+        .range(0, 1)
+        .group("Response")
         .help("Fraction of the approaching normal speed returned as a bounce (contact response).");
-    params.real("thickness", thickness, 0.0).min(0).unit("m").group("Response")
+    params.real("thickness", thickness, 0.0)
+        .min(0)
+        .unit("m")
+        .group("Response")
         .help("Distance from the surface at which particles are stopped or held.");
 }
 

@@ -54,8 +54,8 @@ Cloth buildGridGeometry(const GridSpec& grid) {
             const double s = double(c) / double(grid.cols - 1);
             const double t = double(r) / double(grid.rows - 1);
             const Vec3d offset = grid.plane == GridSpec::Plane::XY
-                               ? Vec3d(s * grid.width, -t * grid.height, 0)
-                               : Vec3d(s * grid.width, 0, t * grid.height);
+                                     ? Vec3d(s * grid.width, -t * grid.height, 0)
+                                     : Vec3d(s * grid.width, 0, t * grid.height);
             const Index p = gridIndex(grid, r, c);
             cloth.x[p] = (grid.origin + offset).cast<Real>();
             cloth.uv[p] = Vec2(Real(s), Real(1.0 - t));

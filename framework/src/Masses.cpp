@@ -126,9 +126,7 @@ void assignMasses(Cloth& cloth, const MassSpec& spec) {
         requirePositive("density", spec.value, "kg/m^2");
         masses = densityMasses(cloth, spec.value);
         break;
-    case MassSpec::Mode::PerVertex:
-        masses = perVertexMasses(cloth, spec);
-        break;
+    case MassSpec::Mode::PerVertex: masses = perVertexMasses(cloth, spec); break;
     }
     cloth.mass.resize(n);
     cloth.invMass.resize(n);

@@ -223,7 +223,9 @@ void addNode(Welder& welder, const aiScene& scene, const aiNode& node, const aiM
 
 }  // namespace
 
-Cloth loadMeshGeometry(const std::filesystem::path& file) { return loadMeshGeometry(file, nullptr); }
+Cloth loadMeshGeometry(const std::filesystem::path& file) {
+    return loadMeshGeometry(file, nullptr);
+}
 
 Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
     const std::string name = file.string();
@@ -243,8 +245,8 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
     const aiScene* scene = importer.ReadFile(name, 0);
     if (scene) checkImportedMeshes(*scene, name);
     if (scene)
-        scene = importer.ApplyPostProcessing(aiProcess_Triangulate |
-                                             aiProcess_JoinIdenticalVertices);
+        scene =
+            importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
     if (!scene)
         throw BuildError("cloth.mesh",
                          "cannot read mesh file '" + name + "': " + importer.GetErrorString());
@@ -264,18 +266,20 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
         throw BuildError("cloth.mesh",
                          "mesh file '" + name + "' has no triangles (a cloth needs faces)");
     if (cloth.triangles.empty())
-        throw BuildError(
-            "cloth.mesh",
-            "mesh file '" + name + "' has no triangle with an area: its " +
-                plural(welder.faces, "triangle") + (welder.faces == 1 ? " is" : " are") +
-                " degenerate (the first has corners " + cornersText(welder.firstFlat) + ")");
+        throw BuildError("cloth.mesh", "mesh file '" + name +
+                                           "' has no triangle with an area: its " +
+                                           plural(welder.faces, "triangle") +
+                                           (welder.faces == 1 ? " is" : " are") +
+                                           " degenerate (the first has corners " +
+                                           cornersText(welder.firstFlat) + ")");
     if (notes) {
         const std::string prefix = "mesh file '" + name + "': ";
         if (welder.flat > 0)
             notes->push_back(prefix + "dropped " + plural(welder.flat, "triangle") + " of " +
                              std::to_string(welder.faces) +
                              " with no area (two corners at one place or all three in a line; "
-                             "the first has corners " + cornersText(welder.firstFlat) + ")");
+                             "the first has corners " +
+                             cornersText(welder.firstFlat) + ")");
         if (welder.repeated > 0)
             notes->push_back(prefix + "dropped " + plural(welder.repeated, "triangle") +
                              " that repeat the corners of an earlier one (the first has corners " +

@@ -30,9 +30,9 @@ std::uint64_t pairKey(Index a, Index b) {
 }
 
 struct Edge {
-    Index a, b;             // a < b
-    int triangles = 0;      // how many triangles use it
-    Index opposite[2]{};    // the vertex opposite the edge in the first two triangles
+    Index a, b;              // a < b
+    int triangles = 0;       // how many triangles use it
+    Index opposite[2]{};     // the vertex opposite the edge in the first two triangles
     std::size_t owner[2]{};  // those triangles
 };
 

@@ -24,8 +24,8 @@ std::string clothToObj(const Cloth& cloth, const std::string& comment) {
     }
     // OBJ indices are 1-based; position, texture coordinate and normal share one index.
     for (const auto& t : cloth.triangles.v) {
-        std::snprintf(line, sizeof line, "f %d/%d/%d %d/%d/%d %d/%d/%d\n", t[0] + 1, t[0] + 1, t[0] + 1,
-                      t[1] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1, t[2] + 1);
+        std::snprintf(line, sizeof line, "f %d/%d/%d %d/%d/%d %d/%d/%d\n", t[0] + 1, t[0] + 1,
+                      t[0] + 1, t[1] + 1, t[1] + 1, t[1] + 1, t[2] + 1, t[2] + 1, t[2] + 1);
         out += line;
     }
     return out;

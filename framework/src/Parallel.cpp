@@ -107,14 +107,16 @@ public:
             std::uint32_t open = openSlot(job_);
             if (worker.report.done.load(std::memory_order_acquire) != job_ &&
                 worker.mail.slot.load(std::memory_order_relaxed) == open &&
-                worker.mail.slot.compare_exchange_strong(open, open | kTaken, std::memory_order_acq_rel)) {
+                worker.mail.slot.compare_exchange_strong(open, open | kTaken,
+                                                         std::memory_order_acq_rel)) {
                 // Not taken yet: its worker is not running, so the part runs here.
                 std::exception_ptr stolen;
                 runPart(body, worker.mail.begin, worker.mail.end, stolen);
                 if (!error && stolen) error = stolen;
                 continue;
             }
-            for (std::uint32_t done = worker.report.done.load(std::memory_order_acquire); done != job_;)
+            for (std::uint32_t done = worker.report.done.load(std::memory_order_acquire);
+                 done != job_;)
                 done = awaitChange(worker.report.done, done);
             // The lowest part's exception, whichever thread finished first.
             if (!error && worker.report.error) error = worker.report.error;
@@ -159,7 +161,8 @@ private:
             if (worker.mail.stop.load(std::memory_order_acquire)) return;
             if (slot & kTaken) continue;  // the caller ran it
             // Take exactly the job read, or none: a newer one has its own open slot.
-            if (!worker.mail.slot.compare_exchange_strong(slot, slot | kTaken, std::memory_order_acq_rel)) {
+            if (!worker.mail.slot.compare_exchange_strong(slot, slot | kTaken,
+                                                          std::memory_order_acq_rel)) {
                 last = slot;
                 continue;
             }
@@ -219,6 +222,8 @@ void parallelFor(int threads, std::size_t count, const RangeBody& body, std::siz
     }
 }
 
-int hardwareThreads() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+int hardwareThreads() {
+    return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 }  // namespace weft

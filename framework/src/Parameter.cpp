@@ -28,7 +28,7 @@ namespace {
 std::string errorText(const std::string& component, const std::string& parameter,
                       const std::string& detail) {
     std::string key = component.empty() || parameter.empty() ? component + parameter
-                                                              : component + "." + parameter;
+                                                             : component + "." + parameter;
     return key.empty() ? detail : key + ": " + detail;
 }
 
@@ -41,8 +41,8 @@ ParameterError::ParameterError(const std::string& message)
 ParameterError::ParameterError(std::string component, std::string parameter,
                                const std::string& detail)
     : std::runtime_error(errorText(component, parameter, detail)),
-      fields_(std::make_shared<const Fields>(
-          Fields{std::move(component), std::move(parameter), detail})) {}
+      fields_(std::make_shared<const Fields>(Fields{std::move(component), std::move(parameter),
+                                                    detail})) {}
 
 namespace {
 
@@ -61,7 +61,8 @@ std::string formatNumber(double value) {
 }
 
 std::string rangeText(const ParamSpec& spec) {
-    if (spec.min && spec.max) return "[" + formatNumber(*spec.min) + ", " + formatNumber(*spec.max) + "]";
+    if (spec.min && spec.max)
+        return "[" + formatNumber(*spec.min) + ", " + formatNumber(*spec.max) + "]";
     if (spec.min) return "at least " + formatNumber(*spec.min);
     if (spec.max) return "at most " + formatNumber(*spec.max);
     return "";
@@ -69,9 +70,11 @@ std::string rangeText(const ParamSpec& spec) {
 
 void checkRange(const ParamSpec& spec, double value, const std::string& owner,
                 const std::string& what) {
-    if (!std::isfinite(value)) fail(spec, owner, what + " is " + formatNumber(value) + ", not a finite number");
+    if (!std::isfinite(value))
+        fail(spec, owner, what + " is " + formatNumber(value) + ", not a finite number");
     if ((spec.min && value < *spec.min) || (spec.max && value > *spec.max))
-        fail(spec, owner, what + " " + formatNumber(value) + " is out of range: " + rangeText(spec));
+        fail(spec, owner,
+             what + " " + formatNumber(value) + " is out of range: " + rangeText(spec));
 }
 
 const char* valueKindName(const ParamValue& value) {
@@ -105,8 +108,10 @@ std::string expectedText(const ParamSpec& spec) {
     return "a value";
 }
 
-[[noreturn]] void failType(const ParamSpec& spec, const ParamValue& value, const std::string& owner) {
-    fail(spec, owner, std::string("expected ") + expectedText(spec) + ", got " + valueKindName(value));
+[[noreturn]] void failType(const ParamSpec& spec, const ParamValue& value,
+                           const std::string& owner) {
+    fail(spec, owner,
+         std::string("expected ") + expectedText(spec) + ", got " + valueKindName(value));
 }
 
 }  // namespace
@@ -132,9 +137,12 @@ ParamValue checkValue(const ParamSpec& spec, const ParamValue& value, const std:
     }
     case ParamType::Real: {
         double d = 0;
-        if (const auto* r = std::get_if<double>(&value)) d = *r;
-        else if (const auto* i = std::get_if<std::int64_t>(&value)) d = static_cast<double>(*i);
-        else failType(spec, value, owner);
+        if (const auto* r = std::get_if<double>(&value))
+            d = *r;
+        else if (const auto* i = std::get_if<std::int64_t>(&value))
+            d = static_cast<double>(*i);
+        else
+            failType(spec, value, owner);
         checkRange(spec, d, owner, "value");
         return d;
     }
@@ -143,8 +151,9 @@ ParamValue checkValue(const ParamSpec& spec, const ParamValue& value, const std:
         if (!vec) failType(spec, value, owner);
         for (int c = 0; c < 3; ++c)
             if (!std::isfinite((*vec)[c]))
-                fail(spec, owner, "component " + std::to_string(c) + " is " +
-                                      formatNumber((*vec)[c]) + ", not a finite number");
+                fail(spec, owner,
+                     "component " + std::to_string(c) + " is " + formatNumber((*vec)[c]) +
+                         ", not a finite number");
         return value;
     }
     case ParamType::Enum: {
@@ -221,12 +230,14 @@ std::string formatValue(const ParamValue& value) {
         std::string operator()(std::int64_t i) const { return std::to_string(i); }
         std::string operator()(double d) const { return formatNumber(d); }
         std::string operator()(const Vec3d& v) const {
-            return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " + formatNumber(v.z()) + "]";
+            return "[" + formatNumber(v.x()) + ", " + formatNumber(v.y()) + ", " +
+                   formatNumber(v.z()) + "]";
         }
         std::string operator()(const std::string& s) const { return s; }
         std::string operator()(const IntList& list) const {
             std::string text = "[";
-            for (std::size_t k = 0; k < list.size(); ++k) text += (k ? ", " : "") + std::to_string(list[k]);
+            for (std::size_t k = 0; k < list.size(); ++k)
+                text += (k ? ", " : "") + std::to_string(list[k]);
             return text + "]";
         }
     };

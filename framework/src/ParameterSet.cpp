@@ -76,7 +76,9 @@ ParamBuilder ParameterSet::integer(const std::string& name, int& target, int def
     target = def;
     return add({makeSpec(name, ParamType::Int, std::int64_t(def)),
                 [&target] { return ParamValue(std::int64_t(target)); },
-                [&target](const ParamValue& v) { target = static_cast<int>(std::get<std::int64_t>(v)); }});
+                [&target](const ParamValue& v) {
+                    target = static_cast<int>(std::get<std::int64_t>(v));
+                }});
 }
 
 ParamBuilder ParameterSet::real(const std::string& name, double& target, double def) {
@@ -93,19 +95,22 @@ ParamBuilder ParameterSet::vec3(const std::string& name, Vec3d& target, const Ve
 
 ParamBuilder ParameterSet::string(const std::string& name, std::string& target, std::string def) {
     target = def;
-    return add({makeSpec(name, ParamType::String, std::move(def)), [&target] { return ParamValue(target); },
+    return add({makeSpec(name, ParamType::String, std::move(def)),
+                [&target] { return ParamValue(target); },
                 [&target](const ParamValue& v) { target = std::get<std::string>(v); }});
 }
 
 ParamBuilder ParameterSet::file(const std::string& name, std::string& target, std::string def) {
     target = def;
-    return add({makeSpec(name, ParamType::File, std::move(def)), [&target] { return ParamValue(target); },
+    return add({makeSpec(name, ParamType::File, std::move(def)),
+                [&target] { return ParamValue(target); },
                 [&target](const ParamValue& v) { target = std::get<std::string>(v); }});
 }
 
 ParamBuilder ParameterSet::intList(const std::string& name, IntList& target, IntList def) {
     target = def;
-    return add({makeSpec(name, ParamType::IntList, std::move(def)), [&target] { return ParamValue(target); },
+    return add({makeSpec(name, ParamType::IntList, std::move(def)),
+                [&target] { return ParamValue(target); },
                 [&target](const ParamValue& v) { target = std::get<IntList>(v); }});
 }
 
@@ -222,6 +227,8 @@ Vec3d ParameterSet::getVec3(const std::string& name) const { return std::get<Vec
 std::string ParameterSet::getString(const std::string& name) const {
     return std::get<std::string>(get(name));
 }
-IntList ParameterSet::getIntList(const std::string& name) const { return std::get<IntList>(get(name)); }
+IntList ParameterSet::getIntList(const std::string& name) const {
+    return std::get<IntList>(get(name));
+}
 
 }  // namespace weft

@@ -40,10 +40,9 @@ constexpr std::string_view kLineBreakers("\0\f", 2);
 // The PLY scalar types, with the size-suffixed spellings that some writers use.
 std::size_t typeSize(std::string_view type) {
     static const std::map<std::string_view, std::size_t> sizes = {
-        {"char", 1},   {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},
-        {"ushort", 2}, {"int16", 2},  {"uint16", 2}, {"int", 4},     {"uint", 4},
-        {"int32", 4},  {"uint32", 4}, {"float", 4},  {"float32", 4}, {"double", 8},
-        {"float64", 8}};
+        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
     const auto found = sizes.find(type);
     return found == sizes.end() ? 0 : found->second;
 }
@@ -191,8 +190,8 @@ private:
                     p.countSize = typeSize(w[2]);
                     p.size = typeSize(w[3]);
                     if (p.countSize == 0 || p.size == 0)
-                        fail(where + ": unknown type in `property list " + std::string(w[2]) +
-                             " " + std::string(w[3]) + "`");
+                        fail(where + ": unknown type in `property list " + std::string(w[2]) + " " +
+                             std::string(w[3]) + "`");
                     if (w[2].find("float") != w[2].npos || w[2] == "double")
                         fail(where + ": a list's count is " + std::string(w[2]) +
                              "; it must be an integer type");
@@ -287,8 +286,7 @@ private:
                 for (const std::string_view token : tokens)
                     if (integerPartOverflows(token))
                         fail(e.name + " " + std::to_string(n) + ": the number '" +
-                             std::string(token.substr(0, 40)) +
-                             (token.size() > 40 ? "..." : "") +
+                             std::string(token.substr(0, 40)) + (token.size() > 40 ? "..." : "") +
                              "' has more digits before its point than 64 bits hold");
                 std::size_t t = 0;
                 for (const Property& p : e.properties) {

@@ -36,7 +36,7 @@ struct Registry::Entry {
     // First, so that it is destroyed last: the factory in `info` is code of the library.
     std::shared_ptr<Library> library;  // null for built-in types
     ComponentInfo info;
-    std::string origin;                // plugin file, or "built-in"
+    std::string origin;  // plugin file, or "built-in"
 };
 
 Registry::Registry() = default;
@@ -75,7 +75,8 @@ std::filesystem::path Registry::builtinPluginDirectory() {
     return {};
 }
 
-std::vector<std::filesystem::path> Registry::searchPath(const std::vector<std::filesystem::path>& pluginDirs) {
+std::vector<std::filesystem::path> Registry::searchPath(
+    const std::vector<std::filesystem::path>& pluginDirs) {
     std::vector<std::filesystem::path> path = pluginDirs;
     if (const char* env = std::getenv("WEFT_PLUGIN_PATH")) {
         std::string list = env;
@@ -96,7 +97,8 @@ void Registry::loadDirectories(const std::vector<std::filesystem::path>& directo
         if (!std::filesystem::is_directory(directory, error)) continue;
         std::vector<std::filesystem::path> libraries;
         for (const auto& item : std::filesystem::directory_iterator(directory, error))
-            if (item.path().extension() == ".so" && !item.is_directory()) libraries.push_back(item.path());
+            if (item.path().extension() == ".so" && !item.is_directory())
+                libraries.push_back(item.path());
         std::sort(libraries.begin(), libraries.end());
         for (const auto& library : libraries) loadFile(library);
     }
@@ -141,11 +143,11 @@ public:
         }
         close(fd);
         path_ = name;
-        std::filesystem::copy_file(source, path_,
-                                   std::filesystem::copy_options::overwrite_existing, error);
+        std::filesystem::copy_file(source, path_, std::filesystem::copy_options::overwrite_existing,
+                                   error);
         if (error)
-            error_ = "cannot copy " + source.string() + " to " + path_.string() + ": " +
-                     error.message();
+            error_ =
+                "cannot copy " + source.string() + " to " + path_.string() + ": " + error.message();
     }
     ~PrivateCopy() {
         std::error_code ignored;
@@ -192,10 +194,13 @@ PluginFileInfo Registry::stage(const std::filesystem::path& file,
         return finish(PluginStatus::NotAPlugin,
                       std::string("no ") + kPluginEntrySymbol + " entry point: not a Weft plugin");
     const PluginManifest* manifest = entry();
-    if (!manifest) return finish(PluginStatus::NotAPlugin, std::string(kPluginEntrySymbol) + " returned no manifest");
+    if (!manifest)
+        return finish(PluginStatus::NotAPlugin,
+                      std::string(kPluginEntrySymbol) + " returned no manifest");
     if (manifest->abiVersion != kPluginAbiVersion)
-        return finish(PluginStatus::AbiMismatch, "plugin ABI version " + std::to_string(manifest->abiVersion) +
-                                                     ", this Weft expects " + std::to_string(kPluginAbiVersion));
+        return finish(PluginStatus::AbiMismatch,
+                      "plugin ABI version " + std::to_string(manifest->abiVersion) +
+                          ", this Weft expects " + std::to_string(kPluginAbiVersion));
     record.name = manifest->name ? manifest->name : "";
     record.version = manifest->version ? manifest->version : "";
     record.description = manifest->description ? manifest->description : "";
@@ -210,7 +215,8 @@ PluginFileInfo Registry::stage(const std::filesystem::path& file,
     try {
         manifest->registerComponents(staging);
     } catch (const std::exception& e) {
-        return finish(PluginStatus::RegistrationError, std::string("registration threw: ") + e.what());
+        return finish(PluginStatus::RegistrationError,
+                      std::string("registration threw: ") + e.what());
     } catch (...) {
         return finish(PluginStatus::RegistrationError, "registration threw an unknown exception");
     }
@@ -220,7 +226,8 @@ PluginFileInfo Registry::stage(const std::filesystem::path& file,
             return finish(PluginStatus::RegistrationError,
                           "type name '" + info.type + "' is not snake_case");
         if (!info.create)
-            return finish(PluginStatus::RegistrationError, "type '" + info.type + "' has no factory");
+            return finish(PluginStatus::RegistrationError,
+                          "type '" + info.type + "' has no factory");
         if (!seen.insert(info.type).second)
             return finish(PluginStatus::DuplicateType, "declares type '" + info.type + "' twice");
         const bool own = std::find(ownTypes.begin(), ownTypes.end(), info.type) != ownTypes.end();
@@ -243,7 +250,8 @@ const PluginFileInfo& Registry::loadFile(const std::filesystem::path& file) {
     std::vector<ComponentInfo> infos;
     PluginFileInfo record = stage(canonical, canonical, {}, library, infos);
     for (ComponentInfo& info : infos)
-        entries_.push_back(std::make_unique<Entry>(Entry{library, std::move(info), canonical.string()}));
+        entries_.push_back(std::make_unique<Entry>(Entry{library, std::move(info),
+                                                         canonical.string()}));
     files_.push_back(std::move(record));
     return files_.back();
 }
@@ -300,9 +308,11 @@ PluginReloadResult Registry::reloadFile(const std::filesystem::path& file) {
 }
 
 void Registry::addBuiltin(ComponentInfo info, const std::string& origin) {
-    if (!isSnakeCase(info.type)) throw std::invalid_argument("type name '" + info.type + "' is not snake_case");
+    if (!isSnakeCase(info.type))
+        throw std::invalid_argument("type name '" + info.type + "' is not snake_case");
     if (find(info.type))
-        throw std::invalid_argument("type '" + info.type + "' is already provided by " + originOf(info.type));
+        throw std::invalid_argument("type '" + info.type + "' is already provided by " +
+                                    originOf(info.type));
     entries_.push_back(std::make_unique<Entry>(Entry{nullptr, std::move(info), origin}));
 }
 
@@ -348,23 +358,28 @@ std::shared_ptr<Component> Registry::create(const std::string& type) const {
     const Entry* found = nullptr;
     for (const auto& entry : entries_)
         if (entry->info.type == type) found = entry.get();
-    if (!found) throw UnknownTypeError("unknown component type '" + type + "'; known types: " + knownTypes(components()));
+    if (!found)
+        throw UnknownTypeError("unknown component type '" + type +
+                               "'; known types: " + knownTypes(components()));
     std::unique_ptr<Component> made = found->info.create();
     if (!made) throw UnknownTypeError("the factory of '" + type + "' returned nothing");
     made->setType(type);
     // The deleter keeps the library loaded until the component is gone; it is defined here,
     // in libweft, so that no code of the plugin runs after the library may close.
     std::shared_ptr<Library> library = found->library;
-    return std::shared_ptr<Component>(made.release(), [library](Component* component) { delete component; });
+    return std::shared_ptr<Component>(made.release(),
+                                      [library](Component* component) { delete component; });
 }
 
 std::shared_ptr<Component> Registry::create(const std::string& type, ComponentKind expected) const {
     const std::string kind = componentKindName(expected);
     const ComponentInfo* info = find(type);
     if (!info || info->kind != expected) {
-        std::string message = info ? "'" + type + "' is a " + componentKindName(info->kind) + ", not a " + kind
-                                   : "unknown " + kind + " type '" + type + "'";
-        throw UnknownTypeError(message + "; valid " + kind + " types: " + knownTypes(components(expected)));
+        std::string message =
+            info ? "'" + type + "' is a " + componentKindName(info->kind) + ", not a " + kind
+                 : "unknown " + kind + " type '" + type + "'";
+        throw UnknownTypeError(message + "; valid " + kind +
+                               " types: " + knownTypes(components(expected)));
     }
     return create(type);
 }

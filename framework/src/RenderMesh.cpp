@@ -11,8 +11,7 @@ namespace {
 constexpr Real kPi = Real(3.14159265358979323846);
 
 // Counter-clockwise around a unit square.
-constexpr std::array<std::pair<Real, Real>, 4> kSquareCorners{
-    {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}};
+constexpr std::array<std::pair<Real, Real>, 4> kSquareCorners{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}};
 
 // Any unit vector perpendicular to the unit vector n.
 Vec3 perpendicular(const Vec3& n) {

@@ -35,7 +35,8 @@ int indexIn(const std::vector<std::shared_ptr<T>>& list, const Component& compon
 }
 
 template <class T>
-void insertInto(std::vector<std::shared_ptr<T>>& list, std::shared_ptr<Component> component, int index) {
+void insertInto(std::vector<std::shared_ptr<T>>& list, std::shared_ptr<Component> component,
+                int index) {
     auto typed = std::dynamic_pointer_cast<T>(std::move(component));
     const int size = static_cast<int>(list.size());
     const int at = index < 0 || index > size ? size : index;
@@ -110,7 +111,8 @@ std::string componentNames(const Scene& scene) {
 void Scene::setFromAssignment(const std::string& assignment) {
     const auto equals = assignment.find('=');
     const auto dot = assignment.find('.');
-    if (equals == std::string::npos || dot == std::string::npos || dot > equals || dot == 0 || dot + 1 == equals)
+    if (equals == std::string::npos || dot == std::string::npos || dot > equals || dot == 0 ||
+        dot + 1 == equals)
         throw ParameterError("'" + assignment + "': expected NAME.PARAM=VALUE");
     const std::string componentName = assignment.substr(0, dot);
     const std::string parameter = assignment.substr(dot + 1, equals - dot - 1);
@@ -140,7 +142,8 @@ std::vector<SceneProblem> Scene::problems() const {
             found.push_back({SceneProblem::Kind::DuplicateName,
                              "two components are named '" + c->name() +
                                  "'; give one a distinct `name:`",
-                             c, {}});
+                             c,
+                             {}});
     for (std::size_t e = 0; e < events.size(); ++e) {
         const SceneEvent& event = events[e];
         Component* target = find(event.component);

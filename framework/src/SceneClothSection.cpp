@@ -44,13 +44,14 @@ void readGrid(SceneReader& reader, const Field& f, GridSpec& grid) {
         (std::string(key) == "rows" ? grid.rows : grid.cols) = static_cast<int>(*n);
     }
     if (static_cast<std::int64_t>(grid.rows) * grid.cols > std::numeric_limits<Index>::max())
-        reader.error(
-            f.where(),
-            "cloth.grid: " + std::to_string(grid.rows) + " x " + std::to_string(grid.cols) + " = " +
-                std::to_string(static_cast<std::int64_t>(grid.rows) * grid.cols) +
-                " vertices are more than a cloth can index (at most " +
-                std::to_string(std::numeric_limits<Index>::max()) + "), and would need about " +
-                formatBytes(gridClothBytes(grid, ClothSpec{})) + " of memory");
+        reader.error(f.where(),
+                     "cloth.grid: " + std::to_string(grid.rows) + " x " +
+                         std::to_string(grid.cols) + " = " +
+                         std::to_string(static_cast<std::int64_t>(grid.rows) * grid.cols) +
+                         " vertices are more than a cloth can index (at most " +
+                         std::to_string(std::numeric_limits<Index>::max()) +
+                         "), and would need about " +
+                         formatBytes(gridClothBytes(grid, ClothSpec{})) + " of memory");
     if (const Field* g = fields->find("width"))
         if (const auto w = reader.positive(*g, "cloth.grid.width")) grid.width = *w;
     if (const Field* g = fields->find("height"))
@@ -181,11 +182,12 @@ void readSpringList(SceneReader& reader, const Field& f, ClothSpec& cloth,
             if (!index) {
                 ok = false;
             } else if (*index < 0 || (vertexCount > 0 && *index >= vertexCount)) {
-                reader.error(
-                    whereOf(node),
-                    endWhat + " is " + std::to_string(*index) + "; expected a vertex index" +
-                        (vertexCount > 0 ? " in [0, " + std::to_string(vertexCount - 1) + "]"
-                                         : " >= 0"));
+                reader.error(whereOf(node),
+                             endWhat + " is " + std::to_string(*index) +
+                                 "; expected a vertex index" +
+                                 (vertexCount > 0
+                                      ? " in [0, " + std::to_string(vertexCount - 1) + "]"
+                                      : " >= 0"));
                 ok = false;
             } else {
                 ends[e] = static_cast<Index>(*index);

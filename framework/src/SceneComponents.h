@@ -19,8 +19,7 @@ namespace weft::detail {
 // name in places.failedNames when it could not be made.
 std::shared_ptr<Component> readComponent(SceneReader& reader, ScenePlaces& places,
                                          const Registry& registry, const YAML::Node& node,
-                                         Where where, ComponentKind kind,
-                                         const std::string& what);
+                                         Where where, ComponentKind kind, const std::string& what);
 
 // The list of `kind` under its key of the scene (`forces:` ...) into `target`, each item
 // read by readComponent. Defined for Force, Collider and Constraint.

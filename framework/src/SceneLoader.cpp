@@ -120,8 +120,7 @@ Scene readScene(const std::string& text, const std::string& file, const Registry
         places.integratorReported = true;
     }
     readComponentList(reader, places, registry, *fields, ComponentKind::Force, scene.forces);
-    readComponentList(reader, places, registry, *fields, ComponentKind::Collider,
-                      scene.colliders);
+    readComponentList(reader, places, registry, *fields, ComponentKind::Collider, scene.colliders);
     readComponentList(reader, places, registry, *fields, ComponentKind::Constraint,
                       scene.constraints);
     if (const Field* f = fields->find("events")) readEvents(reader, *f, scene, places.events);
@@ -150,8 +149,8 @@ Scene parseScene(const std::string& text, const std::string& file, const Registr
 Scene loadScene(const std::filesystem::path& file, const Registry& registry) {
     std::error_code error;
     if (std::filesystem::is_directory(file, error))
-        throw SceneError(
-            {{file.string(), 0, 0, "cannot read the scene: it is a folder, not a file"}});
+        throw SceneError({{file.string(), 0, 0,
+                           "cannot read the scene: it is a folder, not a file"}});
     std::ifstream in(file, std::ios::binary);
     if (!in) {
         const std::string reason = std::strerror(errno);

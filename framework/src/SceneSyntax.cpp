@@ -83,7 +83,7 @@ Brackets scanBrackets(const std::string& text) {
     Brackets result;
     std::vector<std::pair<Where, char>> open;
     int line = 1, column = 0;
-    char quote = 0;        // the quote character of the scalar being read, or 0
+    char quote = 0;  // the quote character of the scalar being read, or 0
     bool comment = false;
     char previous = '\n';
     for (std::size_t k = 0; k < text.size(); ++k) {
@@ -140,7 +140,8 @@ void reportSyntaxError(SceneReader& reader, const std::string& text,
     if (const auto tab = tabInIndentation(text)) {
         reader.error(*tab,
                      "YAML syntax error: a tab in the indentation; YAML indents with spaces only"
-                     " (the parser says: " + e.msg + where + ")");
+                     " (the parser says: " +
+                         e.msg + where + ")");
         return;
     }
     const bool flow = e.msg == YAML::ErrorMsg::END_OF_MAP_FLOW ||
@@ -158,10 +159,10 @@ void reportSyntaxError(SceneReader& reader, const std::string& text,
     }
     if (brackets.unclosed) {
         const char opener = brackets.unclosed->second;
-        reader.error(brackets.unclosed->first,
-                     std::string("YAML syntax error: this '") + opener +
-                         "' is never closed by a '" + (opener == '{' ? '}' : ']') +
-                         "' (the parser says: " + e.msg + where + ")");
+        reader.error(brackets.unclosed->first, std::string("YAML syntax error: this '") + opener +
+                                                   "' is never closed by a '" +
+                                                   (opener == '{' ? '}' : ']') +
+                                                   "' (the parser says: " + e.msg + where + ")");
         return;
     }
     std::string hint;

@@ -54,10 +54,11 @@ bool looksLikeNumber(const std::string& text) {
 // A string as a YAML scalar: plain when no YAML reader could take it for anything else,
 // double-quoted otherwise.
 std::string stringText(const std::string& text) {
-    static const std::string reserved[] = {
-        "null", "Null", "NULL", "true", "True", "TRUE", "false", "False", "FALSE",
-        "yes",  "Yes",  "YES",  "no",   "No",   "NO",   "on",    "On",    "ON",
-        "off",  "Off",  "OFF",  "y",    "Y",    "n",    "N"};
+    static const std::string reserved[] = {"null", "Null",  "NULL",  "true",  "True",
+                                           "TRUE", "false", "False", "FALSE", "yes",
+                                           "Yes",  "YES",   "no",    "No",    "NO",
+                                           "on",   "On",    "ON",    "off",   "Off",
+                                           "OFF",  "y",     "Y",     "n",     "N"};
     auto plainChar = [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
                c == '_' || c == '.' || c == '/' || c == '-' || c == '+' || c == ' ';

@@ -14,7 +14,9 @@ namespace weft {
 
 Simulation::Simulation(Scene& scene) : scene_(scene) { rebuild(); }
 
-double Simulation::timeStep() const { return scene_.integrator ? scene_.integrator->timeStep() : 0.0; }
+double Simulation::timeStep() const {
+    return scene_.integrator ? scene_.integrator->timeStep() : 0.0;
+}
 
 namespace {
 
@@ -56,8 +58,9 @@ void attachAll(const Scene& scene, Cloth& cloth) {
                                  "attaching " + c->type() + " to the cloth failed: " + e.what());
         } catch (...) {
             throw ParameterError(c->name(), "",
-                                 "attaching " + c->type() + " to the cloth threw an exception "
-                                                            "that is not a std::exception");
+                                 "attaching " + c->type() +
+                                     " to the cloth threw an exception "
+                                     "that is not a std::exception");
         }
     }
 }

@@ -12,7 +12,8 @@ namespace weft {
 ClothStats measure(const Cloth& cloth) {
     ClothStats stats;
     for (std::size_t p = 0; p < cloth.particleCount(); ++p)
-        if (cloth.invMass[p] > 0) stats.kineticEnergy += 0.5 * cloth.mass[p] * cloth.v[p].squaredNorm();
+        if (cloth.invMass[p] > 0)
+            stats.kineticEnergy += 0.5 * cloth.mass[p] * cloth.v[p].squaredNorm();
     std::size_t structural = 0;
     double sum = 0;
     for (std::size_t s = 0; s < cloth.springs.size(); ++s) {

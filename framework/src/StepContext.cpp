@@ -21,7 +21,8 @@ void StepContext::computeForces(Cloth& cloth) const {
         kParticleLoopGrain);
     cloth.acceleration.setZero();
     for (Force* force : forces)
-        detail::runGuarded(*force, "addForces", step, time, [&] { force->addForces(*this, cloth); });
+        detail::runGuarded(*force, "addForces", step, time,
+                           [&] { force->addForces(*this, cloth); });
     if (cloth.acceleration.allFinite() && detail::allFinite(cloth.force, threads)) return;
 
     // Caught here, before the integrator spreads it into positions and velocities. To name
@@ -30,8 +31,8 @@ void StepContext::computeForces(Cloth& cloth) const {
     auto failure = [&](const std::string& who, const std::string& type) {
         std::string what;
         if (const auto p = detail::firstNonFinite(cloth.force))
-            what = "the force on particle " + std::to_string(*p) + " non-finite: " +
-                   detail::vectorText(cloth.force[*p]);
+            what = "the force on particle " + std::to_string(*p) +
+                   " non-finite: " + detail::vectorText(cloth.force[*p]);
         else
             what = "the uniform acceleration non-finite: " + detail::vectorText(cloth.acceleration);
         return SimulationError(detail::stepText(step, time) + ": " + who + " made " + what, type);

@@ -5,7 +5,11 @@
 namespace weft::air_drag {
 
 AirDrag::AirDrag() {
-    params().real("coefficient", coefficient_, 0.01).range(0.0, 1e6).unit("N·s/m").group("Drag")
+    params()
+        .real("coefficient", coefficient_, 0.01)
+        .range(0.0, 1e6)
+        .unit("N·s/m")
+        .group("Drag")
         .help("Drag force per unit of velocity on each free particle, f = -coefficient v.");
 }
 

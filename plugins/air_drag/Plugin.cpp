@@ -5,7 +5,8 @@
 namespace {
 
 void registerAirDrag(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::air_drag::AirDrag>("air_drag", "Linear drag on each free particle, f = -c v.");
+    registrar.add<weft::air_drag::AirDrag>("air_drag",
+                                           "Linear drag on each free particle, f = -c v.");
 }
 
 }  // namespace

@@ -6,7 +6,10 @@
 namespace weft::explicit_euler {
 
 ExplicitEuler::ExplicitEuler() : Integrator(0.00025, 0.1) {
-    params().real("viscosity", viscosity_, 1.0).range(0.0, 1.0).group("Damping")
+    params()
+        .real("viscosity", viscosity_, 1.0)
+        .range(0.0, 1.0)
+        .group("Damping")
         .help("Factor multiplying every velocity once per step (1 keeps all of it).");
 }
 

@@ -5,7 +5,8 @@
 namespace {
 
 void registerGravity(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::gravity::Gravity>("gravity", "Uniform gravitational acceleration, a = f / m + g.");
+    registrar.add<weft::gravity::Gravity>("gravity",
+                                          "Uniform gravitational acceleration, a = f / m + g.");
 }
 
 }  // namespace

@@ -51,62 +51,77 @@ void BlockSystem::assemble(const ForceJacobian& jacobian, const std::vector<Real
     // Single precision, like the derivatives they come from: the products with them are
     // summed in double, and the matrix is read once per iteration, so its size is the cost.
     coupling_.resize(pairs);
-    parallelFor(threads, pairs, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t e = begin; e < end; ++e)
-            coupling_[e] =
-                (h * toDouble(jacobian.pairs[e].dfdv) + h2 * toDouble(jacobian.pairs[e].dfdx))
-                    .cast<Real>();
-    }, kGrain);
+    parallelFor(
+        threads, pairs,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t e = begin; e < end; ++e)
+                coupling_[e] =
+                    (h * toDouble(jacobian.pairs[e].dfdv) + h2 * toDouble(jacobian.pairs[e].dfdx))
+                        .cast<Real>();
+        },
+        kGrain);
 
     fixed_.resize(n);
     diagonal_.resize(n);
     inverse_.resize(n);
-    parallelFor(threads, n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p) {
-            fixed_[p] = invMass[p] == Real(0);
-            Mat3d a = double(mass[p]) * Mat3d::Identity();
-            for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
-                a += coupling_[pairOf_[k]].cast<double>();
-            diagonal_[p] = a;
-        }
-    }, kGrain);
+    parallelFor(
+        threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p) {
+                fixed_[p] = invMass[p] == Real(0);
+                Mat3d a = double(mass[p]) * Mat3d::Identity();
+                for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
+                    a += coupling_[pairOf_[k]].cast<double>();
+                diagonal_[p] = a;
+            }
+        },
+        kGrain);
     // Blocks of forces on single particles, in list order (a particle may have several).
     for (const ForceJacobian::Block& block : jacobian.blocks)
         diagonal_[std::size_t(block.p)] -= h * toDouble(block.dfdv) + h2 * toDouble(block.dfdx);
-    parallelFor(threads, n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p)
-            inverse_[p] = fixed_[p] ? Mat3d(Mat3d::Zero()) : Mat3d(diagonal_[p].inverse());
-    }, kGrain);
+    parallelFor(
+        threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p)
+                inverse_[p] = fixed_[p] ? Mat3d(Mat3d::Zero()) : Mat3d(diagonal_[p].inverse());
+        },
+        kGrain);
 }
 
 void BlockSystem::multiply(const std::vector<Vec3d>& x, std::vector<Vec3d>& y, int threads) const {
     y.resize(x.size());
-    parallelFor(threads, x.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p) {
-            if (fixed_[p]) {
-                y[p].setZero();
-                continue;
+    parallelFor(
+        threads, x.size(),
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p) {
+                if (fixed_[p]) {
+                    y[p].setZero();
+                    continue;
+                }
+                Vec3d sum = diagonal_[p] * x[p];
+                for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
+                    sum -= coupling_[pairOf_[k]].cast<double>() * x[other_[k]];
+                y[p] = sum;
             }
-            Vec3d sum = diagonal_[p] * x[p];
-            for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
-                sum -= coupling_[pairOf_[k]].cast<double>() * x[other_[k]];
-            y[p] = sum;
-        }
-    }, kGrain);
+        },
+        kGrain);
 }
 
-void BlockSystem::addStiffnessTimes(const std::vector<Vec3>& v, std::vector<Vec3d>& y,
-                                    double h2, int threads) const {
+void BlockSystem::addStiffnessTimes(const std::vector<Vec3>& v, std::vector<Vec3d>& y, double h2,
+                                    int threads) const {
     const std::vector<ForceJacobian::Pair>& pairs = jacobian_->pairs;
-    parallelFor(threads, v.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p) {
-            Vec3d sum = Vec3d::Zero();
-            const Vec3d vp = v[p].cast<double>();
-            for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
-                sum += toDouble(pairs[pairOf_[k]].dfdx) * (v[other_[k]].cast<double>() - vp);
-            y[p] += h2 * sum;
-        }
-    }, kGrain);
+    parallelFor(
+        threads, v.size(),
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p) {
+                Vec3d sum = Vec3d::Zero();
+                const Vec3d vp = v[p].cast<double>();
+                for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
+                    sum += toDouble(pairs[pairOf_[k]].dfdx) * (v[other_[k]].cast<double>() - vp);
+                y[p] += h2 * sum;
+            }
+        },
+        kGrain);
     for (const ForceJacobian::Block& block : jacobian_->blocks)
         y[std::size_t(block.p)] +=
             h2 * (toDouble(block.dfdx) * v[std::size_t(block.p)].cast<double>());
@@ -139,9 +154,12 @@ BlockSystem::Result BlockSystem::solve(const std::vector<Vec3d>& b, std::vector<
     d_.resize(n);
     q_.resize(n);
     const auto forEach = [&](auto&& body) {
-        parallelFor(threads, n, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t p = begin; p < end; ++p) body(p);
-        }, kGrain);
+        parallelFor(
+            threads, n,
+            [&](std::size_t begin, std::size_t end) {
+                for (std::size_t p = begin; p < end; ++p) body(p);
+            },
+            kGrain);
     };
     // r = S b, z = P r, d = z: the filter leaves the pins' components at zero throughout.
     forEach([&](std::size_t p) {

@@ -49,24 +49,26 @@ Pins::Pins() {
                      [this](ActionContext& context, const ActionArgs&) {
                          release(context.cloth);
                      }});
-    addAction(Action{"pin", "Pins one more vertex and adds it to the list.",
+    addAction(Action{"pin",
+                     "Pins one more vertex and adds it to the list.",
                      {vertexArg("Index of the vertex to pin.", 0)},
                      [this](ActionContext& context, const ActionArgs& args) {
-                         pin(context.cloth, checkedVertex(context.cloth,
-                                                          std::get<std::int64_t>(args.at("vertex")),
-                                                          "pin"));
+                         pin(context.cloth,
+                             checkedVertex(context.cloth, std::get<std::int64_t>(args.at("vertex")),
+                                           "pin"));
                      }});
-    addAction(Action{"unpin", "Frees one pinned vertex (it gets its mass back) and removes it from "
-                              "the pins.",
+    addAction(Action{"unpin",
+                     "Frees one pinned vertex (it gets its mass back) and removes it from "
+                     "the pins.",
                      {vertexArg("Index of the pinned vertex to free.", 0)},
                      [this](ActionContext& context, const ActionArgs& args) {
-                         unpin(context.cloth, checkedVertex(context.cloth,
-                                                            std::get<std::int64_t>(args.at("vertex")),
-                                                            "unpin"));
+                         unpin(context.cloth,
+                               checkedVertex(context.cloth,
+                                             std::get<std::int64_t>(args.at("vertex")), "unpin"));
                      }});
 
-    ParamSpec duration = argSpec("duration", ParamType::Real, 0.5, "s",
-                                 "Time the move takes; 0 jumps at once.");
+    ParamSpec duration =
+        argSpec("duration", ParamType::Real, 0.5, "s", "Time the move takes; 0 jumps at once.");
     duration.min = 0.0;
     addAction(Action{
         "move",
@@ -85,9 +87,10 @@ Pins::Pins() {
 Index Pins::checkedVertex(const Cloth& cloth, std::int64_t vertex, const std::string& what) const {
     const auto n = static_cast<std::int64_t>(cloth.particleCount());
     if (vertex < 0 || vertex >= n) {
-        throw ParameterError(name(), what, "vertex " + std::to_string(vertex) +
-                             " is out of range: the cloth has " + std::to_string(n) +
-                             " particles (0 to " + std::to_string(n - 1) + ")");
+        throw ParameterError(name(), what,
+                             "vertex " + std::to_string(vertex) +
+                                 " is out of range: the cloth has " + std::to_string(n) +
+                                 " particles (0 to " + std::to_string(n - 1) + ")");
     }
     return static_cast<Index>(vertex);
 }
@@ -107,10 +110,12 @@ std::vector<Index> Pins::resolveVertices(const Cloth& cloth) const {
     const int rows = cloth.gridRows, cols = cloth.gridCols;
     if (rows <= 0 || cols <= 0 ||
         static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) != cloth.particleCount()) {
-        throw ParameterError(name(), "select", "'" + params().getString("select") +
-                             "' names grid vertices, but the cloth is not a grid (" +
-                             std::to_string(cloth.particleCount()) +
-                             " particles, no rows and columns); list them in `vertices` instead");
+        throw ParameterError(
+            name(), "select",
+            "'" + params().getString("select") +
+                "' names grid vertices, but the cloth is not a grid (" +
+                std::to_string(cloth.particleCount()) +
+                " particles, no rows and columns); list them in `vertices` instead");
     }
     const auto at = [cols](int r, int c) { return static_cast<Index>(r * cols + c); };
     switch (select_) {
@@ -173,8 +178,8 @@ void Pins::pin(Cloth& cloth, Index vertex) {
 void Pins::unpin(Cloth& cloth, Index vertex) {
     const Index p = checkedVertex(cloth, vertex, "unpin");
     if (!holds(p)) {
-        throw ParameterError(name(), "unpin", "vertex " + std::to_string(vertex) +
-                             " is not pinned by " + name());
+        throw ParameterError(name(), "unpin",
+                             "vertex " + std::to_string(vertex) + " is not pinned by " + name());
     }
     const bool listed = std::find(vertices_.begin(), vertices_.end(), vertex) != vertices_.end();
     if (!listed && select_ != Select::None) {
@@ -217,8 +222,9 @@ void Pins::move(Cloth& cloth, double time, std::optional<Index> vertex, const Ve
     } else {
         const Index p = checkedVertex(cloth, *vertex, "move");
         if (!holds(p)) {
-            throw ParameterError(name(), "move", "vertex " + std::to_string(*vertex) +
-                                 " is not pinned by " + name() + "; pin it first");
+            throw ParameterError(name(), "move",
+                                 "vertex " + std::to_string(*vertex) + " is not pinned by " +
+                                     name() + "; pin it first");
         }
         moved.push_back(p);
     }
@@ -244,7 +250,8 @@ void Pins::addOverlay(const Cloth& cloth, OverlayShapes& shapes) const {
     const Vec3 pathColor(0.95f, 0.35f, 0.3f);
     for (const Motion& m : motions_) {
         const auto p = static_cast<std::size_t>(m.particle);
-        if (p < cloth.particleCount()) shapes.arrows.push_back({cloth.x[p], m.start + m.displacement, pathColor});
+        if (p < cloth.particleCount())
+            shapes.arrows.push_back({cloth.x[p], m.start + m.displacement, pathColor});
     }
 }
 

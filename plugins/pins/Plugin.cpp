@@ -8,7 +8,7 @@ namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
     registrar.add<weft::pins::Pins>("pins", "Pinned vertices (mass 0) that can be released, edited "
-                                      "and moved.");
+                                            "and moved.");
 }
 
 }  // namespace

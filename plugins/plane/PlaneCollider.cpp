@@ -21,8 +21,9 @@ PlaneCollider::PlaneCollider() {
 Vec3d PlaneCollider::unitNormal() const {
     const double length = normal_.norm();
     if (!(length > 0)) {
-        throw ParameterError(name(), "normal", "[0, 0, 0] has no direction; expected a non-zero "
-                                               "vector pointing out of the solid side");
+        throw ParameterError(name(), "normal",
+                             "[0, 0, 0] has no direction; expected a non-zero "
+                             "vector pointing out of the solid side");
     }
     return normal_ / length;
 }
@@ -35,7 +36,7 @@ Real PlaneCollider::signedDistance(const Vec3& p) const {
 
 RenderMesh PlaneCollider::renderMesh() const {
     const double length = normal_.norm();
-    if (!(length > 0)) return {};  // nothing sensible to draw; attach() reports the error
+    if (!(length > 0)) return {};     // nothing sensible to draw; attach() reports the error
     constexpr Real kHalfSize = 1000;  // m
     return planeRenderMesh(point_.cast<Real>(), (normal_ / length).cast<Real>(), kHalfSize);
 }

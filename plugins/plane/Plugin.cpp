@@ -8,7 +8,7 @@ namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
     registrar.add<weft::plane::PlaneCollider>("plane", "An infinite plane: the seed's ground, or a "
-                                                "contact with restitution and friction.");
+                                                       "contact with restitution and friction.");
 }
 
 }  // namespace

@@ -8,10 +8,17 @@
 namespace weft::semi_implicit_euler {
 
 SemiImplicitEuler::SemiImplicitEuler() : Integrator(0.00025, 0.1) {
-    params().real("viscosity", viscosity_, 0.9998).range(0.0, 1.0).group("Damping")
+    params()
+        .real("viscosity", viscosity_, 0.9998)
+        .range(0.0, 1.0)
+        .group("Damping")
         .help("The seed's factor multiplying every velocity once per substep (1 keeps all of "
               "it); ignored when damping_rate is positive.");
-    params().real("damping_rate", dampingRate_, 0.0).range(0.0, 1e6).unit("1/s").group("Damping")
+    params()
+        .real("damping_rate", dampingRate_, 0.0)
+        .range(0.0, 1e6)
+        .unit("1/s")
+        .group("Damping")
         .help("When positive, velocities decay as exp(-damping_rate t) whatever the time step, "
               "replacing viscosity.");
 }

@@ -7,8 +7,9 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::sphere::SphereCollider>("sphere", "A solid sphere: the seed's response, or a "
-                                                  "contact with restitution and friction.");
+    registrar.add<weft::sphere::SphereCollider>("sphere",
+                                                "A solid sphere: the seed's response, or a "
+                                                "contact with restitution and friction.");
 }
 
 }  // namespace

@@ -23,8 +23,9 @@ SphereCollider::SphereCollider() {
 
 void SphereCollider::attach(Cloth&) {
     if (!(radius_ > 0)) {
-        throw ParameterError(name(), "radius", std::to_string(radius_) +
-                             " is not a sphere; expected a radius greater than 0 m");
+        throw ParameterError(name(), "radius",
+                             std::to_string(radius_) +
+                                 " is not a sphere; expected a radius greater than 0 m");
     }
 }
 

@@ -51,7 +51,8 @@ inline void springForce(Real dx, Real dy, Real dz, Real ux, Real uy, Real uz, Re
     // Three-term sums grouped a + (b + c), as Eigen's norm() and dot() of a Vec3 add.
     const Real length = std::sqrt(dx * dx + (dy * dy + dz * dz));
     const Real nx = dx / length, ny = dy / length, nz = dz / length;
-    const Real magnitude = kScale * k * (length - rest) + cScale * c * (ux * nx + (uy * ny + uz * nz));
+    const Real magnitude =
+        kScale * k * (length - rest) + cScale * c * (ux * nx + (uy * ny + uz * nz));
     // Coincident ends give no direction to push along; the spring waits until they part.
     // A bit mask rather than a branch, which would keep the loop from vectorising.
     const std::uint32_t keep = length > Real(0) ? ~0u : 0u;
@@ -153,9 +154,15 @@ void gatherParticles(const SpringLayout& layout, const Lanes* slots, std::size_t
 }  // namespace
 
 SpringForce::SpringForce() {
-    params().real("stiffness_scale", stiffnessScale_, 1.0).range(0.0, 1e6).group("Springs")
+    params()
+        .real("stiffness_scale", stiffnessScale_, 1.0)
+        .range(0.0, 1e6)
+        .group("Springs")
         .help("Factor applied to every spring's own stiffness k.");
-    params().real("damping_scale", dampingScale_, 1.0).range(0.0, 1e6).group("Springs")
+    params()
+        .real("damping_scale", dampingScale_, 1.0)
+        .range(0.0, 1e6)
+        .group("Springs")
         .help("Factor applied to every spring's own damping c.");
 }
 

@@ -17,7 +17,8 @@ void SpringLayout::update(const Cloth& cloth, int parts) {
 }
 
 int SpringLayout::partStartingAt(std::size_t firstParticle) const {
-    const auto found = std::lower_bound(particleBegin_.begin(), particleBegin_.end() - 1, firstParticle);
+    const auto found =
+        std::lower_bound(particleBegin_.begin(), particleBegin_.end() - 1, firstParticle);
     return static_cast<int>(found - particleBegin_.begin());
 }
 
@@ -26,8 +27,9 @@ void SpringLayout::build(const Cloth& cloth, int parts) {
     const std::size_t n = cloth.particleCount();
     const std::size_t m = springs.size();
     if (m > std::size_t(std::numeric_limits<std::uint32_t>::max() / 2))
-        throw ParameterError("springs", "", std::to_string(m) +
-                             " springs exceed the layout's index range (at most 2^31 - 1)");
+        throw ParameterError("springs", "",
+                             std::to_string(m) +
+                                 " springs exceed the layout's index range (at most 2^31 - 1)");
     parts = std::max(parts, 1);
     const auto partTotal = static_cast<std::size_t>(parts);
     particleBegin_.assign(partTotal + 1, n);

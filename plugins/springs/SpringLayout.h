@@ -73,15 +73,15 @@ public:
 private:
     std::vector<std::size_t> particleBegin_;  // parts + 1
     std::vector<Run> runs_;
-    std::vector<std::size_t> partRun_;        // parts + 1
+    std::vector<std::size_t> partRun_;  // parts + 1
     std::vector<Single> singles_;
-    std::vector<std::size_t> partSingle_;     // parts + 1
+    std::vector<std::size_t> partSingle_;  // parts + 1
     std::vector<CrossingEnd> crossings_;
-    std::vector<std::size_t> partCrossing_;   // parts + 1
+    std::vector<std::size_t> partCrossing_;         // parts + 1
     std::vector<std::uint32_t> slotOfI_, slotOfJ_;  // scratch
     std::vector<std::uint32_t> offsets_;
     std::vector<std::uint32_t> entries_;
-    std::vector<std::uint32_t> cursor_;       // scratch
+    std::vector<std::uint32_t> cursor_;  // scratch
     std::size_t slotCount_ = 0;
     bool built_ = false;
     int parts_ = 0;

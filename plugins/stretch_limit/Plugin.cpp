@@ -7,8 +7,9 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::stretch_limit::StretchLimit>("stretch_limit", "Shortens springs stretched past a maximum "
-                                                       "strain after every substep (Provot 1995).");
+    registrar.add<weft::stretch_limit::StretchLimit>("stretch_limit",
+                                                     "Shortens springs stretched past a maximum "
+                                                     "strain after every substep (Provot 1995).");
 }
 
 }  // namespace

@@ -5,13 +5,21 @@
 namespace weft::stretch_limit {
 
 StretchLimit::StretchLimit() {
-    params().real("max_strain", maxStrain_, 0.1).range(0.0, 10.0).group("Stretch limit")
+    params()
+        .real("max_strain", maxStrain_, 0.1)
+        .range(0.0, 10.0)
+        .group("Stretch limit")
         .help("Springs are kept at most (1 + max_strain) times their rest length (Provot's 10 % "
               "by default).");
-    params().integer("iterations", iterations_, 10).range(1, 1000).group("Stretch limit")
+    params()
+        .integer("iterations", iterations_, 10)
+        .range(1, 1000)
+        .group("Stretch limit")
         .help("Most sweeps over the springs per substep; sweeping stops as soon as none is too "
               "long.");
-    params().enumeration("kinds", kinds_, {"all", "structural"}, Kinds::All).group("Stretch limit")
+    params()
+        .enumeration("kinds", kinds_, {"all", "structural"}, Kinds::All)
+        .group("Stretch limit")
         .help("Which springs are limited: all of them, or the structural ones only.");
 }
 

@@ -7,8 +7,9 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::tearing::Tearing>("tearing", "Removes springs stretched past a ratio of their rest "
-                                            "length, and the triangles along them.");
+    registrar.add<weft::tearing::Tearing>("tearing",
+                                          "Removes springs stretched past a ratio of their rest "
+                                          "length, and the triangles along them.");
 }
 
 }  // namespace

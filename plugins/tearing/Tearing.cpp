@@ -19,8 +19,9 @@ Tearing::Tearing() {
 
 void Tearing::attach(Cloth&) {
     if (!(ratio_ > 1.0)) {
-        throw ParameterError(name(), "ratio", std::to_string(ratio_) +
-                             " tears every stretched spring; expected a ratio greater than 1");
+        throw ParameterError(name(), "ratio",
+                             std::to_string(ratio_) +
+                                 " tears every stretched spring; expected a ratio greater than 1");
     }
     torn_.clear();
 }

@@ -13,9 +13,15 @@ using weft::Vec3;
 using weft::Vec3d;
 
 BoxCollider::BoxCollider() {
-    params().vec3("center", center_, Vec3d(0, -1, 0)).unit("m").group("Box")
+    params()
+        .vec3("center", center_, Vec3d(0, -1, 0))
+        .unit("m")
+        .group("Box")
         .help("Centre of the box.");
-    params().vec3("half_extents", halfExtents_, Vec3d(0.5, 0.5, 0.5)).unit("m").group("Box")
+    params()
+        .vec3("half_extents", halfExtents_, Vec3d(0.5, 0.5, 0.5))
+        .unit("m")
+        .group("Box")
         .help("Half its size along x, y and z; each must be positive.");
     // response, mu (the friction coefficient), restitution and thickness, as on every
     // collider of the standard plugins.
@@ -27,7 +33,8 @@ BoxCollider::BoxCollider() {
     offset.defaultValue = Vec3d(0, 0, 0);
     offset.unit = "m";
     offset.help = "Displacement of the box.";
-    addAction(weft::Action{"move", "Moves the box by an offset (the cloth stays where it is).",
+    addAction(weft::Action{"move",
+                           "Moves the box by an offset (the cloth stays where it is).",
                            {offset},
                            [this](weft::ActionContext&, const weft::ActionArgs& args) {
                                params().set("center", center_ + std::get<Vec3d>(args.at("offset")));
@@ -37,9 +44,10 @@ BoxCollider::BoxCollider() {
 void BoxCollider::checkHalfExtents() const {
     if (!(halfExtents_.minCoeff() > 0)) {
         throw weft::ParameterError(
-            name(), "half_extents", "[" + std::to_string(halfExtents_.x()) + ", " +
-            std::to_string(halfExtents_.y()) + ", " + std::to_string(halfExtents_.z()) +
-            "] is not a box; expected three half sizes greater than 0 m");
+            name(), "half_extents",
+            "[" + std::to_string(halfExtents_.x()) + ", " + std::to_string(halfExtents_.y()) +
+                ", " + std::to_string(halfExtents_.z()) +
+                "] is not a box; expected three half sizes greater than 0 m");
     }
 }
 

@@ -14,31 +14,53 @@ using weft::Vec3d;
 Vortex::Vortex() {
     // Each declaration binds a member, stores the default into it and describes the value
     // once for YAML, --set, `weft plugins` and the editor's panel.
-    params().vec3("center", center_, Vec3d(0, 0, 0)).unit("m").group("Vortex")
+    params()
+        .vec3("center", center_, Vec3d(0, 0, 0))
+        .unit("m")
+        .group("Vortex")
         .help("A point on the axis the air turns about.");
-    params().vec3("axis", axis_, Vec3d(0, 1, 0)).group("Vortex")
+    params()
+        .vec3("axis", axis_, Vec3d(0, 1, 0))
+        .group("Vortex")
         .help("Direction of the axis; the air turns anticlockwise about it (right-hand rule) "
               "for a positive strength. Normalised; must not be zero.");
-    params().real("strength", strength_, 0.005).range(-10, 10).unit("N").group("Vortex")
+    params()
+        .real("strength", strength_, 0.005)
+        .range(-10, 10)
+        .unit("N")
+        .group("Vortex")
         .help("Tangential force on each free particle at the core radius; negative turns the "
               "other way.");
-    params().real("radius", radius_, 0.5).range(1e-3, 1e3).unit("m").group("Profile")
+    params()
+        .real("radius", radius_, 0.5)
+        .range(1e-3, 1e3)
+        .unit("m")
+        .group("Profile")
         .help("Core radius R of the profile: where a Rankine vortex is strongest.");
-    params().enumeration("profile", profile_, {"rankine", "solid", "constant"}, Profile::Rankine)
+    params()
+        .enumeration("profile", profile_, {"rankine", "solid", "constant"}, Profile::Rankine)
         .group("Profile")
         .help("How the force varies with the distance rho from the axis: rankine grows as "
               "rho / R up to R and falls as R / rho beyond; solid grows as rho / R; constant "
               "is the same everywhere.");
-    params().real("falloff", falloff_, 0.0).range(0, 1e3).unit("m").group("Profile")
+    params()
+        .real("falloff", falloff_, 0.0)
+        .range(0, 1e3)
+        .unit("m")
+        .group("Profile")
         .help("Distance along the axis from the centre over which the force fades by a "
               "factor e, exp(-|z| / falloff); 0 keeps it the same along the whole axis.");
-    params().boolean("sink", sink_, false).group("Profile")
+    params()
+        .boolean("sink", sink_, false)
+        .group("Profile")
         .help("Also pull particles towards the axis with a force of the same size (a "
               "draining vortex).");
 
     // An action is a button in the editor and a verb for scene events (`do: vortex.reverse`).
     // It writes through params().set() so that the value is checked and panels see it change.
-    addAction(weft::Action{"reverse", "Turns the air the other way (negates strength).", {},
+    addAction(weft::Action{"reverse",
+                           "Turns the air the other way (negates strength).",
+                           {},
                            [this](weft::ActionContext&, const weft::ActionArgs&) {
                                params().set("strength", -strength_);
                            }});
@@ -47,8 +69,9 @@ Vortex::Vortex() {
 Vec3d Vortex::unitAxis() const {
     const double length = axis_.norm();
     if (!(length > 0)) {
-        throw weft::ParameterError(name(), "axis", "[0, 0, 0] has no direction; expected a "
-                                                   "non-zero vector along the vortex axis");
+        throw weft::ParameterError(name(), "axis",
+                                   "[0, 0, 0] has no direction; expected a "
+                                   "non-zero vector along the vortex axis");
     }
     return axis_ / length;
 }

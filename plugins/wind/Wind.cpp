@@ -9,13 +9,24 @@
 namespace weft::wind {
 
 Wind::Wind() {
-    params().vec3("force", force_, Vec3d(0.002, 0, 0.0008)).unit("N").group("Wind")
+    params()
+        .vec3("force", force_, Vec3d(0.002, 0, 0.0008))
+        .unit("N")
+        .group("Wind")
         .help("Steady force added to every free particle.");
-    params().real("gust_amplitude", gustAmplitude_, 0.0).min(0.0).unit("N").group("Gust")
+    params()
+        .real("gust_amplitude", gustAmplitude_, 0.0)
+        .min(0.0)
+        .unit("N")
+        .group("Gust")
         .help("Amplitude A of the gust F(t) = force + A sin(2 pi f t) force / |force|; "
               "0 is a steady wind.");
-    params().real("gust_frequency", gustFrequency_, 0.5).range(0.0, 1000.0).unit("Hz")
-        .group("Gust").help("Frequency f of the sinusoidal gust along the wind's direction.");
+    params()
+        .real("gust_frequency", gustFrequency_, 0.5)
+        .range(0.0, 1000.0)
+        .unit("Hz")
+        .group("Gust")
+        .help("Frequency f of the sinusoidal gust along the wind's direction.");
 }
 
 Vec3d Wind::forceAt(double t) const {

@@ -18,8 +18,7 @@ void assemble(std::size_t springs, const Real* __restrict px, const Real* __rest
               const Real* __restrict compliance, const Real* __restrict damping,
               const Real* __restrict rest, const Real* __restrict lambda, Real* __restrict nx,
               Real* __restrict ny, Real* __restrict nz, Real* __restrict lower,
-              Real* __restrict diagonal, Real* __restrict upper, Real* __restrict rhs,
-              Real invH) {
+              Real* __restrict diagonal, Real* __restrict upper, Real* __restrict rhs, Real invH) {
     const Real invH2 = invH * invH;
     for (std::size_t e = 0; e < springs; ++e) {
         const Real dx = px[e + L] - px[e], dy = py[e + L] - py[e], dz = pz[e + L] - pz[e];
@@ -86,8 +85,7 @@ void displace(std::size_t m, const Real* __restrict w, const Real* __restrict n,
               const Real* __restrict dl, Real* __restrict out) {
     const std::size_t springs = m * L;
     for (std::size_t e = 0; e < L; ++e) out[e] = -w[e] * (dl[e] * n[e]);
-    for (std::size_t e = L; e < springs; ++e)
-        out[e] = w[e] * (dl[e - L] * n[e - L] - dl[e] * n[e]);
+    for (std::size_t e = L; e < springs; ++e) out[e] = w[e] * (dl[e - L] * n[e - L] - dl[e] * n[e]);
     for (std::size_t e = springs; e < springs + L; ++e) out[e] = w[e] * (dl[e - L] * n[e - L]);
 }
 
@@ -101,8 +99,8 @@ void ChainSolver::begin(std::size_t length) {
         if (a.size() < length * L) a.resize(length * L);
 }
 
-void ChainSolver::solve(const Real* compliance, const Real* damping, const Real* rest,
-                        Real* lambda, Real h) {
+void ChainSolver::solve(const Real* compliance, const Real* damping, const Real* rest, Real* lambda,
+                        Real h) {
     const std::size_t m = length_;
     const std::size_t springs = m * L;
     Real* px = particle_[0].data();

@@ -36,8 +36,7 @@ public:
     // Solves the batch given each spring entry's compliance (1/k, infinite for none),
     // damping (beta), rest length and multiplier, which it updates; h is the substep. On
     // return motion() holds each particle entry's displacement.
-    void solve(const Real* compliance, const Real* damping, const Real* rest, Real* lambda,
-               Real h);
+    void solve(const Real* compliance, const Real* damping, const Real* rest, Real* lambda, Real h);
 
 private:
     std::size_t length_ = 0;

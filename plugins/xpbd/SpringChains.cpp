@@ -82,7 +82,7 @@ std::vector<Chain> chainGroup(const Cloth& cloth, const std::vector<std::size_t>
         taken[first] = 1;
         stamp[springs.i[first]] = stamp[springs.j[first]] = id;
         for (std::size_t s = 0; continuation(chain.particles[chain.particles.size() - 2],
-                                         chain.particles.back(), id, s);) {
+                                             chain.particles.back(), id, s);) {
             const Index next = otherEnd(springs, s, chain.particles.back());
             chain.particles.push_back(next);
             chain.springs.push_back(s);

@@ -58,8 +58,8 @@ Vec3 intoLens(const Vec3& p, const Vec3& a, Real ra, Real da2, const Vec3& b, Re
 }  // namespace
 
 std::size_t Tethers::count() const {
-    return static_cast<std::size_t>(
-        std::count_if(anchor_.begin(), anchor_.end(), [](Index a) { return a >= 0; }));
+    return static_cast<std::size_t>(std::count_if(anchor_.begin(), anchor_.end(),
+                                                  [](Index a) { return a >= 0; }));
 }
 
 void Tethers::update(const Cloth& cloth) {
@@ -166,30 +166,33 @@ void Tethers::project(Cloth& cloth, int threads) {
         axis.u = axis.span > Real(0) ? Vec3(ab / axis.span) : Vec3(Vec3::Zero());
         axis.halfInverse = axis.span > Real(0) ? Real(0.5) / axis.span : Real(0);
     }
-    parallelFor(threads, cloth.particleCount(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p) {
-            const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
-            if (a < 0) continue;
-            const Real ra = length_[2 * p];
-            const Real da2 = (x[p] - x[a]).squaredNorm();
-            if (b < 0) {
-                if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
-                continue;
+    parallelFor(
+        threads, cloth.particleCount(),
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p) {
+                const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
+                if (a < 0) continue;
+                const Real ra = length_[2 * p];
+                const Real da2 = (x[p] - x[a]).squaredNorm();
+                if (b < 0) {
+                    if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+                    continue;
+                }
+                const Real rb = length_[2 * p + 1];
+                const Real db2 = (x[p] - x[b]).squaredNorm();
+                // Most particles are within their tethers.
+                if (da2 <= ra * ra && db2 <= rb * rb) continue;
+                const Axis& axis = axes_[std::size_t(pair_[p])];
+                // Pins moved further apart than the cloth between them reaches: both tethers
+                // cannot hold, and the nearer one does.
+                if (axis.span > ra + rb) {
+                    if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+                    continue;
+                }
+                x[p] = intoLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
             }
-            const Real rb = length_[2 * p + 1];
-            const Real db2 = (x[p] - x[b]).squaredNorm();
-            // Most particles are within their tethers.
-            if (da2 <= ra * ra && db2 <= rb * rb) continue;
-            const Axis& axis = axes_[std::size_t(pair_[p])];
-            // Pins moved further apart than the cloth between them reaches: both tethers
-            // cannot hold, and the nearer one does.
-            if (axis.span > ra + rb) {
-                if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
-                continue;
-            }
-            x[p] = intoLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
-        }
-    }, 2048);
+        },
+        2048);
 }
 
 }  // namespace weft::xpbd

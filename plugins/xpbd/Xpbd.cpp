@@ -23,13 +23,22 @@ constexpr std::size_t kBatchGrain = 8;
 }  // namespace
 
 Xpbd::Xpbd() : Integrator(1.0 / 60.0, 0.1, 10) {
-    params().integer("iterations", iterations_, 1).range(1, 1000).group("Solver")
+    params()
+        .integer("iterations", iterations_, 1)
+        .range(1, 1000)
+        .group("Solver")
         .help("Constraint iterations per substep. More substeps converge better than more "
               "iterations at the same cost (small steps).");
-    params().real("damping_rate", dampingRate_, 0.0).range(0.0, 1e6).unit("1/s").group("Damping")
+    params()
+        .real("damping_rate", dampingRate_, 0.0)
+        .range(0.0, 1e6)
+        .unit("1/s")
+        .group("Damping")
         .help("Velocities decay as exp(-damping_rate t), as in still air; the springs' own "
               "damping acts along each spring besides.");
-    params().boolean("tethers", useTethers_, true).group("Solver")
+    params()
+        .boolean("tethers", useTethers_, true)
+        .group("Solver")
         .help("Keeps every particle within its rest distance of the two nearest pins (long-range "
               "attachments), so that a hanging cloth does not stretch at its pins.");
 }
@@ -60,11 +69,11 @@ void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScal
         return a.size() == b.size() &&
                (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0);
     };
-    if (!changed && !(checkValues && (stiffnessScale != stiffnessScale_ ||
-                                      dampingScale != dampingScale_ ||
-                                      !same(springs.restLength, restSource_) ||
-                                      !same(springs.stiffness, stiffnessSource_) ||
-                                      !same(springs.damping, dampingSource_))))
+    if (!changed &&
+        !(checkValues &&
+          (stiffnessScale != stiffnessScale_ || dampingScale != dampingScale_ ||
+           !same(springs.restLength, restSource_) || !same(springs.stiffness, stiffnessSource_) ||
+           !same(springs.damping, dampingSource_))))
         return;
     stiffnessScale_ = stiffnessScale;
     dampingScale_ = dampingScale;
@@ -132,11 +141,14 @@ void Xpbd::projectSprings(const StepContext& context, Cloth& cloth) {
     for (std::size_t g = 0; g < chains_.groupCount(); ++g) {
         const std::size_t begin = chains_.groupBegin(g);
         const std::size_t count = chains_.groupBegin(g + 1) - begin;
-        parallelFor(context.threads, count, [&](std::size_t from, std::size_t to) {
-            // One solver per worker thread, kept: its arrays are sized once.
-            thread_local ChainSolver solver;
-            for (std::size_t b = from; b < to; ++b) solve(begin + b, solver);
-        }, kBatchGrain);
+        parallelFor(
+            context.threads, count,
+            [&](std::size_t from, std::size_t to) {
+                // One solver per worker thread, kept: its arrays are sized once.
+                thread_local ChainSolver solver;
+                for (std::size_t b = from; b < to; ++b) solve(begin + b, solver);
+            },
+            kBatchGrain);
     }
 }
 
@@ -164,18 +176,21 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     const Vec3 g = cloth.acceleration;
     const std::vector<Real>& w = cloth.invMass;
     const std::size_t n = cloth.particleCount();
-    parallelFor(context.threads, n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p) {
-            previous_[p] = cloth.x[p];
-            // A pinned particle has no motion of its own; pins move it in project().
-            if (w[p] == Real(0)) {
-                cloth.v[p].setZero();
-                continue;
+    parallelFor(
+        context.threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p) {
+                previous_[p] = cloth.x[p];
+                // A pinned particle has no motion of its own; pins move it in project().
+                if (w[p] == Real(0)) {
+                    cloth.v[p].setZero();
+                    continue;
+                }
+                cloth.v[p] += h * (w[p] * cloth.force[p] + g);
+                cloth.x[p] += h * cloth.v[p];
             }
-            cloth.v[p] += h * (w[p] * cloth.force[p] + g);
-            cloth.x[p] += h * cloth.v[p];
-        }
-    }, kParticleGrain);
+        },
+        kParticleGrain);
 
     if (useTethers_) tethers_.update(cloth);
     std::fill(lambda_.begin(), lambda_.end(), Real(0));
@@ -188,10 +203,13 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     // In double: exp(-r h) differs from 1 by less than float epsilon for small substeps.
     const Real keep = static_cast<Real>(std::exp(-dampingRate_ * double(h)));
     const Real invH = Real(1) / h;
-    parallelFor(context.threads, n, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p)
-            if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
-    }, kParticleGrain);
+    parallelFor(
+        context.threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p)
+                if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
+        },
+        kParticleGrain);
 
     context.resolveCollisions(cloth);
 }

@@ -68,7 +68,8 @@ private slots:
         } else {
             // The scene is sound: validate does not run it, so run_fails cases pass here.
             QVERIFY2(r.exitCode == 0, qPrintable(what));
-            if (!c.result.isEmpty()) QVERIFY2(r.out.contains(": ok: " + c.result + ","), qPrintable(what));
+            if (!c.result.isEmpty())
+                QVERIFY2(r.out.contains(": ok: " + c.result + ","), qPrintable(what));
         }
         if (c.outcome == "warning") {
             const QString line = weft::test::matchingLine(c, r.err);
@@ -102,7 +103,8 @@ private slots:
             QVERIFY2(r.exitCode == 0, qPrintable(what));
             QVERIFY2(r.out.contains("2000 steps"), qPrintable(what));
             if (c.outcome == "warning")
-                QVERIFY2(weft::test::matchingLine(c, r.err).contains(": warning: "), qPrintable(what));
+                QVERIFY2(weft::test::matchingLine(c, r.err).contains(": warning: "),
+                         qPrintable(what));
         }
     }
 

@@ -69,7 +69,8 @@ std::map<std::string, double> loadablePresets() {
         const std::string type = name.mid(6, name.size() - 6 - 5).toStdString();
         const weft::ComponentInfo* info = weft::test::plugins().find(type);
         if (!info || info->kind != weft::ComponentKind::Integrator) continue;
-        const weft::Scene scene = weft::loadScene(dir.filePath(name).toStdString(), weft::test::plugins());
+        const weft::Scene scene =
+            weft::loadScene(dir.filePath(name).toStdString(), weft::test::plugins());
         presets[type] = scene.integrator->timeStep();
     }
     return presets;
@@ -98,7 +99,8 @@ private slots:
             QVERIFY(!l.scene.isEmpty());
             QCOMPARE(l.scene, QString("drape-8"));
             QVERIFY(l.threads == 1 || l.threads == 2);
-            // 8 x 8 vertices; structural 2 * 8 * 7 = 112, shear 2 * 7 * 7 = 98, bend 2 * 8 * 6 = 96.
+            // 8 x 8 vertices; structural 2 * 8 * 7 = 112, shear 2 * 7 * 7 = 98, bend 2 * 8 * 6
+            // = 96.
             QCOMPARE(l.particles, 64LL);
             QCOMPARE(l.springs, 306LL);
             const double dt = presets.at(l.integrator.toStdString());
@@ -142,15 +144,17 @@ private slots:
     // A preset whose integrator no plugin provides is skipped with a note; the others run.
     void skipsPresetsOfMissingIntegrators() {
         QTemporaryDir dir;
-        QVERIFY(QFile::copy(sourcePreset("drape_semi_implicit_euler.yaml"), dir.filePath("drape_semi_implicit_euler.yaml")));
+        QVERIFY(QFile::copy(sourcePreset("drape_semi_implicit_euler.yaml"),
+                            dir.filePath("drape_semi_implicit_euler.yaml")));
         QFile orphan(dir.filePath("drape_no_such_integrator.yaml"));
         QVERIFY(orphan.open(QIODevice::WriteOnly));
         orphan.write("weft: 1\ncloth: {grid: {}}\nintegrator: {type: no_such_integrator}\n");
         orphan.close();
-        const auto r = runCli({"bench", "--presets", dir.path(), "--sizes", "8", "--threads", "1", "--seconds",
-                               "0.005", "--repeat", "1"});
+        const auto r = runCli({"bench", "--presets", dir.path(), "--sizes", "8", "--threads", "1",
+                               "--seconds", "0.005", "--repeat", "1"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        QVERIFY2(r.err.contains("skipping") && r.err.contains("no_such_integrator"), qPrintable(r.err));
+        QVERIFY2(r.err.contains("skipping") && r.err.contains("no_such_integrator"),
+                 qPrintable(r.err));
         const QList<Line> lines = benchLines(r.out);
         QCOMPARE(lines.size(), 1);
         QCOMPARE(lines[0].integrator, QString("semi_implicit_euler"));
@@ -163,12 +167,15 @@ private slots:
         QTemporaryDir dir;
         QFile preset(dir.filePath("drape_semi_implicit_euler.yaml"));
         QVERIFY(preset.open(QIODevice::WriteOnly));
-        preset.write("weft: 1\ncloth: {grid: {}}\nintegrator: {type: semi_implicit_euler, dt: 0.0001}\n"
-                     "forces: [{type: springs}, {type: gravity}]\n");
+        preset.write(
+            "weft: 1\ncloth: {grid: {}}\nintegrator: {type: semi_implicit_euler, dt: 0.0001}\n"
+            "forces: [{type: springs}, {type: gravity}]\n");
         preset.close();
-        auto r = runCli({"bench", "--presets", dir.path(), "--sizes", "8", "--seconds", "0.001", "--repeat", "1"});
+        auto r = runCli({"bench", "--presets", dir.path(), "--sizes", "8", "--seconds", "0.001",
+                         "--repeat", "1"});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("drape_semi_implicit_euler.yaml") && r.err.contains("no pins constraint"),
+        QVERIFY2(r.err.contains("drape_semi_implicit_euler.yaml") &&
+                     r.err.contains("no pins constraint"),
                  qPrintable(r.err));
         QTemporaryDir empty;
         r = runCli({"bench", "--presets", empty.path()});
@@ -184,7 +191,8 @@ private slots:
         QFile source(sourcePreset("drape_xpbd.yaml"));
         QVERIFY(source.open(QIODevice::ReadOnly));
         const QString standard = QString::fromUtf8(source.readAll());
-        QVERIFY(standard.contains("{type: pins, vertices: [0, 63]}") && standard.contains("{type: springs}"));
+        QVERIFY(standard.contains("{type: pins, vertices: [0, 63]}") &&
+                standard.contains("{type: springs}"));
         QString thirdParty = standard;
         thirdParty.replace("{type: pins, vertices: [0, 63]}", "{type: clamps}");
         thirdParty.replace("{type: springs}", "{type: tendons}");
@@ -194,8 +202,10 @@ private slots:
             if (!file.open(QIODevice::WriteOnly)) return QList<Line>{};
             file.write(preset.toUtf8());
             file.close();
-            const auto r = runCli({"bench", "--plugin-dir", QString(WEFT_TEST_PLUGIN_DIR) + "/third_party",
-                                   "--presets", dir.path(), "--sizes", "16", "--seconds", "0.5", "--repeat", "1"});
+            const auto r =
+                runCli({"bench", "--plugin-dir", QString(WEFT_TEST_PLUGIN_DIR) + "/third_party",
+                        "--presets", dir.path(), "--sizes", "16", "--seconds", "0.5", "--repeat",
+                        "1"});
             if (r.exitCode != 0) qWarning("%s", qPrintable(r.err));
             return benchLines(r.out);
         };

@@ -17,7 +17,9 @@ using weft::test::runCli;
 
 namespace {
 
-QString scene(const char* name) { return QString::fromStdString(dataPath(std::string("scenes/") + name)); }
+QString scene(const char* name) {
+    return QString::fromStdString(dataPath(std::string("scenes/") + name));
+}
 
 // What an OBJ file holds, read without any Weft code.
 struct ObjContents {
@@ -35,7 +37,8 @@ ObjContents readObj(const QString& path) {
     }
     QList<QStringList> faces;
     while (!file.atEnd()) {
-        const QStringList parts = QString::fromUtf8(file.readLine()).trimmed().split(' ', Qt::SkipEmptyParts);
+        const QStringList parts =
+            QString::fromUtf8(file.readLine()).trimmed().split(' ', Qt::SkipEmptyParts);
         if (parts.isEmpty()) continue;
         if (parts[0] == "v") {
             ++obj.v;
@@ -83,7 +86,8 @@ private slots:
         const auto r = runCli({"run", scene("cli_small.yaml"), "--stepz", "3"});
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains("unknown option --stepz"), qPrintable(r.err));
-        const auto both = runCli({"run", scene("cli_small.yaml"), "--steps", "3", "--duration", "1"});
+        const auto both =
+            runCli({"run", scene("cli_small.yaml"), "--steps", "3", "--duration", "1"});
         QCOMPARE(both.exitCode, 2);
         const auto negative = runCli({"run", scene("cli_small.yaml"), "--steps", "-3"});
         QCOMPARE(negative.exitCode, 2);
@@ -100,7 +104,8 @@ private slots:
         const auto r = runCli({"validate", scene("cli_bad.yaml")});
         QCOMPARE(r.exitCode, 2);
         // mass: -1.0 on line 5, the two-element g on line 9.
-        QVERIFY2(r.err.contains(QRegularExpression("cli_bad.yaml:5:\\d+: .*mass")), qPrintable(r.err));
+        QVERIFY2(r.err.contains(QRegularExpression("cli_bad.yaml:5:\\d+: .*mass")),
+                 qPrintable(r.err));
         QVERIFY2(r.err.contains(QRegularExpression("cli_bad.yaml:9:\\d+: .*g")), qPrintable(r.err));
         QCOMPARE(runCli({"run", scene("cli_bad.yaml")}).exitCode, 2);
     }
@@ -109,12 +114,14 @@ private slots:
         const auto pins = runCli({"validate", scene("cli_bad_pins.yaml")});
         QCOMPARE(pins.exitCode, 2);
         // `vertices: [0, 16]` is on line 9, its value at column 28.
-        QVERIFY2(pins.err.contains(QRegularExpression("cli_bad_pins.yaml:9:28: pins.vertices: .*16")),
-                 qPrintable(pins.err));
+        QVERIFY2(
+            pins.err.contains(QRegularExpression("cli_bad_pins.yaml:9:28: pins.vertices: .*16")),
+            qPrintable(pins.err));
         const auto mesh = runCli({"run", scene("cli_missing_mesh.yaml")});
         QCOMPARE(mesh.exitCode, 2);
-        QVERIFY2(mesh.err.contains(QRegularExpression("cli_missing_mesh.yaml:4:9: .*no_such_flag.obj")),
-                 qPrintable(mesh.err));
+        QVERIFY2(
+            mesh.err.contains(QRegularExpression("cli_missing_mesh.yaml:4:9: .*no_such_flag.obj")),
+            qPrintable(mesh.err));
     }
 
     // `response: seed`, the old name of `stop`, on line 12 with its value at column 62: the
@@ -131,8 +138,8 @@ private slots:
             runCli({"run", scene("cli_old_response.yaml"), "--steps", "10", "--quiet"});
         QCOMPARE(run.exitCode, 0);
         QVERIFY2(run.err.contains(warning), qPrintable(run.err));
-        const auto current = runCli(
-            {"validate", scene("cli_old_response.yaml"), "--set", "ground.response=stop"});
+        const auto current =
+            runCli({"validate", scene("cli_old_response.yaml"), "--set", "ground.response=stop"});
         QCOMPARE(current.exitCode, 0);
         QVERIFY2(!current.err.contains("warning"), qPrintable(current.err));
     }
@@ -146,24 +153,28 @@ private slots:
     }
 
     void setChangesAParameterAndRefusesBadOnes() {
-        const auto bad = runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "gravity.g=1,2"});
+        const auto bad =
+            runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "gravity.g=1,2"});
         QCOMPARE(bad.exitCode, 2);
         QVERIFY2(bad.err.contains("gravity.g"), qPrintable(bad.err));
-        const auto unknown = runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "wind.force=1,2,3"});
+        const auto unknown =
+            runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "wind.force=1,2,3"});
         QCOMPARE(unknown.exitCode, 2);
         QVERIFY2(unknown.err.contains("no component named 'wind'"), qPrintable(unknown.err));
         // Without its gravity the cloth stays where it is: the lowest point keeps y = -1.
         QTemporaryDir dir;
         const QString stats = dir.filePath("still.csv");
-        const auto off = runCli({"run", scene("cli_small.yaml"), "--steps", "50", "--set", "gravity.enabled=false",
-                                 "--stats", stats, "--every", "50", "--quiet"});
+        const auto off =
+            runCli({"run", scene("cli_small.yaml"), "--steps", "50", "--set",
+                    "gravity.enabled=false", "--stats", stats, "--every", "50", "--quiet"});
         QCOMPARE(off.exitCode, 0);
         QFile csv(stats);
         QVERIFY(csv.open(QIODevice::ReadOnly));
         const QStringList rows = QString::fromUtf8(csv.readAll()).trimmed().split('\n');
         QCOMPARE(rows.size(), 3);
         QVERIFY(qAbs(rows[2].split(',')[8].toDouble() + 1.0) < 1e-6);
-        const auto range = runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "integrator.dt=-1"});
+        const auto range =
+            runCli({"run", scene("cli_small.yaml"), "--steps", "1", "--set", "integrator.dt=-1"});
         QCOMPARE(range.exitCode, 2);
         QVERIFY2(range.err.contains("out of range"), qPrintable(range.err));
     }
@@ -172,13 +183,13 @@ private slots:
         QTemporaryDir dir;
         const QString out = dir.filePath("frames");
         const QString stats = dir.filePath("stats.csv");
-        const auto r = runCli({"run", scene("cli_small.yaml"), "--steps", "100", "--export", out, "--every", "25",
-                               "--stats", stats, "--quiet"});
+        const auto r = runCli({"run", scene("cli_small.yaml"), "--steps", "100", "--export", out,
+                               "--every", "25", "--stats", stats, "--quiet"});
         QCOMPARE(r.exitCode, 0);
         // Frame 0 is the initial state, then steps 25, 50, 75, 100.
         const QStringList frames = QDir(out).entryList({"frame_*.obj"}, QDir::Files, QDir::Name);
-        QCOMPARE(frames, (QStringList{"frame_00000.obj", "frame_00001.obj", "frame_00002.obj", "frame_00003.obj",
-                                      "frame_00004.obj"}));
+        QCOMPARE(frames, (QStringList{"frame_00000.obj", "frame_00001.obj", "frame_00002.obj",
+                                      "frame_00003.obj", "frame_00004.obj"}));
         for (const QString& frame : frames) {
             const ObjContents obj = readObj(out + "/" + frame);
             QCOMPARE(obj.v, 30);
@@ -199,7 +210,7 @@ private slots:
         QVERIFY(lines[0].startsWith("frame,step,time,kinetic_energy"));
         const QStringList last = lines[5].split(',');
         QCOMPARE(last[1], QString("100"));
-        QVERIFY(qAbs(last[2].toDouble() - 0.1) < 1e-9);  // 100 steps of 1 ms
+        QVERIFY(qAbs(last[2].toDouble() - 0.1) < 1e-9);     // 100 steps of 1 ms
         QVERIFY(lines[1].split(',')[3].toDouble() == 0.0);  // released at rest
         QVERIFY(last[3].toDouble() > 0.0);
 
@@ -223,7 +234,8 @@ private slots:
         QVERIFY2(error.error == QJsonParseError::NoError, qPrintable(error.errorString()));
         const QJsonArray plugins = doc.object()["plugins"].toArray();
         QVERIFY(!plugins.isEmpty());
-        for (const auto& p : plugins) QCOMPARE(p.toObject()["status"].toString(), QString("loaded"));
+        for (const auto& p : plugins)
+            QCOMPARE(p.toObject()["status"].toString(), QString("loaded"));
         bool sawDt = false;
         for (const auto& c : doc.object()["components"].toArray()) {
             const QJsonObject component = c.toObject();

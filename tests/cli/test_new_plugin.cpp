@@ -65,16 +65,25 @@ private slots:
     void refusesNamesThatAreNotLowerCaseIdentifiers_data() {
         QTest::addColumn<QString>("name");
         QTest::addColumn<QString>("why");
-        QTest::newRow("capital") << "Demo" << "not a valid plugin name";
-        QTest::newRow("leading digit") << "1demo" << "not a valid plugin name";
-        QTest::newRow("leading underscore") << "_demo" << "not a valid plugin name";
-        QTest::newRow("dash") << "my-plugin" << "not a valid plugin name";
-        QTest::newRow("dot") << "my.plugin" << "not a valid plugin name";
-        QTest::newRow("path") << "a/b" << "not a valid plugin name";
+        QTest::newRow("capital") << "Demo"
+                                 << "not a valid plugin name";
+        QTest::newRow("leading digit") << "1demo"
+                                       << "not a valid plugin name";
+        QTest::newRow("leading underscore") << "_demo"
+                                            << "not a valid plugin name";
+        QTest::newRow("dash") << "my-plugin"
+                              << "not a valid plugin name";
+        QTest::newRow("dot") << "my.plugin"
+                             << "not a valid plugin name";
+        QTest::newRow("path") << "a/b"
+                              << "not a valid plugin name";
         QTest::newRow("too long") << QString(65, 'a') << "not a valid plugin name";
-        QTest::newRow("empty") << "" << "the name is empty";
-        QTest::newRow("keyword") << "int" << "reserved";
-        QTest::newRow("cmake target") << "test" << "reserved";
+        QTest::newRow("empty") << ""
+                               << "the name is empty";
+        QTest::newRow("keyword") << "int"
+                                 << "reserved";
+        QTest::newRow("cmake target") << "test"
+                                      << "reserved";
     }
     void refusesNamesThatAreNotLowerCaseIdentifiers() {
         QFETCH(QString, name);
@@ -151,10 +160,18 @@ private slots:
         QTest::addColumn<QString>("kind");
         QTest::addColumn<QString>("base");
         QTest::addColumn<QString>("method");
-        QTest::newRow("force") << "force" << "public weft::Force" << "addForces";
-        QTest::newRow("integrator") << "integrator" << "public weft::Integrator" << "step";
-        QTest::newRow("collider") << "collider" << "public weft::Collider" << "resolve";
-        QTest::newRow("constraint") << "constraint" << "public weft::Constraint" << "project";
+        QTest::newRow("force") << "force"
+                               << "public weft::Force"
+                               << "addForces";
+        QTest::newRow("integrator") << "integrator"
+                                    << "public weft::Integrator"
+                                    << "step";
+        QTest::newRow("collider") << "collider"
+                                  << "public weft::Collider"
+                                  << "resolve";
+        QTest::newRow("constraint") << "constraint"
+                                    << "public weft::Constraint"
+                                    << "project";
     }
     void writesAProjectForEachKind() {
         QFETCH(QString, kind);
@@ -189,7 +206,7 @@ private slots:
             QVERIFY2(!read(root + "/" + file).contains("{{"), qPrintable(file));
 
         const auto again =
-                runIn(dir.path(), {"new-plugin", "demo", "--kind", kind, "plugins/mine"});
+            runIn(dir.path(), {"new-plugin", "demo", "--kind", kind, "plugins/mine"});
         QCOMPARE(again.exitCode, 2);
         QCOMPARE(filesBelow(root), expected);
     }
@@ -200,7 +217,7 @@ private slots:
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY(QFile::exists(dir.filePath("my_floor/MyFloor.h")));
         QVERIFY(read(dir.filePath("my_floor/CMakeLists.txt"))
-                        .contains("weft_add_plugin(my_floor MyFloor.cpp Plugin.cpp)"));
+                    .contains("weft_add_plugin(my_floor MyFloor.cpp Plugin.cpp)"));
         QVERIFY(QDir(dir.path()).mkpath("empty/limit"));
         r = runIn(dir.path(), {"new-plugin", "limit", "--kind", "constraint", "empty"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));

@@ -45,7 +45,8 @@ DocumentState stateOf(EditorDocument& doc) {
     doc.controller().locked([&] {
         for (const Component* c : doc.scene().components())
             s.components << QString("%1 %2 %3 %4")
-                                .arg(componentKindName(c->kind()), QString::fromStdString(c->type()),
+                                .arg(componentKindName(c->kind()),
+                                     QString::fromStdString(c->type()),
                                      QString::fromStdString(c->name()))
                                 .arg(c->enabled());
         s.yaml = sceneToYaml(doc.scene());
@@ -186,7 +187,8 @@ private Q_SLOTS:
         QCOMPARE(failed.count(), 1);
         const QString message = failed.front().front().toString();
         QVERIFY2(message.contains("step 3 (t = 0.003 s)"), qPrintable(message));
-        QVERIFY2(message.contains("force fake_throwing_force threw in addForces"), qPrintable(message));
+        QVERIFY2(message.contains("force fake_throwing_force threw in addForces"),
+                 qPrintable(message));
         QVERIFY2(message.contains("the fake widget jammed"), qPrintable(message));
         QVERIFY(!doc.controller().isPlaying());
         compareStates(stateOf(doc), before);

@@ -21,7 +21,9 @@ using namespace weft::editor;
 
 namespace {
 
-QString dataScene(const char* name) { return QString::fromStdString(test::dataPath(std::string("scenes/") + name)); }
+QString dataScene(const char* name) {
+    return QString::fromStdString(test::dataPath(std::string("scenes/") + name));
+}
 
 QString readAll(const QString& path) {
     QFile file(path);
@@ -53,7 +55,8 @@ private Q_SLOTS:
         const QString second = dir.filePath("second.yaml");
         QVERIFY(again.saveAs(second, &error));
         QCOMPARE(readAll(second), readAll(copy));
-        const std::string original = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        const std::string original =
+            doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
         QCOMPARE(readAll(copy).toStdString(), original);
     }
 
@@ -112,7 +115,8 @@ private Q_SLOTS:
         Component* gravity = findComponent(doc, "gravity");
         QVERIFY(doc.setParameter(*gravity, "g", Vec3d(0, -1, 0)));
         QVERIFY(doc.isModified());
-        const std::string edited = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        const std::string edited =
+            doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
         QVERIFY(edited.size() > 512);
 
         test::ChildLimits limits;
@@ -127,10 +131,12 @@ private Q_SLOTS:
         const test::ChildResult child = test::runInChild(limits, [&]() -> std::string {
             QString why;
             if (doc.save(&why)) return "the save succeeded";
-            if (!why.contains(path) || !why.contains(reason)) return "unclear: " + why.toStdString();
+            if (!why.contains(path) || !why.contains(reason))
+                return "unclear: " + why.toStdString();
             if (!doc.isModified()) return "the document no longer counts as modified";
             if (doc.filePath() != path) return "the document changed its file";
-            const std::string now = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+            const std::string now =
+                doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
             if (now != edited) return "the edits are gone";
             return {};
         });
@@ -149,7 +155,9 @@ private Q_SLOTS:
         QString error;
         QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
         Component* integrator = findComponent(doc, "integrator");
-        auto dt = [&] { return doc.controller().locked([&] { return integrator->params().getReal("dt"); }); };
+        auto dt = [&] {
+            return doc.controller().locked([&] { return integrator->params().getReal("dt"); });
+        };
         QCOMPARE(dt(), 0.001);
         QVERIFY(doc.setParameter(*integrator, "dt", 0.0005));
         QVERIFY(doc.setParameter(*integrator, "dt", 0.0002));  // merges with the previous edit
@@ -174,7 +182,8 @@ private Q_SLOTS:
         Component* pins = findComponent(doc, "pins");
         QVERIFY(!doc.setParameter(*pins, "vertices", IntList{0, 300}, &error));
         QVERIFY2(error.contains("300"), qPrintable(error));
-        const IntList kept = doc.controller().locked([&] { return pins->params().getIntList("vertices"); });
+        const IntList kept =
+            doc.controller().locked([&] { return pins->params().getIntList("vertices"); });
         QCOMPARE(kept, (IntList{0, 4}));
         QCOMPARE(doc.undoStack().count(), 0);
     }
@@ -224,7 +233,9 @@ private Q_SLOTS:
         QString error;
         QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
         QVERIFY(doc.addComponent("explicit_euler", &error));
-        auto type = [&] { return doc.controller().locked([&] { return doc.scene().integrator->type(); }); };
+        auto type = [&] {
+            return doc.controller().locked([&] { return doc.scene().integrator->type(); });
+        };
         QCOMPARE(type(), std::string("explicit_euler"));
         doc.undoStack().undo();
         QCOMPARE(type(), std::string("semi_implicit_euler"));
@@ -237,7 +248,11 @@ private Q_SLOTS:
         EditorDocument doc(test::plugins());
         QString error;
         QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
-        auto pinned = [&](Index p) { return doc.controller().locked([&] { return doc.controller().simulation().cloth().isPinned(p); }); };
+        auto pinned = [&](Index p) {
+            return doc.controller().locked([&] {
+                return doc.controller().simulation().cloth().isPinned(p);
+            });
+        };
         QVERIFY(pinned(0) && pinned(4) && !pinned(2));
         QVERIFY2(doc.setVertexPinned(2, true, &error), qPrintable(error));
         QVERIFY(pinned(2));
@@ -254,17 +269,20 @@ private Q_SLOTS:
         const QString path = dir.filePath("free.yaml");
         QFile file(path);
         QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write("weft: 1\ncloth:\n  grid: {rows: 3, cols: 3, width: 1, height: 1}\n"
-                   "integrator: {type: semi_implicit_euler, dt: 0.001}\nforces:\n  - {type: gravity}\n");
+        file.write(
+            "weft: 1\ncloth:\n  grid: {rows: 3, cols: 3, width: 1, height: 1}\n"
+            "integrator: {type: semi_implicit_euler, dt: 0.001}\nforces:\n  - {type: gravity}\n");
         file.close();
         EditorDocument doc(test::plugins());
         QString error;
         QVERIFY2(doc.open(path, &error), qPrintable(error));
         QVERIFY2(doc.setVertexPinned(4, true, &error), qPrintable(error));
-        QCOMPARE(doc.controller().locked([&] { return doc.scene().constraints.size(); }), std::size_t(1));
+        QCOMPARE(doc.controller().locked([&] { return doc.scene().constraints.size(); }),
+                 std::size_t(1));
         QCOMPARE(doc.undoStack().count(), 1);  // one macro: add the constraint, pin
         doc.undoStack().undo();
-        QCOMPARE(doc.controller().locked([&] { return doc.scene().constraints.size(); }), std::size_t(0));
+        QCOMPARE(doc.controller().locked([&] { return doc.scene().constraints.size(); }),
+                 std::size_t(0));
     }
 
     void theSimulationRunsOnItsThreadAndSteps() {
@@ -327,7 +345,8 @@ private Q_SLOTS:
         QTRY_VERIFY(!doc.controller().isPlaying());
         const QString message = failed.first();
         QVERIFY2(message.contains("non-finite"), qPrintable(message));
-        QVERIFY2(message.contains(QRegularExpression("^step \\d+ \\(t = [^ ]+ s\\): ")), qPrintable(message));
+        QVERIFY2(message.contains(QRegularExpression("^step \\d+ \\(t = [^ ]+ s\\): ")),
+                 qPrintable(message));
         QVERIFY2(message.contains(QRegularExpression("particle \\d+")), qPrintable(message));
         QVERIFY(!doc.isModified());
         QVERIFY(doc.filePath().endsWith("cli_explodes.yaml"));
@@ -347,7 +366,8 @@ private Q_SLOTS:
         for (int k = 0; k < 20; ++k) controller.stepOnce();
         QVERIFY(controller.frame().positions[12].isApprox(Vec3(0.3f, 0.2f, 0.1f)));
         controller.endDrag();
-        const bool free = controller.locked([&] { return !controller.simulation().cloth().isPinned(12); });
+        const bool free =
+            controller.locked([&] { return !controller.simulation().cloth().isPinned(12); });
         QVERIFY(free);
     }
 };

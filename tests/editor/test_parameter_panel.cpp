@@ -108,7 +108,9 @@ class TestParameterPanel : public QObject {
     auto read(F&& f) {
         return doc_->controller().locked(std::forward<F>(f));
     }
-    double strength(Component* c) { return read([&] { return c->params().getReal("strength"); }); }
+    double strength(Component* c) {
+        return read([&] { return c->params().getReal("strength"); });
+    }
 
 private Q_SLOTS:
     void initTestCase() { test::addTestComponents(registry_); }

@@ -54,18 +54,17 @@ void replaceWithText(const std::filesystem::path& target) {
     std::filesystem::rename(part, target);
 }
 
-const char* kScene =
-    "weft: 1\n"
-    "cloth:\n"
-    "  grid: {rows: 2, cols: 2, width: 1, height: 1}\n"
-    "  vertex_mass: 0.5\n"
-    "integrator: {type: semi_implicit_euler, dt: 0.01, viscosity: 1}\n"
-    "forces:\n"
-    "  - {type: gravity, g: [0, 0, 0]}\n"
-    "  - {type: fake_reloadable_force, name: pusher}\n"
-    "constraints:\n"
-    "  - {type: fake_reloadable_marker}\n"
-    "  - {type: fake_reloadable_holder, name: holder}\n";
+const char* kScene = "weft: 1\n"
+                     "cloth:\n"
+                     "  grid: {rows: 2, cols: 2, width: 1, height: 1}\n"
+                     "  vertex_mass: 0.5\n"
+                     "integrator: {type: semi_implicit_euler, dt: 0.01, viscosity: 1}\n"
+                     "forces:\n"
+                     "  - {type: gravity, g: [0, 0, 0]}\n"
+                     "  - {type: fake_reloadable_force, name: pusher}\n"
+                     "constraints:\n"
+                     "  - {type: fake_reloadable_marker}\n"
+                     "  - {type: fake_reloadable_holder, name: holder}\n";
 
 struct State {
     std::vector<Vec3> x, v;

@@ -19,7 +19,9 @@ using namespace weft;
 using namespace weft::editor;
 
 namespace {
-QString dataScene(const char* name) { return QString::fromStdString(test::dataPath(std::string("scenes/") + name)); }
+QString dataScene(const char* name) {
+    return QString::fromStdString(test::dataPath(std::string("scenes/") + name));
+}
 QString readAll(const QString& path) {
     QFile file(path);
     return file.open(QIODevice::ReadOnly) ? QString::fromUtf8(file.readAll()) : QString();
@@ -75,7 +77,8 @@ private Q_SLOTS:
         const QColor centre = image.pixelColor(image.width() / 2, image.height() / 2);
         const QColor corner = image.pixelColor(2, 2);
         QVERIFY2(centre != corner, qPrintable(centre.name() + " " + corner.name()));
-        QVERIFY2(centre.red() > centre.blue(), qPrintable(centre.name()));  // the cloth's warm colour
+        QVERIFY2(centre.red() > centre.blue(),
+                 qPrintable(centre.name()));  // the cloth's warm colour
     }
 };
 

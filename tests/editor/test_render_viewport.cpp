@@ -102,8 +102,8 @@ struct Fixture {
 
     // Where a world point appears, in widget pixels.
     QPointF pixelOf(const Vec3& p) const {
-        const auto pixel = projectToPixel(view->camera().viewProjection(),
-                                          Vec2(view->width(), view->height()), p);
+        const auto pixel =
+            projectToPixel(view->camera().viewProjection(), Vec2(view->width(), view->height()), p);
         return pixel ? QPointF(pixel->x(), pixel->y()) : QPointF(-1, -1);
     }
 
@@ -114,15 +114,17 @@ struct Fixture {
 
     Vec3 position(Index p) { return document.controller().frame().positions[p]; }
     bool isPinned(Index p) {
-        return document.controller().locked(
-            [&] { return document.controller().simulation().cloth().isPinned(p); });
+        return document.controller().locked([&] {
+            return document.controller().simulation().cloth().isPinned(p);
+        });
     }
 };
 
 QString smallScene() { return QString::fromStdString(test::dataPath("scenes/cli_small.yaml")); }
 
 // cli_small.yaml with its own text replaced (`from` by `to`), written to `dir`.
-QString variantOf(const QString& scene, const QTemporaryDir& dir, const QString& from, const QString& to) {
+QString variantOf(const QString& scene, const QTemporaryDir& dir, const QString& from,
+                  const QString& to) {
     QFile source(scene);
     if (!source.open(QIODevice::ReadOnly)) return {};
     QString text = QString::fromUtf8(source.readAll());
@@ -178,7 +180,9 @@ private Q_SLOTS:
         // degenerate one: +z. The triangle naming vertex 9 does not exist and is skipped.
         const std::vector<Vec3> positions{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0),
                                           Vec3(0, 0, 2), Vec3(5, 5, 5)};
-        const std::vector<std::array<Index, 3>> triangles{{0, 1, 2}, {0, 3, 1}, {4, 4, 4},
+        const std::vector<std::array<Index, 3>> triangles{{0, 1, 2},
+                                                          {0, 3, 1},
+                                                          {4, 4, 4},
                                                           {0, 1, 9}};
         const std::vector<Vec3> n = smoothVertexNormals(positions, triangles);
         QCOMPARE(n.size(), std::size_t(5));
@@ -372,8 +376,8 @@ private Q_SLOTS:
         QFETCH(bool, overlay);
         QTemporaryDir dir;
         Fixture f;
-        QVERIFY(f.open(variantOf(smallScene(), dir, "constraints:", "colliders:\n  - " + collider +
-                                                                       "\nconstraints:")));
+        QVERIFY(f.open(variantOf(smallScene(), dir, "constraints:",
+                                 "colliders:\n  - " + collider + "\nconstraints:")));
         // Seen from above and in front, so that the disc's top faces the eye.
         f.view->camera().setAngles(0, 0.5f);
         f.view->camera().setTarget(Vec3(0, -0.9f, 0));

@@ -101,8 +101,9 @@ class TestSceneTree : public QObject {
         });
     }
     void select(const QModelIndex& index) {
-        tree_->view()->selectionModel()->setCurrentIndex(
-            index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+        tree_->view()->selectionModel()->setCurrentIndex(index,
+                                                         QItemSelectionModel::ClearAndSelect |
+                                                             QItemSelectionModel::Rows);
     }
 
 private Q_SLOTS:
@@ -329,7 +330,8 @@ private Q_SLOTS:
                  QString("weft_not_a_plugin.so"));
         QCOMPARE(dialog.filesTable()->item(0, PluginsDialog::StatusColumn)->text(),
                  QString(pluginStatusName(PluginStatus::NotAPlugin)));
-        QVERIFY(dialog.filesTable()->item(0, PluginsDialog::MessageColumn)
+        QVERIFY(dialog.filesTable()
+                    ->item(0, PluginsDialog::MessageColumn)
                     ->toolTip()
                     .contains("weft_plugin_entry"));
         QCOMPARE(dialog.typesTable()->rowCount(), 4);

@@ -25,7 +25,9 @@ public:
     void resolve(const weft::StepContext&, weft::Cloth& cloth) override {
         for (auto& p : cloth.x) p.y() = std::max(p.y(), weft::Real(height_));
     }
-    weft::Real signedDistance(const weft::Vec3& p) const override { return p.y() - weft::Real(height_); }
+    weft::Real signedDistance(const weft::Vec3& p) const override {
+        return p.y() - weft::Real(height_);
+    }
 
 private:
     double height_;

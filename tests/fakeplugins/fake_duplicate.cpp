@@ -4,7 +4,8 @@
 
 // Declares fake_force again, which fake_good already provides.
 static void registerFake(weft::ComponentRegistrar& registrar) {
-    registrar.add<fake::Floor>("fake_other_floor", "Registered only if the whole plugin is accepted.");
+    registrar.add<fake::Floor>("fake_other_floor",
+                               "Registered only if the whole plugin is accepted.");
     registrar.add<fake::ConstantForce>("fake_force", "A clash with fake_good.");
 }
 

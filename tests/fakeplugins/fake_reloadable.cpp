@@ -28,7 +28,10 @@ namespace fake {
 class ReloadableForce : public weft::Force {
 public:
     ReloadableForce() {
-        params().real("gain", gain_, 1.0).range(0.0, FAKE_VERSION == 1 ? 100.0 : 50.0).unit("N")
+        params()
+            .real("gain", gain_, 1.0)
+            .range(0.0, FAKE_VERSION == 1 ? 100.0 : 50.0)
+            .unit("N")
             .help("Push along +y.");
 #if FAKE_VERSION == 1
         params().real("legacy_scale", legacyScale_, 1.0).help("Only in the first build.");
@@ -60,7 +63,9 @@ class Holder : public weft::Constraint {
 public:
     Holder() {
         params().integer("vertex", vertex_, 0).min(0);
-        addAction({"release", "Frees the particle.", {},
+        addAction({"release",
+                   "Frees the particle.",
+                   {},
                    [this](weft::ActionContext& context, const weft::ActionArgs&) {
                        context.cloth.unpin(vertex_);
                    }});

@@ -37,7 +37,9 @@ void Clamps::project(const weft::StepContext& context, weft::Cloth& cloth) {
         cloth.x[g.particle] = g.from + Real(f) * g.by;
         cloth.v[g.particle] = f < 1 ? Vec3(g.by / Real(g.duration)) : Vec3(Vec3::Zero());
     }
-    std::erase_if(glides_, [&](const Glide& g) { return end + 1e-3 * double(context.dt) >= g.start + g.duration; });
+    std::erase_if(glides_, [&](const Glide& g) {
+        return end + 1e-3 * double(context.dt) >= g.start + g.duration;
+    });
 }
 
 void Clamps::pin(weft::Cloth& cloth, Index vertex) {
@@ -127,8 +129,16 @@ void Disc::addOverlay(const weft::Cloth&, weft::OverlayShapes& shapes) const {
 }
 
 Tendons::Tendons() {
-    params().real("tension", tension_, 1.0).range(0, 1e6).group("Tendons").help("Stiffness factor.");
-    params().real("friction", friction_, 1.0).range(0, 1e6).group("Tendons").help("Damping factor.");
+    params()
+        .real("tension", tension_, 1.0)
+        .range(0, 1e6)
+        .group("Tendons")
+        .help("Stiffness factor.");
+    params()
+        .real("friction", friction_, 1.0)
+        .range(0, 1e6)
+        .group("Tendons")
+        .help("Damping factor.");
 }
 
 void Tendons::addForces(const weft::StepContext&, weft::Cloth& cloth) {

@@ -8,7 +8,8 @@ constexpr std::uint32_t kFutureAbiVersion = 43;
 static_assert(kFutureAbiVersion != weft::kPluginAbiVersion);
 
 extern "C" WEFT_PLUGIN_EXPORT const weft::PluginManifest* weft_plugin_entry() {
-    static const weft::PluginManifest manifest{kFutureAbiVersion, "weft 99.0.0", "fake_wrong_abi",
-                                               "1.0.0", "Another ABI version", &registerNothing};
+    static const weft::PluginManifest manifest{kFutureAbiVersion,     "weft 99.0.0",
+                                               "fake_wrong_abi",      "1.0.0",
+                                               "Another ABI version", &registerNothing};
     return &manifest;
 }

@@ -103,7 +103,8 @@ struct Target {
         const std::filesystem::path base = root.path().toStdString();
         folder = base / "out";
         std::filesystem::create_directory(folder);
-        const char* names[] = {"scene.yaml", "cloth.obj", "data.txt", "stats.csv", "frame_00000.obj"};
+        const char* names[] = {"scene.yaml", "cloth.obj", "data.txt", "stats.csv",
+                               "frame_00000.obj"};
         file = folder / names[int(writer)];
         writeFile(file, kOldContent);
         scene = base / "curtain.yaml";
@@ -120,10 +121,15 @@ bool isCommandLine(Writer writer) { return writer == Writer::StatsCsv || writer 
 QStringList commandLine(const Target& target, Writer writer) {
     QStringList args{"run", QString::fromStdString(target.scene.string()), "--quiet"};
     if (writer == Writer::StatsCsv)
-        args << "--steps" << "1000" << "--every" << "1" << "--stats"
-             << QString::fromStdString(target.file.string());
+        args << "--steps"
+             << "1000"
+             << "--every"
+             << "1"
+             << "--stats" << QString::fromStdString(target.file.string());
     else
-        args << "--steps" << "1" << "--export" << QString::fromStdString(target.folder.string());
+        args << "--steps"
+             << "1"
+             << "--export" << QString::fromStdString(target.folder.string());
     return args;
 }
 
@@ -157,13 +163,15 @@ std::string expectFailedWrite(Writer writer, const std::filesystem::path& file,
             return "the write succeeded";
         } catch (const std::runtime_error& e) {
             const std::string what = e.what();
-            if (what.find(file.string()) == std::string::npos || what.find(reason) == std::string::npos)
+            if (what.find(file.string()) == std::string::npos ||
+                what.find(reason) == std::string::npos)
                 return "unclear message: " + what;
         }
     }
     const int after = openDescriptors();
     if (after != before)
-        return "descriptors leaked: " + std::to_string(before) + " before, " + std::to_string(after) + " after";
+        return "descriptors leaked: " + std::to_string(before) + " before, " +
+               std::to_string(after) + " after";
     return {};
 }
 
@@ -198,8 +206,12 @@ private Q_SLOTS:
                 QVERIFY(text.rfind("frame,step,time", 0) == 0);
             } else {
                 // 1600 particles, 2 x 39 x 39 triangles.
-                QCOMPARE(QString::fromStdString(text).count(QRegularExpression("^v ", QRegularExpression::MultilineOption)), 1600);
-                QCOMPARE(QString::fromStdString(text).count(QRegularExpression("^f ", QRegularExpression::MultilineOption)), 3042);
+                QCOMPARE(QString::fromStdString(text).count(
+                             QRegularExpression("^v ", QRegularExpression::MultilineOption)),
+                         1600);
+                QCOMPARE(QString::fromStdString(text).count(
+                             QRegularExpression("^f ", QRegularExpression::MultilineOption)),
+                         3042);
             }
             QVERIFY(text.size() >= kAtLeast);
         } else {
@@ -227,13 +239,15 @@ private Q_SLOTS:
         if (isCommandLine(w)) {
             const auto r = test::runCliInChild(commandLine(target, w), limits);
             QVERIFY2(r.exitCode == 2, qPrintable(QString::number(r.exitCode) + ": " + r.err));
-            QVERIFY2(r.err.contains(QString::fromStdString("cannot write " + target.file.string())) &&
+            QVERIFY2(r.err.contains(QString::fromStdString("cannot write " +
+                                                           target.file.string())) &&
                          r.err.contains("File too large"),
                      qPrintable(r.err));
         } else {
             QVERIFY(contentOf(w).size() >= kAtLeast);
-            const auto child = test::runInChild(
-                limits, [&] { return expectFailedWrite(w, target.file, "File too large"); });
+            const auto child = test::runInChild(limits, [&] {
+                return expectFailedWrite(w, target.file, "File too large");
+            });
             QVERIFY2(child.exited && child.report.empty(), child.report.c_str());
         }
         QCOMPARE(readFile(target.file), std::string(kOldContent));
@@ -253,12 +267,14 @@ private Q_SLOTS:
         if (isCommandLine(w)) {
             const auto r = test::runCliInChild(commandLine(target, w), limits);
             QVERIFY2(r.exitCode == 2, qPrintable(QString::number(r.exitCode) + ": " + r.err));
-            QVERIFY2(r.err.contains(QString::fromStdString("cannot write " + target.file.string())) &&
+            QVERIFY2(r.err.contains(QString::fromStdString("cannot write " +
+                                                           target.file.string())) &&
                          r.err.contains("Permission denied"),
                      qPrintable(r.err));
         } else {
-            const auto child = test::runInChild(
-                limits, [&] { return expectFailedWrite(w, target.file, "Permission denied"); });
+            const auto child = test::runInChild(limits, [&] {
+                return expectFailedWrite(w, target.file, "Permission denied");
+            });
             QVERIFY2(child.exited && child.report.empty(), child.report.c_str());
         }
         ::chmod(target.folder.c_str(), 0755);

@@ -100,8 +100,8 @@ private slots:
         cloth.springs.add(0, 3, 2, 10, 0, SpringKind::Structural);  // 3 m long, rest 2 m
         cloth.springs.add(1, 2, 2, 10, 0, SpringKind::Structural);  // 1 m long, rest 2 m
         cloth.springs.add(0, 2, 2, 10, 0, SpringKind::Structural);  // 2 m long, rest 2 m
-        QCOMPARE(cloth.strain(0), Real(0.5));    // 3 / 2 - 1
-        QCOMPARE(cloth.strain(1), Real(-0.5));   // 1 / 2 - 1
+        QCOMPARE(cloth.strain(0), Real(0.5));                       // 3 / 2 - 1
+        QCOMPARE(cloth.strain(1), Real(-0.5));                      // 1 / 2 - 1
         QCOMPARE(cloth.strain(2), Real(0));
         // Strain follows the current positions, not the rest positions.
         cloth.x[3] = Vec3(0, 4, 0);
@@ -127,8 +127,8 @@ private slots:
         cloth.addParticle(Vec3(0, 2, 0), 1);  // 3
         cloth.addParticle(Vec3(0, 0, 2), 1);  // 4
         cloth.addParticle(Vec3(9, 9, 9), 1);  // 5
-        cloth.triangles.add(0, 1, 2);  // (1,0,0) x (0,1,0) = +z, area 1/2
-        cloth.triangles.add(0, 3, 4);  // (0,2,0) x (0,0,2) = (4,0,0), area 2
+        cloth.triangles.add(0, 1, 2);         // (1,0,0) x (0,1,0) = +z, area 1/2
+        cloth.triangles.add(0, 3, 4);         // (0,2,0) x (0,0,2) = (4,0,0), area 2
         const auto normals = vertexNormals(cloth);
         const Vec3 expected = Vec3(4, 0, 1) / std::sqrt(Real(17));
         QVERIFY((normals[0] - expected).norm() < 1e-6f);

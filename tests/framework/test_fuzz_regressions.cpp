@@ -55,8 +55,8 @@ class TestFuzzRegressions : public QObject {
 private slots:
     // The path is not vacuous: a scene of scenes/ loads and steps, a broken one is refused.
     void theScenePathLoadsAndRefuses() {
-        const std::string good = readAll(QString::fromStdString(test::scenePath("wind.yaml")))
-                                     .toStdString();
+        const std::string good =
+            readAll(QString::fromStdString(test::scenePath("wind.yaml"))).toStdString();
         QVERIFY(!good.empty());
         const InputResult loaded = runSceneInput(good, test::plugins(), test::dataPath(""));
         QCOMPARE(inputOutcomeName(loaded.outcome), "loaded");
@@ -69,18 +69,16 @@ private slots:
 
     // A grid past the fuzz budget is not built: 300 x 300 = 90000 > 65536 particles.
     void aGridPastTheBudgetIsSkipped() {
-        const std::string text =
-            "weft: 1\ncloth: {grid: {rows: 300, cols: 300}}\n"
-            "integrator: {type: semi_implicit_euler, dt: 0.001}\n";
+        const std::string text = "weft: 1\ncloth: {grid: {rows: 300, cols: 300}}\n"
+                                 "integrator: {type: semi_implicit_euler, dt: 0.001}\n";
         const InputResult result = runSceneInput(text, test::plugins(), test::dataPath(""));
         QCOMPARE(inputOutcomeName(result.outcome), "skipped");
     }
 
     // A mesh named outside the test data folder is never read.
     void aMeshOutsideTheDataFolderIsSkipped() {
-        const std::string text =
-            "weft: 1\ncloth: {mesh: ../../scenes/default.yaml}\n"
-            "integrator: {type: semi_implicit_euler, dt: 0.001}\n";
+        const std::string text = "weft: 1\ncloth: {mesh: ../../scenes/default.yaml}\n"
+                                 "integrator: {type: semi_implicit_euler, dt: 0.001}\n";
         const InputResult result = runSceneInput(text, test::plugins(), test::dataPath(""));
         QCOMPARE(inputOutcomeName(result.outcome), "skipped");
     }

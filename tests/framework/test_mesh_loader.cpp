@@ -5,8 +5,8 @@
 
 #include <weft/ClothBuilder.h>
 
-#include <QTemporaryDir>
 #include <Eigen/Geometry>
+#include <QTemporaryDir>
 #include <QtTest>
 #include <cmath>
 #include <fstream>
@@ -225,9 +225,8 @@ private slots:
         // same position: the second has no area and its lone corner (5, 5, 0) is no particle.
         QTemporaryDir dir;
         const QString file = dir.filePath("degenerate.obj");
-        writeText(file,
-                  "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 0\nv 5 5 0\n"
-                  "f 1 2 3\nf 2 4 5\n");
+        writeText(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 5 5 0\nv 5 5 0\n"
+                        "f 1 2 3\nf 2 4 5\n");
         const Cloth cloth = loadMeshGeometry(file.toStdString());
         QCOMPARE(cloth.particleCount(), std::size_t(3));
         QCOMPARE(cloth.triangles.size(), std::size_t(1));
@@ -239,15 +238,14 @@ private slots:
         // 4 particles with 5 edges (4 sides + diagonal) and one shear spring.
         QTemporaryDir dir;
         const QString file = dir.filePath("square.stl");
-        writeText(file,
-                  "solid square\n"
-                  " facet normal 0 0 1\n  outer loop\n"
-                  "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 1 1 0\n"
-                  "  endloop\n endfacet\n"
-                  " facet normal 0 0 1\n  outer loop\n"
-                  "   vertex 0 0 0\n   vertex 1 1 0\n   vertex 0 1 0\n"
-                  "  endloop\n endfacet\n"
-                  "endsolid square\n");
+        writeText(file, "solid square\n"
+                        " facet normal 0 0 1\n  outer loop\n"
+                        "   vertex 0 0 0\n   vertex 1 0 0\n   vertex 1 1 0\n"
+                        "  endloop\n endfacet\n"
+                        " facet normal 0 0 1\n  outer loop\n"
+                        "   vertex 0 0 0\n   vertex 1 1 0\n   vertex 0 1 0\n"
+                        "  endloop\n endfacet\n"
+                        "endsolid square\n");
         Cloth cloth = loadMeshGeometry(file.toStdString());
         QCOMPARE(cloth.particleCount(), std::size_t(4));
         QCOMPARE(cloth.triangles.size(), std::size_t(2));

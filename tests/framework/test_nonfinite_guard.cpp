@@ -39,7 +39,8 @@ public:
     }
     void step(const StepContext& context, Cloth& cloth) override {
         context.computeForces(cloth);
-        if (context.step == atStep_) cloth.v[std::size_t(particle_)].y() = std::numeric_limits<Real>::quiet_NaN();
+        if (context.step == atStep_)
+            cloth.v[std::size_t(particle_)].y() = std::numeric_limits<Real>::quiet_NaN();
     }
 
 private:
@@ -184,10 +185,12 @@ private Q_SLOTS:
         QCOMPARE(head.captured(1).toLongLong(), qlonglong(simulation.steps()));
         QVERIFY2(std::abs(head.captured(2).toDouble() - 0.01 * double(simulation.steps())) < 1e-9,
                  qPrintable(message));
-        const auto who = QRegularExpression("(force springs|integrator explicit_euler|constraint pins)")
-                             .match(message);
+        const auto who =
+            QRegularExpression("(force springs|integrator explicit_euler|constraint pins)")
+                .match(message);
         QVERIFY2(who.hasMatch(), qPrintable(message));
-        const auto particle = QRegularExpression("particle (\\d+)[ =a-z-]*[:=] \\(([^)]*)\\)").match(message);
+        const auto particle =
+            QRegularExpression("particle (\\d+)[ =a-z-]*[:=] \\(([^)]*)\\)").match(message);
         QVERIFY2(particle.hasMatch(), qPrintable(message));
         QVERIFY(particle.captured(1).toInt() < 16);
         QVERIFY2(particle.captured(2).contains("inf") || particle.captured(2).contains("nan"),
@@ -234,24 +237,28 @@ private Q_SLOTS:
         QTest::addColumn<QString>("expected");
         const QString euler = "integrator: {type: semi_implicit_euler, dt: 0.001}\n";
         QTest::newRow("a force throws")
-            << euler + "forces:\n  - {type: fake_throwing_force, at_step: 3}\n" << 3
+            << euler + "forces:\n  - {type: fake_throwing_force, at_step: 3}\n"
+            << 3
             << "step 3 (t = 0.003 s): force fake_throwing_force threw in addForces: the fake "
                "widget jammed";
         QTest::newRow("an integrator throws")
-            << "integrator: {type: throwing_integrator}\n" << 1
-            << "step 1 (t = 0.001 s): integrator throwing_integrator threw in step: bad pivot";
+            << "integrator: {type: throwing_integrator}\n"
+            << 1 << "step 1 (t = 0.001 s): integrator throwing_integrator threw in step: bad pivot";
         QTest::newRow("a collider throws")
-            << euler + "colliders:\n  - {type: throwing_collider, name: wall}\n" << 1
+            << euler + "colliders:\n  - {type: throwing_collider, name: wall}\n"
+            << 1
             << "step 1 (t = 0.001 s): collider wall (throwing_collider) threw in resolve: lost "
                "its shape";
         QTest::newRow("a constraint throws an int")
-            << euler + "constraints:\n  - {type: int_throwing_constraint}\n" << 2
+            << euler + "constraints:\n  - {type: int_throwing_constraint}\n"
+            << 2
             << "step 2 (t = 0.002 s): constraint int_throwing_constraint threw in postStep: an "
                "exception that is not a std::exception";
         QTest::newRow("an event's action refuses")
             << euler + "constraints:\n  - {type: pins, vertices: [0]}\n"
                        "events:\n  - {at: 0.002, do: pins.pin, args: {vertex: 99}}\n"
-            << 2 << "step 2 (t = 0.002 s): the event at 0.002 s (pins.pin) failed: pins.pin: vertex 99";
+            << 2
+            << "step 2 (t = 0.002 s): the event at 0.002 s (pins.pin) failed: pins.pin: vertex 99";
     }
     void exceptionsInAStepBecomeSimulationErrors() {
         QFETCH(QString, scene);
@@ -277,13 +284,16 @@ private Q_SLOTS:
         QVERIFY(QFile::copy(QStringLiteral(WEFT_TEST_PLUGIN_DIR) + "/failing/weft_fake_failing.so",
                             dir.filePath("plugins/weft_fake_failing.so")));
         const QString frames = dir.filePath("frames"), stats = dir.filePath("stats.csv");
-        const auto r = test::runCli({"run", QString::fromStdString(test::dataPath("bad/plugin_nan_force.yaml")),
-                                     "--plugin-dir", dir.filePath("plugins"), "--steps", "100",
-                                     "--export", frames, "--every", "1", "--stats", stats, "--quiet"});
+        const auto r =
+            test::runCli({"run",
+                          QString::fromStdString(test::dataPath("bad/plugin_nan_force.yaml")),
+                          "--plugin-dir", dir.filePath("plugins"), "--steps", "100", "--export",
+                          frames, "--every", "1", "--stats", stats, "--quiet"});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains("simulation failed: step 4 (t = 0.004 s): force fake_nan_force made "
-                                "the force on particle 5 non-finite"),
-                 qPrintable(r.err));
+        QVERIFY2(
+            r.err.contains("simulation failed: step 4 (t = 0.004 s): force fake_nan_force made "
+                           "the force on particle 5 non-finite"),
+            qPrintable(r.err));
         const QStringList written = QDir(frames).entryList(QDir::Files, QDir::Name);
         QCOMPARE(written, (QStringList{"frame_00000.obj", "frame_00001.obj", "frame_00002.obj",
                                        "frame_00003.obj", "frame_00004.obj"}));
@@ -294,7 +304,8 @@ private Q_SLOTS:
                 bool number = false;
                 const double value = token.toDouble(&number);
                 const QString lower = token.toLower();
-                if ((number && !std::isfinite(value)) || lower.contains("nan") || lower.contains("inf")) {
+                if ((number && !std::isfinite(value)) || lower.contains("nan") ||
+                    lower.contains("inf")) {
                     *bad = token;
                     return false;
                 }

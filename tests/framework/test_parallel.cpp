@@ -35,8 +35,12 @@ private slots:
                             parts.emplace_back(begin, end);
                         },
                         grain);
-                    const QString what = QString("count %1, grain %2, threads %3").arg(count).arg(grain).arg(threads);
-                    QVERIFY2(std::all_of(visits.begin(), visits.end(), [](int v) { return v == 1; }),
+                    const QString what = QString("count %1, grain %2, threads %3")
+                                             .arg(count)
+                                             .arg(grain)
+                                             .arg(threads);
+                    QVERIFY2(std::all_of(visits.begin(), visits.end(),
+                                         [](int v) { return v == 1; }),
                              qPrintable(what));
                     QCOMPARE(int(parts.size()), partCount(threads, count, grain));
                     for (const auto& [begin, end] : parts) {
@@ -80,7 +84,8 @@ private slots:
                     return;
                 }
                 const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-                while (!secondStarted && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+                while (!secondStarted && std::chrono::steady_clock::now() < until)
+                    std::this_thread::yield();
             });
             QVERIFY(secondStarted);
             QCOMPARE(ids[0], std::this_thread::get_id());
@@ -93,10 +98,11 @@ private slots:
     // the pool works afterwards.
     void exceptionsReachTheCaller() {
         std::atomic<int> finished{0};
-        QVERIFY_THROWS_EXCEPTION(std::runtime_error, parallelFor(2, 2, [&](std::size_t begin, std::size_t) {
-            if (begin == 1) throw std::runtime_error("part 1 failed");
-            ++finished;
-        }));
+        QVERIFY_THROWS_EXCEPTION(std::runtime_error,
+                                 parallelFor(2, 2, [&](std::size_t begin, std::size_t) {
+                                     if (begin == 1) throw std::runtime_error("part 1 failed");
+                                     ++finished;
+                                 }));
         QCOMPARE(finished.load(), 1);
         std::vector<int> visits(100, 0);
         parallelFor(2, visits.size(), [&](std::size_t b, std::size_t e) {

@@ -28,7 +28,11 @@ struct Owner {
         params.setOwner("spring");
         params.boolean("flag", flag, true).help("A switch.");
         params.integer("count", count, 3).range(1, 10);
-        params.real("stiffness", stiffness, 1000).min(0).unit("N/m").group("Material").help("Hooke's k.");
+        params.real("stiffness", stiffness, 1000)
+            .min(0)
+            .unit("N/m")
+            .group("Material")
+            .help("Hooke's k.");
         params.vec3("direction", direction, Vec3d(0, -1, 0)).unit("m/s^2");
         params.string("label", label, "cloth");
         params.file("texture", texture, "").filter("Images (*.png)");
@@ -59,7 +63,8 @@ private slots:
         QCOMPARE(k->spec.group, std::string("Material"));
         QCOMPARE(*k->spec.min, 0.0);
         QVERIFY(!k->spec.max);
-        QCOMPARE(o.params.find("mode")->spec.choices, (std::vector<std::string>{"seed", "contact"}));
+        QCOMPARE(o.params.find("mode")->spec.choices,
+                 (std::vector<std::string>{"seed", "contact"}));
     }
 
     void typedSetWritesTheMember() {

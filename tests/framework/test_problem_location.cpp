@@ -29,24 +29,20 @@ public:
                              {"nothing", "fields", "prefixed", "bare", "foreign", "other"},
                              Throws::Nothing);
         params().real("limit", limit_, 1.0);
-        addAction(Action{
-            "nudge", "Does nothing.", {kickSpec()}, [](ActionContext&, const ActionArgs&) {}});
+        addAction(Action{"nudge",
+                         "Does nothing.",
+                         {kickSpec()},
+                         [](ActionContext&, const ActionArgs&) {}});
     }
     void project(const StepContext&, Cloth&) override {}
     void attach(Cloth&) override {
         switch (throws_) {
-        case Throws::Nothing:
-            return;
-        case Throws::Fields:
-            throw ParameterError("", "limit", "is too small for this cloth");
-        case Throws::Prefixed:
-            throw ParameterError(name() + ".limit: is too small for this cloth");
-        case Throws::Bare:
-            throw ParameterError("is too small for this cloth");
-        case Throws::Foreign:
-            throw ParameterError("somebody", "else", "is to blame");
-        case Throws::Other:
-            throw std::runtime_error("out of luck");
+        case Throws::Nothing: return;
+        case Throws::Fields: throw ParameterError("", "limit", "is too small for this cloth");
+        case Throws::Prefixed: throw ParameterError(name() + ".limit: is too small for this cloth");
+        case Throws::Bare: throw ParameterError("is too small for this cloth");
+        case Throws::Foreign: throw ParameterError("somebody", "else", "is to blame");
+        case Throws::Other: throw std::runtime_error("out of luck");
         }
     }
 
@@ -93,13 +89,12 @@ const Registry& registry() {
 // Line 5 holds the thrower, named at column 27; with `withLimit`, the value of `limit` is at
 // column 54 when `throws` is "fields".
 Scene throwerScene(const std::string& throws, bool withLimit) {
-    const std::string text =
-        "weft: 1\n"
-        "cloth: {grid: {rows: 2, cols: 2}}\n"
-        "integrator: {type: still}\n"
-        "constraints:\n"
-        "  - {type: thrower, name: t1, throws: " +
-        throws + (withLimit ? ", limit: 3" : "") + "}\n";
+    const std::string text = "weft: 1\n"
+                             "cloth: {grid: {rows: 2, cols: 2}}\n"
+                             "integrator: {type: still}\n"
+                             "constraints:\n"
+                             "  - {type: thrower, name: t1, throws: " +
+                             throws + (withLimit ? ", limit: 3" : "") + "}\n";
     return parseScene(text, "thrower.yaml", registry());
 }
 
@@ -119,8 +114,10 @@ QString located(const Diagnostic& d) { return QString::fromStdString(d.toString(
 Scene placedScene() {
     Scene scene;
     scene.file = "placed.yaml";
-    scene.sourceLocations = {
-        {"cloth", {2, 1}}, {"cloth.mesh", {3, 9}}, {"pins", {8, 22}}, {"pins.vertices", {8, 40}}};
+    scene.sourceLocations = {{"cloth", {2, 1}},
+                             {"cloth.mesh", {3, 9}},
+                             {"pins", {8, 22}},
+                             {"pins.vertices", {8, 40}}};
     return scene;
 }
 
@@ -220,16 +217,16 @@ private slots:
         // The message is not read: one that starts like a key still goes to the fallback.
         QCOMPARE(located(locateProblem(scene, ParameterError("pins.vertices: bad"))),
                  QString("placed.yaml:2:1: pins.vertices: bad"));
-        QCOMPARE(
-            located(locateProblem(scene, std::runtime_error("pins.vertices: bad"), "cloth.mesh")),
-            QString("placed.yaml:3:9: pins.vertices: bad"));
+        QCOMPARE(located(locateProblem(scene, std::runtime_error("pins.vertices: bad"),
+                                       "cloth.mesh")),
+                 QString("placed.yaml:3:9: pins.vertices: bad"));
     }
 
     void buildErrorsArePlacedByTheirKey() {
         const Scene scene = placedScene();
-        QCOMPARE(
-            located(locateProblem(scene, BuildError("cloth.mesh", "mesh file 'a.obj' is empty"))),
-            QString("placed.yaml:3:9: mesh file 'a.obj' is empty"));
+        QCOMPARE(located(locateProblem(scene,
+                                       BuildError("cloth.mesh", "mesh file 'a.obj' is empty"))),
+                 QString("placed.yaml:3:9: mesh file 'a.obj' is empty"));
         // A part the file does not hold: the cloth.
         QCOMPARE(located(locateProblem(scene, BuildError("cloth.grid", "cloth.grid: too big"),
                                        "cloth.mesh")),

@@ -131,7 +131,8 @@ private slots:
             registry.create("fake_wind");
             QFAIL("no error");
         } catch (const UnknownTypeError& e) {
-            QVERIFY2(contains(e.what(), "fake_force") && contains(e.what(), "fake_floor"), e.what());
+            QVERIFY2(contains(e.what(), "fake_force") && contains(e.what(), "fake_floor"),
+                     e.what());
         }
         try {
             registry.create("fake_floor", ComponentKind::Force);

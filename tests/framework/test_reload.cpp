@@ -122,9 +122,9 @@ private Q_SLOTS:
         // The same types declared again by the same file are no duplicates.
         const PluginReloadResult result = registry.reloadFile(plugin_);
         QVERIFY2(result.loaded(), result.message.c_str());
-        QCOMPARE(result.types, (std::vector<std::string>{"fake_reloadable_force",
-                                                         "fake_reloadable_holder",
-                                                         "fake_reloadable_marker"}));
+        QCOMPARE(result.types,
+                 (std::vector<std::string>{"fake_reloadable_force", "fake_reloadable_holder",
+                                           "fake_reloadable_marker"}));
         QVERIFY(result.removedTypes.empty());
         QCOMPARE(registry.components().size(), std::size_t(3));
     }
@@ -206,7 +206,10 @@ private Q_SLOTS:
             QVERIFY(QDir(temporary.path()).isEmpty());
             QCOMPARE(pushOf(*registry.create("fake_reloadable_force")), Vec3(0, 2, 0));
         }
-        if (saved.isNull()) qunsetenv("TMPDIR"); else qputenv("TMPDIR", saved);
+        if (saved.isNull())
+            qunsetenv("TMPDIR");
+        else
+            qputenv("TMPDIR", saved);
     }
 
     void aComponentCarriesItsValuesOverAndListsWhatDidNot() {

@@ -65,10 +65,9 @@ std::string listing(const std::vector<Diagnostic>& diagnostics) {
 const std::string kIntegrator = "integrator: {type: semi_implicit_euler}\n";
 
 // Lines 1-3 of most error cases: a sound scene to which each case adds one mistake.
-const std::string kHead =
-    "weft: 1\n"
-    "cloth: {grid: {rows: 4, cols: 4}}\n"
-    "integrator: {type: semi_implicit_euler}\n";
+const std::string kHead = "weft: 1\n"
+                          "cloth: {grid: {rows: 4, cols: 4}}\n"
+                          "integrator: {type: semi_implicit_euler}\n";
 
 // The same scene: the same cloth description, components (type, name, enabled, every
 // parameter value exactly) and events.
@@ -259,9 +258,8 @@ private slots:
         QVERIFY(!partial.bend.enabled);
 
         // With a list, only the classes named are generated.
-        const ClothSpec listed = cloth(
-            "{grid: {rows: 3, cols: 3}, springs: {shear: {damping: 2}, "
-            "list: [[0, 1, 10, 0.5], [1, 2, 20, 0.25, 0.3]]}}");
+        const ClothSpec listed = cloth("{grid: {rows: 3, cols: 3}, springs: {shear: {damping: 2}, "
+                                       "list: [[0, 1, 10, 0.5], [1, 2, 20, 0.25, 0.3]]}}");
         QVERIFY(!listed.structural.enabled);
         QVERIFY(!listed.bend.enabled);
         QVERIFY(listed.shear.enabled);
@@ -307,19 +305,18 @@ private slots:
     // test_force declares one parameter of every type; each YAML form converts to its value.
     void everyParameterTypeConverts() {
         const auto registry = makeRegistry();
-        const Scene scene = parseScene(kHead +
-                                           "forces:\n"
-                                           "  - type: test_force\n"
-                                           "    name: probe\n"
-                                           "    enabled: false\n"
-                                           "    flag: true\n"
-                                           "    count: 7\n"
-                                           "    strength: 2.5e1\n"
-                                           "    direction: [1, -2.5, .5]\n"
-                                           "    mode: gusty\n"
-                                           "    label: hello world\n"
-                                           "    data_file: \"data/x 1.txt\"\n"
-                                           "    indices: [4, 5, 6]\n",
+        const Scene scene = parseScene(kHead + "forces:\n"
+                                               "  - type: test_force\n"
+                                               "    name: probe\n"
+                                               "    enabled: false\n"
+                                               "    flag: true\n"
+                                               "    count: 7\n"
+                                               "    strength: 2.5e1\n"
+                                               "    direction: [1, -2.5, .5]\n"
+                                               "    mode: gusty\n"
+                                               "    label: hello world\n"
+                                               "    data_file: \"data/x 1.txt\"\n"
+                                               "    indices: [4, 5, 6]\n",
                                        "types.yaml", *registry);
         QCOMPARE(scene.forces.size(), std::size_t(1));
         const Component& probe = *scene.forces[0];
@@ -340,13 +337,13 @@ private slots:
     // real 2.0 that `kick`'s `amount` declares. "integrator" names the integrator.
     void eventArgumentsTakeTheActionsTypes() {
         const auto registry = makeRegistry();
-        const Scene scene = parseScene(
-            "weft: 1\ncloth: {grid: {}}\nintegrator: {type: test_integrator}\n"
-            "constraints:\n  - {type: test_constraint, name: holder}\n"
-            "events:\n"
-            "  - {at: 0.5, do: holder.kick, args: {amount: 2}}\n"
-            "  - {at: 0, do: integrator.kick}\n",
-            "events.yaml", *registry);
+        const Scene scene =
+            parseScene("weft: 1\ncloth: {grid: {}}\nintegrator: {type: test_integrator}\n"
+                       "constraints:\n  - {type: test_constraint, name: holder}\n"
+                       "events:\n"
+                       "  - {at: 0.5, do: holder.kick, args: {amount: 2}}\n"
+                       "  - {at: 0, do: integrator.kick}\n",
+                       "events.yaml", *registry);
         QCOMPARE(scene.events.size(), std::size_t(2));
         QCOMPARE(scene.events[0].at, 0.5);
         QCOMPARE(scene.events[0].component, std::string("holder"));
@@ -474,14 +471,12 @@ private slots:
             "expected COMPONENT.ACTION");
         // "  - {at: 1, do: test_constraint.kick, args: {amount: 20}}": '20' at column 54.
         row("event argument out of range",
-            kHead +
-                "constraints:\n  - {type: test_constraint}\nevents:\n"
-                "  - {at: 1, do: test_constraint.kick, args: {amount: 20}}\n",
+            kHead + "constraints:\n  - {type: test_constraint}\nevents:\n"
+                    "  - {at: 1, do: test_constraint.kick, args: {amount: 20}}\n",
             7, 54, "test_constraint.kick.amount: value 20 is out of range: [0, 10]");
         row("event argument unknown",
-            kHead +
-                "constraints:\n  - {type: test_constraint}\nevents:\n"
-                "  - {at: 1, do: test_constraint.kick, args: {force: 2}}\n",
+            kHead + "constraints:\n  - {type: test_constraint}\nevents:\n"
+                    "  - {at: 1, do: test_constraint.kick, args: {force: 2}}\n",
             7, 46, "test_constraint.kick has no argument 'force'; its arguments are amount");
         row("forces not a list", kHead + "forces: {type: gravity}\n", 4, 9,
             "forces: expected a list");
@@ -574,9 +569,9 @@ private slots:
             QFAIL("loaded");
         } catch (const SceneError& e) {
             QCOMPARE(e.diagnostics().size(), std::size_t(1));
-            QCOMPARE(
-                e.diagnostics()[0].toString().rfind((folder / "bad.yaml").string() + ":3:20: ", 0),
-                std::size_t(0));
+            QCOMPARE(e.diagnostics()[0].toString().rfind((folder / "bad.yaml").string() + ":3:20: ",
+                                                         0),
+                     std::size_t(0));
         }
     }
 

@@ -98,8 +98,8 @@ class TestStepOrder : public QObject {
 private slots:
     // Three substeps: constraints then colliders after each, three times.
     void theSimulationRunsConstraintsThenCollidersAfterEachSubstep() {
-        const std::vector<std::string> expected{"project", "resolve", "project", "resolve",
-                                                "project", "resolve"};
+        const std::vector<std::string> expected{"project", "resolve", "project",
+                                                "resolve", "project", "resolve"};
         QCOMPARE(callsOfOneStep("{type: semi_implicit_euler, dt: 0.003, substeps: 3}"), expected);
     }
 

@@ -34,11 +34,16 @@ Scene drapeScene(const std::string& integrator) {
     scene.cloth.shear = {true, 500, 0.05};
     scene.cloth.bend = {true, 50, 0.01};
     scene.integrator =
-        std::dynamic_pointer_cast<Integrator>(test::plugins().create(integrator, ComponentKind::Integrator));
+        std::dynamic_pointer_cast<Integrator>(test::plugins().create(integrator,
+                                                                     ComponentKind::Integrator));
     scene.integrator->params().set("dt", kDt);
-    scene.forces.push_back(std::dynamic_pointer_cast<Force>(test::plugins().create("springs", ComponentKind::Force)));
-    scene.forces.push_back(std::dynamic_pointer_cast<Force>(test::plugins().create("gravity", ComponentKind::Force)));
-    auto pins = std::dynamic_pointer_cast<Constraint>(test::plugins().create("pins", ComponentKind::Constraint));
+    scene.forces.push_back(
+        std::dynamic_pointer_cast<Force>(test::plugins().create("springs", ComponentKind::Force)));
+    scene.forces.push_back(
+        std::dynamic_pointer_cast<Force>(test::plugins().create("gravity", ComponentKind::Force)));
+    auto pins =
+        std::dynamic_pointer_cast<Constraint>(test::plugins().create("pins",
+                                                                     ComponentKind::Constraint));
     pins->params().set("vertices", IntList{0, kSize - 1});
     scene.constraints.push_back(pins);
     return scene;
@@ -83,8 +88,10 @@ private slots:
         QVERIFY2(moved > 5e-5, qPrintable(QString("largest displacement %1 m").arg(moved)));
         for (int threads : {2, 3}) {
             const Cloth other = run(type, threads);
-            QVERIFY2(sameBytes(one.x, other.x), qPrintable(QString("positions, %1 threads").arg(threads)));
-            QVERIFY2(sameBytes(one.v, other.v), qPrintable(QString("velocities, %1 threads").arg(threads)));
+            QVERIFY2(sameBytes(one.x, other.x),
+                     qPrintable(QString("positions, %1 threads").arg(threads)));
+            QVERIFY2(sameBytes(one.v, other.v),
+                     qPrintable(QString("velocities, %1 threads").arg(threads)));
         }
     }
 };

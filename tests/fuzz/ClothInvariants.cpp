@@ -25,8 +25,8 @@ std::string clothInvariantProblem(const Cloth& cloth) {
     const SpringArrays& s = cloth.springs;
     for (std::size_t k = 0; k < s.size(); ++k) {
         if (s.i[k] == s.j[k] || !(s.restLength[k] > 0) || !std::isfinite(s.restLength[k]) ||
-            !std::isfinite(s.stiffness[k]) || s.stiffness[k] < 0 ||
-            !std::isfinite(s.damping[k]) || s.damping[k] < 0) {
+            !std::isfinite(s.stiffness[k]) || s.stiffness[k] < 0 || !std::isfinite(s.damping[k]) ||
+            s.damping[k] < 0) {
             out << "spring " << k << " (" << s.i[k] << ", " << s.j[k] << ") has rest length "
                 << s.restLength[k] << ", stiffness " << s.stiffness[k] << ", damping "
                 << s.damping[k];

@@ -52,7 +52,8 @@ private slots:
             if (collider->params().getString("response") != "contact") continue;
             for (const Vec3& p : simulation.cloth().x)
                 QVERIFY2(collider->signedDistance(p) > -1e-3,
-                         qPrintable(QString("%1 inside %2").arg(collider->signedDistance(p))
+                         qPrintable(QString("%1 inside %2")
+                                        .arg(collider->signedDistance(p))
                                         .arg(QString::fromStdString(collider->name()))));
         }
     }
@@ -63,7 +64,8 @@ private slots:
         const QString text = QString::fromUtf8(readme.readAll());
         const QDir dir(QString::fromStdString(test::scenePath("")));
         for (const QString& name : dir.entryList({"*.yaml"}, QDir::Files))
-            QVERIFY2(text.contains("`" + name + "`"), qPrintable(name + " has no line in scenes/README.md"));
+            QVERIFY2(text.contains("`" + name + "`"),
+                     qPrintable(name + " has no line in scenes/README.md"));
     }
 };
 

@@ -119,8 +119,8 @@ class TestSdk : public QObject {
         return env;
     }
 
-    Result run(const QString& program, const QStringList& arguments,
-               const QProcessEnvironment& env, int timeoutMs = 300000) const {
+    Result run(const QString& program, const QStringList& arguments, const QProcessEnvironment& env,
+               int timeoutMs = 300000) const {
         QElapsedTimer timer;
         timer.start();
         QProcess process;
@@ -268,9 +268,8 @@ private slots:
             const Result r = run(readelf, {"-d", prefix_ + "/" + checks[k]});
             QVERIFY2(r.exitCode == 0, describe("readelf", r));
             const auto match =
-                    QRegularExpression(
-                            "\\((?:RUNPATH|RPATH)\\)\\s+Library r\\w*path: \\[([^]]*)\\]")
-                            .match(r.out);
+                QRegularExpression("\\((?:RUNPATH|RPATH)\\)\\s+Library r\\w*path: \\[([^]]*)\\]")
+                    .match(r.out);
             QVERIFY2(match.hasMatch(), qPrintable(checks[k] + " has no run path:\n" + r.out));
             const QStringList entries = match.captured(1).split(':');
             QVERIFY2(entries.contains(checks[k + 1]),
@@ -424,7 +423,7 @@ private slots:
         const QString source = folder + "/demo";
         const QString build = source + "/build";
         const QByteArray failed =
-                configureAndBuild(source, build, qPrintable("new-plugin " + kind));
+            configureAndBuild(source, build, qPrintable("new-plugin " + kind));
         QVERIFY2(failed.isEmpty(), failed.constData());
         const QByteArray testFailed = runTests(build, qPrintable("new-plugin " + kind));
         QVERIFY2(testFailed.isEmpty(), testFailed.constData());
@@ -443,13 +442,13 @@ private slots:
 
         // Another compiler version: the package warns at configure time that Weft would
         // refuse the plugins.
-        const Result other = run(
-                cmake_, {"-S", source, "-B", work_.filePath("faulty-other-compiler"), "-G", "Ninja",
+        const Result other =
+            run(cmake_, {"-S", source, "-B", work_.filePath("faulty-other-compiler"), "-G", "Ninja",
                          "-DCMAKE_PREFIX_PATH=" + prefix_, "-DCMAKE_CXX_COMPILER=" + compiler_,
                          "-DFAULTY_PRETEND_COMPILER_VERSION=99.1"});
         QVERIFY2(other.exitCode == 0, describe("configuring as another compiler", other));
         QVERIFY2(other.err.contains("Weft will refuse its plugins (build key mismatch)") &&
-                         other.err.contains("99.1"),
+                     other.err.contains("99.1"),
                  qPrintable(other.err));
 
         // Both build keys: the plugin's (another version, the same compiler) and this Weft's.

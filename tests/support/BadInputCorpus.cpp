@@ -63,8 +63,8 @@ const std::vector<BadInputCase>& badInputCases() {
 bool fillPluginFolder(const BadInputCase& badCase, const QString& folder, QString* error) {
     int order = 0;
     auto copy = [&](const QString& from) {
-        const QString to =
-            folder + "/" + QString("%1_").arg(order++, 2, 10, QChar('0')) + QFileInfo(from).fileName();
+        const QString to = folder + "/" + QString("%1_").arg(order++, 2, 10, QChar('0')) +
+                           QFileInfo(from).fileName();
         if (QFile::copy(from, to)) return true;
         if (error) *error = "cannot copy " + from + " to " + to;
         return false;
@@ -74,7 +74,8 @@ bool fillPluginFolder(const BadInputCase& badCase, const QString& folder, QStrin
         // The registry tests' plugins sit in the folder itself, the others in subfolders.
         QString found;
         for (const QString& place : {built, built + "/failing"})
-            if (QFileInfo::exists(place + "/weft_" + plugin + ".so")) found = place + "/weft_" + plugin + ".so";
+            if (QFileInfo::exists(place + "/weft_" + plugin + ".so"))
+                found = place + "/weft_" + plugin + ".so";
         if (found.isEmpty()) {
             if (error) *error = "no test plugin " + plugin + " in " + built;
             return false;

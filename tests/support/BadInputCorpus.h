@@ -16,11 +16,11 @@
 namespace weft::test {
 
 struct BadInputCase {
-    QString name;        // the file name without .yaml
-    QString file;        // absolute path of the scene
+    QString name;         // the file name without .yaml
+    QString file;         // absolute path of the scene
     QString description;  // the first comment line
     QStringList expect;
-    int line = 0;        // 0: no line applies
+    int line = 0;  // 0: no line applies
     QString outcome = "refused";
     QStringList plugins;
     QStringList pluginFiles;

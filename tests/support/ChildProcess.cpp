@@ -30,7 +30,8 @@ std::string applyLimits(const ChildLimits& limits) {
     if (limits.unprivileged && ::geteuid() == 0) {
         if (::setgroups(0, nullptr) != 0 || ::setgid(kNobody) != 0 || ::setuid(kNobody) != 0)
             return std::string("dropping to uid 65534: ") + std::strerror(errno);
-        if (::geteuid() != kNobody || ::getegid() != kNobody) return "still privileged after setuid";
+        if (::geteuid() != kNobody || ::getegid() != kNobody)
+            return "still privileged after setuid";
     }
     return {};
 }

@@ -24,10 +24,10 @@ struct ChildLimits {
 };
 
 struct ChildResult {
-    bool exited = false;   // ended by _exit/exit, not by a signal
+    bool exited = false;  // ended by _exit/exit, not by a signal
     int exitCode = -1;
-    std::string report;    // what the body returned: empty when everything held
-    long maxRssKb = 0;     // the child's peak resident memory
+    std::string report;  // what the body returned: empty when everything held
+    long maxRssKb = 0;   // the child's peak resident memory
 };
 
 // Forks; the child applies the limits and runs body, which returns an empty string when every

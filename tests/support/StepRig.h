@@ -21,7 +21,8 @@ struct StepRig {
     std::int64_t steps = 0;
 
     std::shared_ptr<Force> addForce(const std::string& type) {
-        auto force = std::dynamic_pointer_cast<Force>(test::plugins().create(type, ComponentKind::Force));
+        auto force =
+            std::dynamic_pointer_cast<Force>(test::plugins().create(type, ComponentKind::Force));
         forces.push_back(force);
         return force;
     }

@@ -4,9 +4,13 @@
 
 namespace weft::test {
 
-std::string dataPath(const std::string& name) { return std::string(WEFT_TEST_DATA_DIR) + "/" + name; }
+std::string dataPath(const std::string& name) {
+    return std::string(WEFT_TEST_DATA_DIR) + "/" + name;
+}
 
-std::string scenePath(const std::string& name) { return std::string(WEFT_SOURCE_DIR) + "/scenes/" + name; }
+std::string scenePath(const std::string& name) {
+    return std::string(WEFT_SOURCE_DIR) + "/scenes/" + name;
+}
 
 std::unique_ptr<Registry> standardRegistry() {
     auto registry = std::make_unique<Registry>();

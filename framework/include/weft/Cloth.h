@@ -93,7 +93,10 @@ struct Cloth {
     void clearForces();  // force = 0 and acceleration = 0
 
     bool isPinned(Index p) const { return invMass[p] == Real(0); }
-    void pin(Index p) { invMass[p] = 0; v[p].setZero(); }
+    void pin(Index p) {
+        invMass[p] = 0;
+        v[p].setZero();
+    }
     void unpin(Index p) { invMass[p] = mass[p] > 0 ? Real(1) / mass[p] : Real(0); }
 
     // Removes spring s, counting it as torn.

@@ -25,7 +25,7 @@ struct GridSpec {
 inline Index gridIndex(const GridSpec& grid, int row, int col) { return row * grid.cols + col; }
 
 struct SpringClassSpec {
-    bool enabled = true;  // false: no springs of this class are generated
+    bool enabled = true;   // false: no springs of this class are generated
     double stiffness = 0;  // N/m
     double damping = 0;    // N s/m
 };

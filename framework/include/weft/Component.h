@@ -18,8 +18,8 @@ struct Cloth;
 
 enum class ComponentKind { Force, Integrator, Collider, Constraint };
 
-const char* componentKindName(ComponentKind kind);            // "force", ...
-const char* componentKindListKey(ComponentKind kind);         // "forces", ..., "integrator"
+const char* componentKindName(ComponentKind kind);     // "force", ...
+const char* componentKindListKey(ComponentKind kind);  // "forces", ..., "integrator"
 
 // Arguments given to an action, by name; missing ones take the declared default.
 using ActionArgs = std::map<std::string, ParamValue>;

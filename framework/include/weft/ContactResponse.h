@@ -14,9 +14,9 @@ struct ContactResponse {
     // Seed is the old name of Stop, kept for the plugins written against it.
     enum class Kind { Stop, Contact, Seed = Stop };
     Kind kind = Kind::Stop;
-    double mu = 0.3;           // Coulomb friction coefficient
-    double restitution = 0;    // fraction of the approaching normal speed given back
-    double thickness = 0;      // m, distance from the surface at which particles are held
+    double mu = 0.3;         // Coulomb friction coefficient
+    double restitution = 0;  // fraction of the approaching normal speed given back
+    double thickness = 0;    // m, distance from the surface at which particles are held
 
     // Declares response, mu, restitution and thickness in group "Response". stopHelp says
     // what `stop` does for this collider. `response: seed`, the old name of `stop`, still

@@ -10,6 +10,7 @@ namespace weft {
 
 std::string clothToObj(const Cloth& cloth, const std::string& comment = {});
 // Atomic write (see AtomicFile.h); throws std::runtime_error naming the file.
-void writeObj(const std::filesystem::path& file, const Cloth& cloth, const std::string& comment = {});
+void writeObj(const std::filesystem::path& file, const Cloth& cloth,
+              const std::string& comment = {});
 
 }  // namespace weft

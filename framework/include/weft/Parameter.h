@@ -57,12 +57,12 @@ struct ParamSpec {
     std::string name;
     ParamType type = ParamType::Real;
     ParamValue defaultValue = 0.0;
-    std::optional<double> min, max;     // Int, Real (and each IntList element)
-    std::string unit;                   // "s", "N/m", "kg", ...
-    std::string group;                  // panel section
-    std::string help;                   // one sentence
-    std::vector<std::string> choices;   // Enum
-    std::string fileFilter;             // File: "Images (*.png *.jpg)"
+    std::optional<double> min, max;    // Int, Real (and each IntList element)
+    std::string unit;                  // "s", "N/m", "kg", ...
+    std::string group;                 // panel section
+    std::string help;                  // one sentence
+    std::vector<std::string> choices;  // Enum
+    std::string fileFilter;            // File: "Images (*.png *.jpg)"
 };
 
 // Checks a value against a spec (type, finiteness, range, choice) and converts it where the

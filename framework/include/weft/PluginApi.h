@@ -31,7 +31,7 @@ inline constexpr std::uint32_t kPluginAbiVersion = 3;
 using ComponentFactory = std::function<std::unique_ptr<Component>()>;
 
 struct ComponentInfo {
-    std::string type;         // snake_case, unique across all plugins
+    std::string type;  // snake_case, unique across all plugins
     ComponentKind kind = ComponentKind::Force;
     std::string description;  // one sentence
     ComponentFactory create;
@@ -69,16 +69,13 @@ inline constexpr const char* kPluginEntrySymbol = "weft_plugin_entry";
 }  // namespace weft
 
 // The build key of the translation unit that expands it (the plugin's own compiler).
-#define WEFT_BUILD_KEY_STRING                                                               \
+#define WEFT_BUILD_KEY_STRING \
     "weft " WEFT_VERSION_STRING "; " WEFT_COMPILER_STRING "; " WEFT_STDLIB_STRING
 
-#define WEFT_PLUGIN(pluginName, pluginVersion, pluginDescription, registerFunction)         \
-    extern "C" WEFT_PLUGIN_EXPORT const weft::PluginManifest* weft_plugin_entry() {        \
-        static const weft::PluginManifest manifest{weft::kPluginAbiVersion,                \
-                                                   WEFT_BUILD_KEY_STRING,                  \
-                                                   pluginName,                             \
-                                                   pluginVersion,                          \
-                                                   pluginDescription,                      \
-                                                   &(registerFunction)};                   \
-        return &manifest;                                                                  \
+#define WEFT_PLUGIN(pluginName, pluginVersion, pluginDescription, registerFunction) \
+    extern "C" WEFT_PLUGIN_EXPORT const weft::PluginManifest* weft_plugin_entry() { \
+        static const weft::PluginManifest manifest{                                 \
+            weft::kPluginAbiVersion, WEFT_BUILD_KEY_STRING, pluginName,             \
+            pluginVersion,           pluginDescription,     &(registerFunction)};   \
+        return &manifest;                                                           \
     }

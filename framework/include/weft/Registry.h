@@ -33,7 +33,7 @@ const char* pluginStatusName(PluginStatus status);  // "loaded", "not a plugin",
 struct PluginFileInfo {
     std::filesystem::path file;
     PluginStatus status = PluginStatus::LoadError;
-    std::string message;  // empty when loaded
+    std::string message;                     // empty when loaded
     std::string name, version, description;  // from the manifest, when it was read
     std::vector<std::string> types;          // types it registered
 };
@@ -41,10 +41,10 @@ struct PluginFileInfo {
 // What Registry::reloadFile() did. When the new build is refused, nothing of the registry
 // changed: the types keep coming from the build loaded before.
 struct PluginReloadResult {
-    std::filesystem::path file;       // as the registry names it (its originOf() value)
+    std::filesystem::path file;  // as the registry names it (its originOf() value)
     PluginStatus status = PluginStatus::LoadError;  // Loaded: the new build is in use
-    std::string message;              // why the new build was refused; empty when loaded
-    std::vector<std::string> types;   // what the file provides now
+    std::string message;                    // why the new build was refused; empty when loaded
+    std::vector<std::string> types;         // what the file provides now
     std::vector<std::string> removedTypes;  // provided by the build before, not by this one
     bool loaded() const { return status == PluginStatus::Loaded; }
 };

@@ -17,8 +17,8 @@ struct RenderMesh {
     enum class Surface { Solid, Ground };
 
     Surface surface = Surface::Solid;
-    std::vector<Vec3> positions;  // m, world space
-    std::vector<Vec3> normals;    // unit, one per position
+    std::vector<Vec3> positions;                          // m, world space
+    std::vector<Vec3> normals;                            // unit, one per position
     std::vector<std::array<std::uint32_t, 3>> triangles;  // counter-clockwise seen from outside
 
     bool empty() const { return triangles.empty(); }

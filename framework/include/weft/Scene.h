@@ -20,8 +20,8 @@ namespace weft {
 
 // `events: [{at: 2.0, do: pins.release, args: {...}}]`
 struct SceneEvent {
-    double at = 0;           // simulated seconds
-    std::string component;   // component name
+    double at = 0;          // simulated seconds
+    std::string component;  // component name
     std::string action;
     ActionArgs args;
 };
@@ -30,9 +30,9 @@ struct SceneEvent {
 struct SceneProblem {
     enum class Kind {
         NoIntegrator,
-        DuplicateName,   // two components have one name: `component` is the later of them
-        UnknownTarget,   // an event names no component of the scene
-        UnknownAction,   // an event names an action its component does not have
+        DuplicateName,  // two components have one name: `component` is the later of them
+        UnknownTarget,  // an event names no component of the scene
+        UnknownAction,  // an event names an action its component does not have
     };
     Kind kind = Kind::NoIntegrator;
     std::string message;

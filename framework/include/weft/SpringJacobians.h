@@ -12,7 +12,7 @@ struct Cloth;
 // Adds one pair per spring, with stiffness stiffnessScale * k and damping dampingScale * c,
 // at the cloth's current state; jacobian.definite chooses the definite form
 // (SpringJacobians.cpp gives the derivatives). Bit-identical for any thread count.
-void addSpringJacobians(const Cloth& cloth, double stiffnessScale, double dampingScale,
-                        int threads, ForceJacobian& jacobian);
+void addSpringJacobians(const Cloth& cloth, double stiffnessScale, double dampingScale, int threads,
+                        ForceJacobian& jacobian);
 
 }  // namespace weft

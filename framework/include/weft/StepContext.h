@@ -15,11 +15,11 @@ class Constraint;
 class Component;
 
 struct StepContext {
-    double time = 0;          // simulated seconds at the start of this substep
-    Real dt = 0;              // length of this substep, s
-    std::int64_t step = 0;    // index of the step being taken (0 for the first)
-    int substep = 0;          // index of the substep within the step
-    int threads = 1;          // worker threads the component may use
+    double time = 0;        // simulated seconds at the start of this substep
+    Real dt = 0;            // length of this substep, s
+    std::int64_t step = 0;  // index of the step being taken (0 for the first)
+    int substep = 0;        // index of the substep within the step
+    int threads = 1;        // worker threads the component may use
 
     // The scene's enabled components, in scene order.
     std::span<Force* const> forces;
@@ -43,8 +43,8 @@ struct StepContext {
 
     // What ran in this substep, for the Simulation's order and its failure messages.
     struct Trace {
-        bool projected = false;  // projectConstraints() ran
-        bool resolved = false;   // resolveCollisions() ran
+        bool projected = false;           // projectConstraints() ran
+        bool resolved = false;            // resolveCollisions() ran
         const Component* last = nullptr;  // the last constraint or collider called
     };
     Trace* trace = nullptr;  // set by the Simulation; may be null (a test driving one stage)

@@ -52,10 +52,10 @@ bool near(const Vec3& a, const Vec3& b, Real tolerance = 2e-6f) {
 
 QByteArray text(const Vec3& v) {
     return QString("(%1, %2, %3)")
-            .arg(v.x(), 0, 'g', 9)
-            .arg(v.y(), 0, 'g', 9)
-            .arg(v.z(), 0, 'g', 9)
-            .toUtf8();
+        .arg(v.x(), 0, 'g', 9)
+        .arg(v.y(), 0, 'g', 9)
+        .arg(v.z(), 0, 'g', 9)
+        .toUtf8();
 }
 
 // A grid of rows x cols free particles in the xz plane at `origin`, `mass` kg each, driven
@@ -257,7 +257,7 @@ private slots:
             const Vec3& x = sim.cloth().x[p];
             QVERIFY2(std::abs(x.y() - 0.5f) < 1e-5f, text(x));
             QVERIFY2(std::abs(x.x() - start.x[p].x()) < 1e-5f &&
-                             std::abs(x.z() - start.x[p].z()) < 1e-5f,
+                         std::abs(x.z() - start.x[p].z()) < 1e-5f,
                      text(x));
             QVERIFY2(sim.cloth().v[p].norm() < 1e-4f, text(sim.cloth().v[p]));
         }

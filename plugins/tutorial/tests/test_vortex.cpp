@@ -134,7 +134,7 @@ private slots:
         auto vortex = createVortex();
         setUp(*vortex, 2.0, "rankine");
         const auto f =
-                forcesAt(*vortex, {kCenter + Vec3(0, 0, 0.4995f), kCenter + Vec3(0, 0, 0.5005f)});
+            forcesAt(*vortex, {kCenter + Vec3(0, 0, 0.4995f), kCenter + Vec3(0, 0, 0.5005f)});
         QVERIFY2(std::abs(f[0].norm() - 2) < 2e-3f, text(f[0]));
         QVERIFY2(std::abs(f[1].norm() - 2) < 2e-3f, text(f[1]));
     }

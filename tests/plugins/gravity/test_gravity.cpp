@@ -81,8 +81,8 @@ private slots:
                 rig.step();
                 const double expected = -g * dt * dt * n * (n + 1) / 2;
                 if (worst)
-                    *worst = std::max(*worst, std::abs(rig.cloth.x[0].y() - expected) /
-                                                  std::abs(expected));
+                    *worst = std::max(*worst,
+                                      std::abs(rig.cloth.x[0].y() - expected) / std::abs(expected));
                 if (rig.cloth.x[0].y() != rig.cloth.x[1].y()) qFatal("the masses fall apart");
             }
             return double(rig.cloth.x[0].y());
@@ -117,8 +117,8 @@ private slots:
             test::plugins().create("semi_implicit_euler", ComponentKind::Integrator));
         scene.integrator->params().set("dt", 0.01);
         scene.integrator->params().set("viscosity", 1.0);
-        scene.forces.push_back(
-            std::dynamic_pointer_cast<Force>(test::plugins().create("gravity", ComponentKind::Force)));
+        scene.forces.push_back(std::dynamic_pointer_cast<Force>(
+            test::plugins().create("gravity", ComponentKind::Force)));
         Simulation simulation(scene);
         std::vector<Vec3> start = simulation.cloth().x;
         for (int n = 0; n < 100; ++n) simulation.step();

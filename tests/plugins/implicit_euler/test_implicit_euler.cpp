@@ -163,8 +163,8 @@ private slots:
             highest = std::max(highest, totalEnergy(simulation));
         }
         const ClothStats stats = measure(simulation.cloth());
-        qInfo("energy start %.4f J, highest %.4f J, end %.4f J; max strain %.4f",
-              start, highest, totalEnergy(simulation), stats.maxStrain);
+        qInfo("energy start %.4f J, highest %.4f J, end %.4f J; max strain %.4f", start, highest,
+              totalEnergy(simulation), stats.maxStrain);
         QVERIFY(highest <= start + 1e-3 * std::abs(start) + 1e-6);
         // It swung down and lost energy doing so (hanging, its centre is 0.5 m lower: 4.9 J).
         QVERIFY(totalEnergy(simulation) < start - 1.0);

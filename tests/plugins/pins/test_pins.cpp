@@ -319,7 +319,8 @@ private slots:
         const Vec3 velocity = offset / 0.5f;
         ActionContext context{sim.cloth(), sim.time()};
         pins->invoke("move", context,
-                     {{"vertex", std::int64_t(0)}, {"offset", Vec3d(0.3, 0, -0.2)},
+                     {{"vertex", std::int64_t(0)},
+                      {"offset", Vec3d(0.3, 0, -0.2)},
                       {"duration", 0.5}});
         const Vec3 otherPin = sim.cloth().x[3];
         for (int n = 1; n <= 500; ++n) {
@@ -349,8 +350,10 @@ private slots:
         {
             ActionContext context{sim.cloth(), sim.time()};
             pins->invoke("move", context,
-                         {{"vertex", std::int64_t(3)}, {"target", Vec3d(1, 0.5, 0.25)},
-                          {"to_target", true}, {"duration", 0.25}});
+                         {{"vertex", std::int64_t(3)},
+                          {"target", Vec3d(1, 0.5, 0.25)},
+                          {"to_target", true},
+                          {"duration", 0.25}});
         }
         for (int s = 0; s < 125; ++s) sim.step();
         QVERIFY((sim.cloth().x[3] - (start3 + target) / 2).norm() < 1e-5f);  // half way

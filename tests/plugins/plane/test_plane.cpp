@@ -94,8 +94,9 @@ private slots:
         const ParameterSet& params = scene.colliders[0]->params();
         QCOMPARE(params.getString("response"), std::string("stop"));
         QCOMPARE(params.notes().size(), std::size_t(1));
-        QVERIFY2(params.notes()[0].text.starts_with("ground.response: 'seed' is the old name of 'stop'"),
-                 params.notes()[0].text.c_str());
+        QVERIFY2(
+            params.notes()[0].text.starts_with("ground.response: 'seed' is the old name of 'stop'"),
+            params.notes()[0].text.c_str());
         const std::string saved = sceneToYaml(scene);
         QVERIFY2(saved.find("response: stop") != std::string::npos, saved.c_str());
         QVERIFY2(saved.find("seed") == std::string::npos, saved.c_str());
@@ -255,8 +256,9 @@ private slots:
                 if (before <= h) touched[p] = 1;
                 deepest = std::max(deepest, double(-after));
                 if (!stop) {
-                    QVERIFY2(after >= h - 1e-5f, qPrintable(QString("step %1 particle %2: %3 m")
-                                                                .arg(s).arg(p).arg(after)));
+                    QVERIFY2(
+                        after >= h - 1e-5f,
+                        qPrintable(QString("step %1 particle %2: %3 m").arg(s).arg(p).arg(after)));
                     continue;
                 }
                 if (before <= h) {
@@ -336,7 +338,8 @@ private slots:
             const double speed = double(end.v[p].dot(kDownSlope));
             const double travelled = double((end.x[p] - start).dot(kDownSlope));
             qInfo("mu 0.3: acceleration from velocity %.5f, from position %.5f m/s^2 (expected "
-                  "%.5f)", speed / 1.0, travelled / 0.5005, a);
+                  "%.5f)",
+                  speed / 1.0, travelled / 0.5005, a);
             QVERIFY(std::abs(speed - a) < 0.01 * a);
             QVERIFY(std::abs(travelled / 0.5005 - a) < 0.01 * a);
             // Along the slope only: no normal velocity, nothing sideways.

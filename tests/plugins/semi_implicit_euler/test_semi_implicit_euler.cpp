@@ -41,7 +41,9 @@ class TestSemiImplicitEuler : public QObject {
     Q_OBJECT
 private slots:
     void parametersAreDeclared() {
-        QVERIFY(test::plugins().originOf("semi_implicit_euler").ends_with("weft_semi_implicit_euler.so"));
+        QVERIFY(test::plugins()
+                    .originOf("semi_implicit_euler")
+                    .ends_with("weft_semi_implicit_euler.so"));
         auto integrator = test::plugins().create("semi_implicit_euler", ComponentKind::Integrator);
         const ParameterSet& params = integrator->params();
         for (const Parameter& p : params.all()) QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
@@ -90,8 +92,8 @@ private slots:
         const double period =
             2 * (crossings.back() - crossings.front()) / double(crossings.size() - 1);
         const double error = std::abs(period / expected - 1);
-        qInfo("period %.6f s over %zu half-periods, expected %.6f s, relative error %.2e",
-              period, crossings.size() - 1, expected, error);
+        qInfo("period %.6f s over %zu half-periods, expected %.6f s, relative error %.2e", period,
+              crossings.size() - 1, expected, error);
         QVERIFY(error < 1e-4);
     }
 
@@ -166,8 +168,8 @@ private slots:
         };
         const double coarse = speedAfterOneSecond(0.01, true);
         const double fine = speedAfterOneSecond(0.005, true);
-        qInfo("damping_rate 2: v(1 s) = %.6f (dt 0.01), %.6f (dt 0.005), e^-2 = %.6f", coarse,
-              fine, std::exp(-2.0));
+        qInfo("damping_rate 2: v(1 s) = %.6f (dt 0.01), %.6f (dt 0.005), e^-2 = %.6f", coarse, fine,
+              std::exp(-2.0));
         QVERIFY(std::abs(fine / coarse - 1) < 0.01);
         QVERIFY(std::abs(coarse / std::exp(-2.0) - 1) < 1e-4);
         const double seedCoarse = speedAfterOneSecond(0.01, false);

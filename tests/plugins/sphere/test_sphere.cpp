@@ -199,8 +199,8 @@ private slots:
             for (std::size_t p = 0; p < cloth.particleCount(); ++p) {
                 const Real after = sphere->signedDistance(cloth.x[p]);
                 deepest = std::max(deepest, double(-after));
-                QVERIFY2(after >= -1e-5f, qPrintable(QString("step %1 particle %2: %3 m")
-                                                         .arg(s).arg(p).arg(after)));
+                QVERIFY2(after >= -1e-5f,
+                         qPrintable(QString("step %1 particle %2: %3 m").arg(s).arg(p).arg(after)));
                 const bool inside = (recorder->x[p] - kCenter).norm() < 1.0f;
                 if (!inside) continue;
                 touched[p] = 1;
@@ -242,9 +242,7 @@ private slots:
     }
 
 private:
-    static Vec3 start() {
-        return kCenter + Vec3(0.5f, Real(std::sqrt(3.0) / 2), 0);
-    }
+    static Vec3 start() { return kCenter + Vec3(0.5f, Real(std::sqrt(3.0) / 2), 0); }
 
     // A 2 x 2 grid without springs whose vertex 0 starts on the sphere at start(); the
     // other three, 1 m away along x or z, miss the sphere. Checks that vertex 0 stays on the

@@ -34,8 +34,9 @@ constexpr double kDt = 0.001;
 constexpr int kSteps = 4000;
 
 std::shared_ptr<Integrator> dampedIntegrator() {
-    auto integrator = std::dynamic_pointer_cast<Integrator>(
-        test::plugins().create("semi_implicit_euler", ComponentKind::Integrator));
+    auto integrator =
+        std::dynamic_pointer_cast<Integrator>(test::plugins().create("semi_implicit_euler",
+                                                                     ComponentKind::Integrator));
     integrator->params().set("dt", kDt);
     integrator->params().set("damping_rate", 10.0);
     return integrator;
@@ -119,8 +120,8 @@ private slots:
         scene.cloth.mass.value = kMass;
         scene.integrator = dampedIntegrator();
         for (const char* type : {"springs", "gravity"})
-            scene.forces.push_back(
-                std::dynamic_pointer_cast<Force>(test::plugins().create(type, ComponentKind::Force)));
+            scene.forces.push_back(std::dynamic_pointer_cast<Force>(
+                test::plugins().create(type, ComponentKind::Force)));
         Simulation simulation(scene);
         QCOMPARE(simulation.cloth().springs.size(), std::size_t(2 * kMasses));
         simulation.cloth().pin(gridIndex(grid, 0, 0));

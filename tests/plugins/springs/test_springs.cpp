@@ -131,7 +131,9 @@ private slots:
             }
             QVERIFY2(worst <= 1e-4 * largest,
                      qPrintable(QString("trial %1: |f + grad E| = %2 N, largest force %3 N")
-                                    .arg(trial).arg(worst).arg(largest)));
+                                    .arg(trial)
+                                    .arg(worst)
+                                    .arg(largest)));
         }
     }
 

@@ -20,7 +20,8 @@ using namespace weft;
 namespace {
 
 std::shared_ptr<Force> createSprings() {
-    auto force = std::dynamic_pointer_cast<Force>(test::plugins().create("springs", ComponentKind::Force));
+    auto force =
+        std::dynamic_pointer_cast<Force>(test::plugins().create("springs", ComponentKind::Force));
     if (!force) qFatal("the springs plugin did not give a Force");
     return force;
 }
@@ -67,7 +68,8 @@ Cloth randomCloth(std::mt19937& rng, int particles, int springs) {
     std::uniform_real_distribution<float> positive(0.5f, 1.5f);
     std::uniform_int_distribution<int> pick(0, particles - 1);
     Cloth cloth;
-    for (int p = 0; p < particles; ++p) cloth.addParticle(Vec3(unit(rng), unit(rng), unit(rng)), 0.01f);
+    for (int p = 0; p < particles; ++p)
+        cloth.addParticle(Vec3(unit(rng), unit(rng), unit(rng)), 0.01f);
     for (Vec3& v : cloth.v) v = Vec3(unit(rng), unit(rng), unit(rng));
     cloth.x[1] = cloth.x[0];
     cloth.springs.add(0, 1, 0.1f, 100.0f, 1.0f, SpringKind::Structural);
@@ -75,8 +77,8 @@ Cloth randomCloth(std::mt19937& rng, int particles, int springs) {
         const Index a = pick(rng), b = pick(rng);
         if (a == b) continue;
         const Real length = (cloth.x[b] - cloth.x[a]).norm();
-        cloth.springs.add(a, b, length * positive(rng), 1000.0f * positive(rng), 2.0f * positive(rng),
-                          SpringKind(pick(rng) % 3));
+        cloth.springs.add(a, b, length * positive(rng), 1000.0f * positive(rng),
+                          2.0f * positive(rng), SpringKind(pick(rng) % 3));
     }
     return cloth;
 }
@@ -110,7 +112,8 @@ private slots:
         Cloth cloth = randomCloth(rng, 3000, 20000);
         springs->attach(cloth);
         QVERIFY(sameBytes(evaluate(*springs, cloth, 2), serialSeedForces(cloth, 1, 1)));
-        for (int k = 0; k < 500; ++k) cloth.removeSpring(std::size_t(k * 37) % cloth.springs.size());
+        for (int k = 0; k < 500; ++k)
+            cloth.removeSpring(std::size_t(k * 37) % cloth.springs.size());
         QVERIFY(sameBytes(evaluate(*springs, cloth, 2), serialSeedForces(cloth, 1, 1)));
         QVERIFY(sameBytes(evaluate(*springs, cloth, 1), serialSeedForces(cloth, 1, 1)));
     }

@@ -238,9 +238,8 @@ private slots:
         QVERIFY(simulation.cloth().x[63].y() < left.y() - 0.5f);  // the cloth hangs
 
         ActionContext context{simulation.cloth(), simulation.time()};
-        pins->invoke("move", context, {{"vertex", std::int64_t(-1)},
-                                       {"offset", Vec3d(0, 1, 0)},
-                                       {"duration", 0.5}});
+        pins->invoke("move", context,
+                     {{"vertex", std::int64_t(-1)}, {"offset", Vec3d(0, 1, 0)}, {"duration", 0.5}});
         runSeconds(simulation, 1.5);
         const Vec3 moved = simulation.cloth().x[0] - left;
         QVERIFY((moved - Vec3(0, 1, 0)).norm() < 1e-5f);
