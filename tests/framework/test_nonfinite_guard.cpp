@@ -7,6 +7,7 @@
 // The failures are planted at known steps and particles (tests/fakeplugins/
 // FailingComponents.h and the components below), so the message is checked against those.
 
+#include "BuiltinType.h"
 #include "TestComponents.h"
 #include "TestSupport.h"
 
@@ -73,26 +74,19 @@ public:
     Real signedDistance(const Vec3&) const override { return 1; }
 };
 
-template <class T>
-void addType(Registry& registry, const std::string& type) {
-    ComponentInfo info;
-    info.type = type;
-    info.kind = T().kind();
-    info.description = "A component of the non-finite guard test.";
-    info.create = [] { return std::unique_ptr<Component>(new T()); };
-    registry.addBuiltin(std::move(info), "test_nonfinite_guard");
-}
-
 // The standard plugins, the failing test plugin and the components above.
 Registry& registry() {
     static const std::unique_ptr<Registry> instance = [] {
         auto r = test::standardRegistry();
         r->loadFile(std::string(WEFT_TEST_PLUGIN_DIR) + "/failing/weft_fake_failing.so");
         test::addTestComponents(*r);
-        addType<NanVelocityIntegrator>(*r, "nan_velocity_integrator");
-        addType<ThrowingIntegrator>(*r, "throwing_integrator");
-        addType<IntThrowingConstraint>(*r, "int_throwing_constraint");
-        addType<ThrowingCollider>(*r, "throwing_collider");
+        test::addBuiltinType<NanVelocityIntegrator>(*r, "nan_velocity_integrator",
+                                                    "non-finite guard test");
+        test::addBuiltinType<ThrowingIntegrator>(*r, "throwing_integrator",
+                                                 "non-finite guard test");
+        test::addBuiltinType<IntThrowingConstraint>(*r, "int_throwing_constraint",
+                                                    "non-finite guard test");
+        test::addBuiltinType<ThrowingCollider>(*r, "throwing_collider", "non-finite guard test");
         return r;
     }();
     return *instance;

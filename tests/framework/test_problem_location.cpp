@@ -5,6 +5,8 @@
 //
 // The components are this file's own, registered as built-ins, so that no plugin is loaded.
 
+#include "BuiltinType.h"
+
 #include <weft/ClothBuilder.h>
 #include <weft/Constraint.h>
 #include <weft/Integrator.h>
@@ -66,21 +68,11 @@ public:
     void step(const StepContext&, Cloth&) override {}
 };
 
-template <class T>
-void addBuiltin(Registry& registry, const std::string& type) {
-    ComponentInfo info;
-    info.type = type;
-    info.kind = T().kind();
-    info.description = "A component of the problem location test.";
-    info.create = [] { return std::unique_ptr<Component>(new T()); };
-    registry.addBuiltin(std::move(info), "problem location test");
-}
-
 const Registry& registry() {
     static const std::unique_ptr<Registry> made = [] {
         auto r = std::make_unique<Registry>();
-        addBuiltin<Thrower>(*r, "thrower");
-        addBuiltin<Still>(*r, "still");
+        test::addBuiltinType<Thrower>(*r, "thrower", "problem location test");
+        test::addBuiltinType<Still>(*r, "still", "problem location test");
         return r;
     }();
     return *made;

@@ -4,6 +4,7 @@
 // same guards, so a failure is blamed on the component that failed, never on the solver
 // that called it.
 
+#include "BuiltinType.h"
 #include "TestSupport.h"
 
 #include <weft/Registry.h>
@@ -56,23 +57,13 @@ public:
     }
 };
 
-template <class T>
-void addType(Registry& registry, const std::string& type) {
-    ComponentInfo info;
-    info.type = type;
-    info.kind = T().kind();
-    info.description = "A component of the step order test.";
-    info.create = [] { return std::unique_ptr<Component>(new T()); };
-    registry.addBuiltin(std::move(info), "step order test");
-}
-
 Registry& registry() {
     static const std::unique_ptr<Registry> instance = [] {
         auto r = test::standardRegistry();
-        addType<CountingConstraint>(*r, "counting_constraint");
-        addType<CountingCollider>(*r, "counting_collider");
-        addType<ThrowingConstraint>(*r, "throwing_constraint");
-        addType<CollidingIntegrator>(*r, "colliding_integrator");
+        test::addBuiltinType<CountingConstraint>(*r, "counting_constraint", "step order test");
+        test::addBuiltinType<CountingCollider>(*r, "counting_collider", "step order test");
+        test::addBuiltinType<ThrowingConstraint>(*r, "throwing_constraint", "step order test");
+        test::addBuiltinType<CollidingIntegrator>(*r, "colliding_integrator", "step order test");
         return r;
     }();
     return *instance;

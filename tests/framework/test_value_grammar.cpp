@@ -5,6 +5,8 @@
 //
 // The components are this file's own, registered as built-ins, so that no plugin is loaded.
 
+#include "BuiltinType.h"
+
 #include <weft/Force.h>
 #include <weft/Integrator.h>
 #include <weft/PluginApi.h>
@@ -50,21 +52,11 @@ public:
     void step(const StepContext&, Cloth&) override {}
 };
 
-template <class T>
-void addBuiltin(Registry& registry, const std::string& type) {
-    ComponentInfo info;
-    info.type = type;
-    info.kind = T().kind();
-    info.description = "A component of the value grammar test.";
-    info.create = [] { return std::unique_ptr<Component>(new T()); };
-    registry.addBuiltin(std::move(info), "value grammar test");
-}
-
 const Registry& registry() {
     static const std::unique_ptr<Registry> made = [] {
         auto r = std::make_unique<Registry>();
-        addBuiltin<Probe>(*r, "probe");
-        addBuiltin<Still>(*r, "still");
+        test::addBuiltinType<Probe>(*r, "probe", "value grammar test");
+        test::addBuiltinType<Still>(*r, "still", "value grammar test");
         return r;
     }();
     return *made;
