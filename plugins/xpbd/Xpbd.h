@@ -74,7 +74,7 @@ private:
     // Per entry of the chains' batches (SpringChains::springs()).
     std::vector<Real> rest_, compliance_, damping_, lambda_;
     std::vector<Vec3> previous_;  // positions at the start of the substep
-    std::vector<Force*> forces_;  // the forces applied as forces (all but springs)
+    std::vector<Force*> forces_;  // the forces applied as forces (all but spring sources)
 };
 
 }  // namespace weft::xpbd
