@@ -201,6 +201,8 @@ void Simulation::step() {
         context.time = time_ + dt * s / substeps;
         StepContext::Trace trace;
         context.trace = &trace;
+        substepStart_ = cloth_.x;
+        context.startPositions = substepStart_;
         detail::runGuarded(*integrator, "step", steps_, context.time,
                            [&] { integrator->step(context, cloth_); });
         if (!trace.projected) context.projectConstraints(cloth_);
@@ -208,6 +210,7 @@ void Simulation::step() {
         last = trace.last ? trace.last : integrator;
     }
     context.trace = nullptr;
+    context.startPositions = {};
     checkFinite("step", last);
     context.time = time_;
     for (Constraint* c : constraints)

@@ -80,6 +80,7 @@ private:
     std::int64_t steps_ = 0;
     int threads_ = 1;
     std::vector<bool> fired_;
+    std::vector<Vec3> substepStart_;  // StepContext::startPositions of the current substep
     std::vector<std::string> notes_;
 };
 

@@ -21,6 +21,12 @@ struct StepContext {
     int substep = 0;        // index of the substep within the step
     int threads = 1;        // worker threads the component may use
 
+    // Every particle's position at the start of this substep, as the Simulation saw it
+    // before the integrator moved anything: the start of each particle's straight path to
+    // where it is now, for continuous collision detection. Empty when a caller drives one
+    // stage without a Simulation (a test); a collider then has no path to look along.
+    std::span<const Vec3> startPositions;
+
     // The scene's enabled components, in scene order.
     std::span<Force* const> forces;
     std::span<Collider* const> colliders;
