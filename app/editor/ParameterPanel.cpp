@@ -193,6 +193,9 @@ void ParameterPanel::build() {
             actions_.push_back(std::move(copy));
         }
         revision_ = c.params().revision();
+        tracked_.clear();
+        for (const ParamSpec& spec : specs_)
+            if (document_.scene().isTracked(owner_, spec.name)) tracked_.insert(spec.name);
         baseDirectory = QString::fromStdString(document_.scene().baseDirectory().string());
     });
 
@@ -233,6 +236,7 @@ void ParameterPanel::build() {
             auto* label = new QLabel(parameterLabel(spec), section);
             label->setToolTip(parameterToolTip(spec));
             label->setBuddy(editor);
+            if (tracked_.count(spec.name)) showAsAnimated(*label, *editor);
             form->addRow(label, editor);
             editors_.insert(QString::fromStdString(spec.name), editor);
             const ParamSpec specCopy = spec;
@@ -263,6 +267,16 @@ void ParameterPanel::build() {
     layout->addStretch(1);
     scroll_->setWidget(content_);
     poll_->start();
+}
+
+void ParameterPanel::showAsAnimated(QLabel& label, ParameterEditor& editor) {
+    // As animation tools mark a keyframed property: the value is the track's at the current
+    // time, shown as it changes, and not edited here (the next step would overwrite it).
+    label.setText(QStringLiteral("\u25C6 ") + label.text());
+    label.setToolTip(label.toolTip() + tr("<p><b>Animated</b> by a track of the scene: its value "
+                                          "follows the track's keys over time.</p>"));
+    editor.setEnabled(false);
+    editor.setProperty("animated", true);
 }
 
 void ParameterPanel::refresh() {

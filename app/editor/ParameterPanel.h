@@ -15,6 +15,7 @@
 #include <QWidget>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <vector>
 
 class QLabel;
@@ -53,6 +54,8 @@ private:
     void runAction(Action action);
     bool componentInScene() const;  // call outside locked()
     void showError(const QString& message);
+    // Marks a parameter a track animates: a key mark on its label, its editor read-only.
+    void showAsAnimated(QLabel& label, ParameterEditor& editor);
 
     EditorDocument& document_;
     Component* component_ = nullptr;
@@ -60,6 +63,7 @@ private:
     std::vector<ParamSpec> specs_;
     std::vector<Action> actions_;  // copies without run(): the panel never calls it directly
     std::map<std::string, ParamValue> shown_;
+    std::set<std::string> tracked_;  // parameters a scene track animates
     std::uint64_t revision_ = 0;
 
     QLabel* title_ = nullptr;

@@ -70,6 +70,11 @@ void Component::invoke(const std::string& action, ActionContext& context, const 
 
 void Component::attach(Cloth&) {}
 
+std::filesystem::path Component::resolvePath(const std::string& file) const {
+    const std::filesystem::path path(file);
+    return path.is_absolute() || sceneDirectory_.empty() ? path : sceneDirectory_ / path;
+}
+
 void Component::addAction(Action action) { actions_.push_back(std::move(action)); }
 
 }  // namespace weft

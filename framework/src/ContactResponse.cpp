@@ -1,15 +1,17 @@
 #include <weft/ContactResponse.h>
 
 #include <algorithm>
+#include <sstream>
 
 namespace weft {
 
 void ContactResponse::declare(ParameterSet& params, const std::string& stopHelp) {
-    params.enumeration("response", kind, {"stop", "contact"}, Kind::Stop)
+    params.enumeration("response", kind, {"stop", "contact"}, Kind::Contact)
         .oldSpelling("seed", "stop")
         .group("Response")
-        .help("stop: " + stopHelp +
-              "; contact: put them back on the surface with restitution and friction.");
+        .help("contact: hold particles `thickness` away from the surface, with restitution "
+              "and friction; stop (the report's rule): " +
+              stopHelp + ".");
     params.real("mu", mu, 0.3)
         .range(0, 10)
         .group("Response")
@@ -18,11 +20,19 @@ void ContactResponse::declare(ParameterSet& params, const std::string& stopHelp)
         .range(0, 1)
         .group("Response")
         .help("Fraction of the approaching normal speed returned as a bounce (contact response).");
-    params.real("thickness", thickness, 0.0)
+    params.real("thickness", thickness, 0.005)
         .min(0)
         .unit("m")
         .group("Response")
-        .help("Distance from the surface at which particles are stopped or held.");
+        .help("Distance from the surface at which contact holds particles, so that a cloth "
+              "lying on the solid does not show it through; greater than 0.");
+}
+
+void ContactResponse::check() const {
+    if (thickness > 0) return;
+    std::ostringstream text;
+    text << thickness << " m is no thickness; expected a distance greater than 0 m";
+    throw ParameterError("", "thickness", text.str());
 }
 
 void respondToContact(Vec3& x, Vec3& v, const Vec3& n, Real mu, Real e, Real dt) {

@@ -135,7 +135,7 @@ std::vector<SceneProblem> Scene::problems() const {
     std::vector<SceneProblem> found;
     if (!integrator)
         found.push_back(
-            {SceneProblem::Kind::NoIntegrator, "the scene has no integrator", nullptr, {}});
+            {SceneProblem::Kind::NoIntegrator, "the scene has no integrator", nullptr, {}, {}});
     std::set<std::string> names;
     for (Component* c : components())
         if (!names.insert(c->name()).second)
@@ -143,6 +143,7 @@ std::vector<SceneProblem> Scene::problems() const {
                              "two components are named '" + c->name() +
                                  "'; give one a distinct `name:`",
                              c,
+                             {},
                              {}});
     for (std::size_t e = 0; e < events.size(); ++e) {
         const SceneEvent& event = events[e];
@@ -151,7 +152,7 @@ std::vector<SceneProblem> Scene::problems() const {
             found.push_back({SceneProblem::Kind::UnknownTarget,
                              "event at " + std::to_string(event.at) + " s names no component '" +
                                  event.component + "'; the scene has " + componentNames(*this),
-                             nullptr, e});
+                             nullptr, e, std::nullopt});
         else if (!target->findAction(event.action)) {
             std::string actions;
             for (const Action& a : target->actions())
@@ -161,8 +162,25 @@ std::vector<SceneProblem> Scene::problems() const {
                                  " has no action '" + event.action + "'; " +
                                  (actions.empty() ? std::string("it has no actions")
                                                   : "its actions are " + actions),
-                             target, e});
+                             target, e, std::nullopt});
         }
+    }
+    for (std::size_t t = 0; t < tracks.size(); ++t) {
+        const SceneTrack& track = tracks[t];
+        const std::string what = "the track of " + track.component + "." + track.parameter;
+        Component* target = find(track.component);
+        const Parameter* parameter = target ? target->params().find(track.parameter) : nullptr;
+        std::string message;
+        if (!target)
+            message = what + " names no component '" + track.component + "'; the scene has " +
+                      componentNames(*this);
+        else if (!parameter)
+            message = what + ": " + track.component + " has no parameter '" + track.parameter + "'";
+        else if (parameter->spec.type != ParamType::Real && parameter->spec.type != ParamType::Vec3)
+            message = what + ": only a real or vec3 parameter can be keyframed; " +
+                      track.parameter + " is " + paramTypeName(parameter->spec.type);
+        if (!message.empty())
+            found.push_back({SceneProblem::Kind::BadTrack, message, target, std::nullopt, t});
     }
     return found;
 }

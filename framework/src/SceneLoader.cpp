@@ -3,8 +3,8 @@
 // in the file that causes it, so that an author fixes a scene in one pass.
 //
 // This file is the driver: it reads the YAML text, hands each top-level section to its
-// reader (SceneClothSection, SceneComponents, SceneEvents), asks the scene for its problems
-// as a whole (SceneProblems), and gives the loaded scene the places of its parts.
+// reader (SceneClothSection, SceneComponents, SceneEvents, SceneTracks), asks the scene for its
+// problems as a whole (SceneProblems), and gives the loaded scene the places of its parts.
 
 #include "SceneClothSection.h"
 #include "SceneComponents.h"
@@ -13,6 +13,7 @@
 #include "SceneProblems.h"
 #include "SceneReader.h"
 #include "SceneSyntax.h"
+#include "SceneTracks.h"
 
 #include <weft/SceneIO.h>
 
@@ -28,8 +29,9 @@ namespace {
 
 using namespace detail;
 
-const std::vector<std::string> kTopLevelKeys = {"weft",   "name",      "cloth",       "integrator",
-                                                "forces", "colliders", "constraints", "events"};
+const std::vector<std::string> kTopLevelKeys = {"weft",        "name",   "cloth",
+                                                "integrator",  "forces", "colliders",
+                                                "constraints", "events", "tracks"};
 
 void readVersion(SceneReader& reader, const Fields& root, Where rootWhere) {
     const Field* f = root.find("weft");
@@ -124,6 +126,7 @@ Scene readScene(const std::string& text, const std::string& file, const Registry
     readComponentList(reader, places, registry, *fields, ComponentKind::Constraint,
                       scene.constraints);
     if (const Field* f = fields->find("events")) readEvents(reader, *f, scene, places.events);
+    if (const Field* f = fields->find("tracks")) readTracks(reader, *f, scene, places.tracks);
 
     reportSceneProblems(reader, places, scene);
 

@@ -22,7 +22,8 @@ struct ScenePlaces {
     std::map<std::string, Where> cloth;  // "cloth", "cloth.mesh", ...
     std::map<const Component*, std::map<std::string, Where>> parameters;
     std::vector<Where> events;  // parallel to scene.events
-    // Names of components that could not be created: events naming them are not reported
+    std::vector<Where> tracks;  // parallel to scene.tracks: where each `param` was written
+    // Names of components that could not be created: events and tracks naming them are not reported
     // again as naming an unknown component.
     std::set<std::string> failedNames;
 };

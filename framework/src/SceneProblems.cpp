@@ -27,6 +27,10 @@ void reportSceneProblems(SceneReader& reader, const ScenePlaces& places, const S
         case SceneProblem::Kind::UnknownAction:
             reader.error(places.events[*problem.event], problem.message);
             break;
+        case SceneProblem::Kind::BadTrack:
+            if (places.failedNames.count(scene.tracks[*problem.track].component)) break;
+            reader.error(places.tracks[*problem.track], problem.message);
+            break;
         }
     }
 }

@@ -341,6 +341,19 @@ Out eventOut(const SceneEvent& event) {
     return o;
 }
 
+Out trackOut(const SceneTrack& track) {
+    Out keys = Out::newSequence(true);
+    for (const SceneTrack::Key& key : track.keys) {
+        Out pair = Out::newSequence();
+        pair.push(Out::text(realText(key.time))).push(valueOut(key.value));
+        keys.push(std::move(pair));
+    }
+    Out o = Out::newMap();
+    o.add("param", stringText(track.component + "." + track.parameter))
+        .add("keys", std::move(keys));
+    return o;
+}
+
 }  // namespace
 
 std::string sceneToYaml(const Scene& scene) {
@@ -356,6 +369,11 @@ std::string sceneToYaml(const Scene& scene) {
         Out events = Out::newSequence(true);
         for (const SceneEvent& event : scene.events) events.push(eventOut(event));
         root.add("events", std::move(events));
+    }
+    if (!scene.tracks.empty()) {
+        Out tracks = Out::newSequence(true);
+        for (const SceneTrack& track : scene.tracks) tracks.push(trackOut(track));
+        root.add("tracks", std::move(tracks));
     }
     std::string out;
     for (const auto& [key, value] : root.map) writeEntry(out, 0, key, value);

@@ -46,6 +46,7 @@ ParameterError ownedBy(const ParameterError& error, const Component& component) 
 // the scene file.
 void attachAll(const Scene& scene, Cloth& cloth) {
     for (Component* c : scene.components()) {
+        c->setSceneDirectory(scene.baseDirectory());
         try {
             c->attach(cloth);
         } catch (const ParameterError& e) {
@@ -70,6 +71,7 @@ void attachAll(const Scene& scene, Cloth& cloth) {
 void Simulation::rebuild() {
     std::vector<std::string> notes;
     Cloth built;
+    scene_.applyTracks(0);
     try {
         built = buildCloth(scene_.cloth, scene_.baseDirectory(), &notes);
     } catch (const std::bad_alloc&) {
@@ -89,6 +91,7 @@ void Simulation::reset() {
     // Attach to a fresh copy first: a component that refuses this cloth leaves the
     // running state untouched.
     Cloth fresh = initial_;
+    scene_.applyTracks(0);
     attachAll(scene_, fresh);
     cloth_ = std::move(fresh);
     time_ = 0;
@@ -134,6 +137,15 @@ void Simulation::fireEvents() {
             fired_[e] = false;
             throw SimulationError(what + "an exception that is not a std::exception");
         }
+    }
+}
+
+void Simulation::applyTracks(double time) {
+    try {
+        scene_.applyTracks(time);
+    } catch (const std::exception& error) {
+        throw SimulationError(detail::stepText(steps_, time_) +
+                              ": a track failed: " + error.what());
     }
 }
 
@@ -203,6 +215,7 @@ void Simulation::step() {
         context.trace = &trace;
         substepStart_ = cloth_.x;
         context.startPositions = substepStart_;
+        applyTracks(time_ + dt * (s + 1) / substeps);
         detail::runGuarded(*integrator, "step", steps_, context.time,
                            [&] { integrator->step(context, cloth_); });
         if (!trace.projected) context.projectConstraints(cloth_);

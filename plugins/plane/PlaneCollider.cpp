@@ -1,21 +1,18 @@
 #include "PlaneCollider.h"
 
-#include <algorithm>
-#include <string>
-
 namespace weft::plane {
 
-PlaneCollider::PlaneCollider() {
+PlaneCollider::PlaneCollider()
+    : SurfaceCollider("stop particles at or below the plane where they are") {
     params()
         .vec3("point", point_, Vec3d(0, -10, 0))
         .unit("m")
         .group("Plane")
-        .help("A point on the plane (the seed's ground is y = -10).");
+        .help("A point on the plane (the report's ground is y = -10).");
     params()
         .vec3("normal", normal_, Vec3d(0, 1, 0))
         .group("Plane")
         .help("Direction pointing out of the solid side; normalised, must not be zero.");
-    response_.declare(params(), "stop particles at or below the plane where they are");
 }
 
 Vec3d PlaneCollider::unitNormal() const {
@@ -28,41 +25,37 @@ Vec3d PlaneCollider::unitNormal() const {
     return normal_ / length;
 }
 
-void PlaneCollider::attach(Cloth&) { (void)unitNormal(); }
-
-Real PlaneCollider::signedDistance(const Vec3& p) const {
-    return static_cast<Real>(unitNormal().dot(p.cast<double>() - point_));
-}
-
-RenderMesh PlaneCollider::renderMesh() const {
+Eigen::Isometry3d PlaneCollider::placement() const {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translate(point_);
     const double length = normal_.norm();
-    if (!(length > 0)) return {};     // nothing sensible to draw; attach() reports the error
-    constexpr Real kHalfSize = 1000;  // m
-    return planeRenderMesh(point_.cast<Real>(), (normal_ / length).cast<Real>(), kHalfSize);
+    // A zero normal has no placement; attach() refuses it, and until then the plane is level.
+    if (length > 0)
+        pose.rotate(Eigen::Quaterniond::FromTwoVectors(Vec3d::UnitY(), normal_ / length));
+    return pose;
 }
 
-void PlaneCollider::resolve(const StepContext& context, Cloth& cloth) {
-    const Vec3 n = unitNormal().cast<Real>();
-    // The offset of the plane along n, so that the distance is one dot product per particle.
-    const Real offset = static_cast<Real>(unitNormal().dot(point_));
-    const Real h = static_cast<Real>(response_.thickness);
-    const std::size_t count = cloth.particleCount();
-    if (response_.kind == ContactResponse::Kind::Stop) {
-        for (std::size_t p = 0; p < count; ++p) {
-            if (cloth.invMass[p] == Real(0)) continue;
-            if (n.dot(cloth.x[p]) - offset <= h) cloth.v[p].setZero();
-        }
-        return;
-    }
-    const Real mu = static_cast<Real>(response_.mu);
-    const Real e = static_cast<Real>(response_.restitution);
-    for (std::size_t p = 0; p < count; ++p) {
-        if (cloth.invMass[p] == Real(0)) continue;
-        const Real d = n.dot(cloth.x[p]) - offset;
-        if (d >= h) continue;
-        cloth.x[p] += (h - d) * n;
-        respondToContact(cloth.x[p], cloth.v[p], n, mu, e, context.dt);
-    }
+std::optional<SurfacePoint> PlaneCollider::nearest(const Vec3& p, Real within) const {
+    if (!(p.y() < within)) return std::nullopt;
+    return SurfacePoint{Vec3(p.x(), 0, p.z()), Vec3::UnitY(), p.y()};
+}
+
+std::optional<SurfacePoint> PlaneCollider::firstCrossing(const Vec3& from, const Vec3& to) const {
+    if (!(from.y() >= 0 && to.y() < 0)) return std::nullopt;
+    const Real s = from.y() / (from.y() - to.y());
+    const Vec3 at = from + s * (to - from);
+    return SurfacePoint{Vec3(at.x(), 0, at.z()), Vec3::UnitY(), 0};
+}
+
+std::optional<Vec3> PlaneCollider::stopAt(const Vec3& p) const {
+    if (p.y() <= 0) return p;
+    return std::nullopt;
+}
+
+RenderMesh PlaneCollider::localRenderMesh() const {
+    checkShape();
+    constexpr Real kHalfSize = 1000;  // m
+    return planeRenderMesh(Vec3::Zero(), Vec3::UnitY(), kHalfSize);
 }
 
 }  // namespace weft::plane

@@ -1,4 +1,4 @@
-// The `plane` plugin: the seed's ground, and a plane with contact and friction.
+// The `plane` plugin: a plane with contact and friction, and the report's ground.
 
 #include "PlaneCollider.h"
 
@@ -7,10 +7,12 @@
 namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
-    registrar.add<weft::plane::PlaneCollider>("plane", "An infinite plane: the seed's ground, or a "
-                                                       "contact with restitution and friction.");
+    registrar.add<weft::plane::PlaneCollider>(
+        "plane", "An infinite plane: a contact with "
+                 "thickness, restitution and friction, or the report's ground.");
 }
 
 }  // namespace
 
-WEFT_PLUGIN("plane", "1.0.0", "Plane collider (the seed's ground at y = -10)", registerComponents)
+WEFT_PLUGIN("plane", "1.0.0", "Plane collider (contact, or the report's ground at y = -10)",
+            registerComponents)

@@ -1,4 +1,4 @@
-// The `sphere` plugin: the seed's sphere, and a sphere with contact and friction.
+// The `sphere` plugin: a sphere with contact and friction, and the report's sphere.
 
 #include "SphereCollider.h"
 
@@ -8,10 +8,11 @@ namespace {
 
 void registerComponents(weft::ComponentRegistrar& registrar) {
     registrar.add<weft::sphere::SphereCollider>("sphere",
-                                                "A solid sphere: the seed's response, or a "
-                                                "contact with restitution and friction.");
+                                                "A solid sphere: a contact with thickness, "
+                                                "restitution and friction, or the report's rule.");
 }
 
 }  // namespace
 
-WEFT_PLUGIN("sphere", "1.0.0", "Sphere collider (the seed's sphere)", registerComponents)
+WEFT_PLUGIN("sphere", "1.0.0", "Sphere collider (contact, or the report's sphere)",
+            registerComponents)

@@ -7,6 +7,7 @@
 
 #include <weft/ParameterSet.h>
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <string>
@@ -72,6 +73,13 @@ public:
     // ParameterError for a parameter that does not fit this cloth (a vertex out of range).
     virtual void attach(Cloth& cloth);
 
+    // The folder that the component's relative file parameters (a mesh collider's `file`)
+    // resolve against: the scene file's, set by the Simulation before every attach().
+    const std::filesystem::path& sceneDirectory() const { return sceneDirectory_; }
+    void setSceneDirectory(std::filesystem::path folder) { sceneDirectory_ = std::move(folder); }
+    // A file parameter's value as a path to open: relative to sceneDirectory().
+    std::filesystem::path resolvePath(const std::string& file) const;
+
 protected:
     void addAction(Action action);
 
@@ -79,6 +87,7 @@ private:
     std::string type_;
     std::string name_;
     bool enabled_ = true;
+    std::filesystem::path sceneDirectory_;
     ParameterSet params_;
     std::vector<Action> actions_;
 };

@@ -1,7 +1,8 @@
 #pragma once
-// The response that colliders share: the report's rule (`stop`: a particle that reaches the
-// surface is stopped there) or a contact with restitution and Coulomb friction, with the same
-// four parameters on every collider.
+// The response that colliders share: a contact with thickness, restitution and Coulomb
+// friction (the default), or the report's rule (`stop`: a particle that reaches the surface
+// itself is stopped there; the thickness is not used), with the same four parameters on every
+// collider.
 
 #include <weft/ParameterSet.h>
 #include <weft/Types.h>
@@ -13,15 +14,17 @@ namespace weft {
 struct ContactResponse {
     // Seed is the old name of Stop, kept for the plugins written against it.
     enum class Kind { Stop, Contact, Seed = Stop };
-    Kind kind = Kind::Stop;
-    double mu = 0.3;         // Coulomb friction coefficient
-    double restitution = 0;  // fraction of the approaching normal speed given back
-    double thickness = 0;    // m, distance from the surface at which particles are held
+    Kind kind = Kind::Contact;
+    double mu = 0.3;           // Coulomb friction coefficient
+    double restitution = 0;    // fraction of the approaching normal speed given back
+    double thickness = 0.005;  // m, distance from the surface at which contact holds particles
 
     // Declares response, mu, restitution and thickness in group "Response". stopHelp says
     // what `stop` does for this collider. `response: seed`, the old name of `stop`, still
     // loads, with a note (ParameterSet::notes).
     void declare(ParameterSet& params, const std::string& stopHelp);
+    // Throws a ParameterError for a thickness that is not greater than 0 (attach() calls it).
+    void check() const;
 };
 
 // The contact response of a particle already put back on the surface; n is the outward unit

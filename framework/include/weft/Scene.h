@@ -26,6 +26,24 @@ struct SceneEvent {
     ActionArgs args;
 };
 
+// `tracks: [{param: table.translate, keys: [[0, [0, 0, 0]], [2, [0, 0.5, 0]]]}]`: a real or
+// vec3 parameter of a component, keyframed over simulated time. Between two keys the value is
+// interpolated linearly; before the first key it is the first key's, after the last the
+// last's. The Simulation sets it at the end time of every substep, before the substep runs, so
+// that a collider's pose is sampled as finely as the cloth is stepped.
+struct SceneTrack {
+    struct Key {
+        double time = 0;   // s; strictly increasing along the track
+        ParamValue value;  // a double or a Vec3d, as the parameter's type
+    };
+    std::string component;  // component name
+    std::string parameter;
+    std::vector<Key> keys;
+
+    // The value at `time`; the track must have at least one key.
+    ParamValue valueAt(double time) const;
+};
+
 // A reason a scene cannot run, with what it concerns, so that a front end can point at it.
 struct SceneProblem {
     enum class Kind {
@@ -33,11 +51,13 @@ struct SceneProblem {
         DuplicateName,  // two components have one name: `component` is the later of them
         UnknownTarget,  // an event names no component of the scene
         UnknownAction,  // an event names an action its component does not have
+        BadTrack,       // a track names no component, no parameter, or one neither real nor vec3
     };
     Kind kind = Kind::NoIntegrator;
     std::string message;
     const Component* component = nullptr;  // the component it concerns, if any
     std::optional<std::size_t> event;      // the event it concerns: an index into events
+    std::optional<std::size_t> track;      // the track it concerns: an index into tracks
 };
 
 // Where something was written in the scene's file, 1-based.
@@ -57,6 +77,7 @@ public:
     std::vector<std::shared_ptr<Collider>> colliders;
     std::vector<std::shared_ptr<Constraint>> constraints;
     std::vector<SceneEvent> events;
+    std::vector<SceneTrack> tracks;
 
     // Filled by the loader, so that a problem found later (building the cloth, attaching a
     // component) can point at the file: keys "cloth", "cloth.mesh", "cloth.springs", a
@@ -86,8 +107,15 @@ public:
     // `NAME.enabled=false` switches a component off.
     void setFromAssignment(const std::string& assignment);
 
+    // Whether a track animates NAME.PARAM (the editor shows such a parameter as animated).
+    bool isTracked(const std::string& component, const std::string& parameter) const;
+    // Sets every track's parameter to its value at `time`. A track that names no parameter
+    // (a problem of its own) is passed over.
+    void applyTracks(double time);
+
     // Problems that keep the scene from running: no integrator, duplicate component names,
-    // events naming unknown components or actions, in that order. Empty when the scene is
+    // events naming unknown components or actions, tracks naming unknown parameters, in that
+    // order. Empty when the scene is
     // sound.
     std::vector<SceneProblem> problems() const;
 };

@@ -1,11 +1,11 @@
 #pragma once
 // The step loop. One step of the integrator's dt runs `substeps` substeps of
-// dt / substeps, each: forces and integration (the integrator), then constraints'
-// project(), then the colliders. After the last substep the constraints' postStep()
-// (tearing) runs. Scene events fire at the start of the first step whose start time has
-// reached their `at`. advance() is a fixed-step accumulator: it runs as many whole steps
-// as fit in the time given, carrying the remainder, so the physics does not depend on the
-// caller's frame rate.
+// dt / substeps, each: the scene's tracks set to their values at the substep's end, forces and
+// integration (the integrator), then constraints' project(), then the colliders. After the last
+// substep the constraints' postStep() (tearing) runs. Scene events fire at the start of the first
+// step whose start time has reached their `at`. advance() is a fixed-step accumulator: it runs as
+// many whole steps as fit in the time given, carrying the remainder, so the physics does not depend
+// on the caller's frame rate.
 
 #include <weft/Cloth.h>
 #include <weft/Scene.h>
@@ -70,6 +70,8 @@ public:
 
 private:
     void fireEvents();
+    // Scene::applyTracks, its failure (a value the parameter refuses) a SimulationError.
+    void applyTracks(double time);
     void checkFinite(const char* phase, const Component* last);
 
     Scene& scene_;

@@ -69,14 +69,18 @@ private slots:
             QVERIFY2(registry_->find(needed), needed);
     }
 
-    void defaultsAreTheReportsGround() {
+    // The report's ground, y = -10, with a contact 5 mm thick by default (the report's rule
+    // is `response: stop`), at rest.
+    void defaultsAreTheReportsGroundWithContact() {
         auto plane = create<Collider>(*registry_, "plane");
         QCOMPARE(plane->params().getVec3("point"), Vec3d(0, -10, 0));
         QCOMPARE(plane->params().getVec3("normal"), Vec3d(0, 1, 0));
-        QCOMPARE(plane->params().getString("response"), std::string("stop"));
+        QCOMPARE(plane->params().getString("response"), std::string("contact"));
         QCOMPARE(plane->params().getReal("mu"), 0.3);
         QCOMPARE(plane->params().getReal("restitution"), 0.0);
-        QCOMPARE(plane->params().getReal("thickness"), 0.0);
+        QCOMPARE(plane->params().getReal("thickness"), 0.005);
+        QCOMPARE(plane->params().getVec3("velocity"), Vec3d(0, 0, 0));
+        QCOMPARE(plane->params().getVec3("angular_velocity"), Vec3d(0, 0, 0));
         for (const Parameter& p : plane->params().all()) {
             QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
             QVERIFY2(!p.spec.group.empty(), p.spec.name.c_str());
@@ -144,6 +148,7 @@ private slots:
     // changes; a pinned particle is never touched.
     void stopRuleStopsWithoutMoving() {
         auto plane = create<Collider>(*registry_, "plane");
+        plane->params().set("response", std::string("stop"));
         Cloth cloth;
         cloth.addParticle(Vec3(0, -10, 0), 1);     // exactly on the plane
         cloth.addParticle(Vec3(1, -10.5f, 0), 1);  // below
@@ -161,8 +166,8 @@ private slots:
         for (int p = 0; p < 4; ++p) QCOMPARE(cloth.x[p], before.x[p]);
     }
 
-    // Contact, e = 0.5, mu = 0.3, dt = 0.01 s. A particle 1 cm below y = -10 with
-    // v = (3, -2, 0): back to y = -10; vn = -2 becomes +1 (|dvn| = 3); friction takes
+    // Contact, e = 0.5, mu = 0.3, dt = 0.01 s, thickness 5 mm. A particle 1 cm below y = -10
+    // with v = (3, -2, 0): back to y = -9.995; vn = -2 becomes +1 (|dvn| = 3); friction takes
     // mu |dvn| = 0.9 from vt = 3, leaving 2.1, and the step's displacement loses
     // dt 0.9 = 9 mm along x. With mu = 10 friction could take 30 but stops at vt = 0 (x
     // loses dt 3 = 3 cm). Moving away (vn > 0): only put back. Thickness 0.05: a particle at
@@ -181,9 +186,9 @@ private slots:
         cloth.v[2] = Vec3(3, -2, 0);
         plane->attach(cloth);
         resolveOnce(*plane, cloth, 0.01f);
-        QVERIFY((cloth.x[0] - Vec3(-0.009f, -10, 0)).norm() < 2e-6f);
+        QVERIFY((cloth.x[0] - Vec3(-0.009f, -9.995f, 0)).norm() < 2e-6f);
         QVERIFY((cloth.v[0] - Vec3(2.1f, 1, 0)).norm() < 1e-5f);
-        QVERIFY((cloth.x[1] - Vec3(0, -10, 0)).norm() < 2e-6f);
+        QVERIFY((cloth.x[1] - Vec3(0, -9.995f, 0)).norm() < 2e-6f);
         QCOMPARE(cloth.v[1], Vec3(1, 2, 0));
         QCOMPARE(cloth.x[2], Vec3(0, -12, 0));  // pinned: untouched
         QCOMPARE(cloth.v[2], Vec3(3, -2, 0));
@@ -192,7 +197,7 @@ private slots:
         cloth.x[0] = Vec3(0, -10.01f, 0);
         cloth.v[0] = Vec3(3, -2, 0);
         resolveOnce(*plane, cloth, 0.01f);
-        QVERIFY((cloth.x[0] - Vec3(-0.03f, -10, 0)).norm() < 2e-6f);
+        QVERIFY((cloth.x[0] - Vec3(-0.03f, -9.995f, 0)).norm() < 2e-6f);
         QVERIFY((cloth.v[0] - Vec3(0, 1, 0)).norm() < 1e-5f);
 
         plane->params().set("thickness", 0.05);
@@ -217,8 +222,8 @@ private slots:
     void fallingClothStaysOnTheGround_data() {
         QTest::addColumn<QString>("response");
         QTest::addColumn<double>("thickness");
-        QTest::newRow("stop") << "stop" << 0.0;
-        QTest::newRow("contact") << "contact" << 0.0;
+        QTest::newRow("stop") << "stop" << 0.005;  // the report's rule uses no thickness
+        QTest::newRow("contact") << "contact" << 0.005;
         QTest::newRow("contact, 2 cm thick") << "contact" << 0.02;
     }
     void fallingClothStaysOnTheGround() {
@@ -242,7 +247,7 @@ private slots:
         scene.colliders = {recorder, plane};
         Simulation sim(scene);
         const bool stop = response == "stop";
-        const Real h = Real(thickness);
+        const Real h = stop ? Real(0) : Real(thickness);
 
         std::vector<Real> depth(sim.cloth().particleCount(), 0);
         std::vector<char> touched(sim.cloth().particleCount(), 0);
@@ -297,7 +302,9 @@ private slots:
         grid.origin = Vec3d(-0.5, -9.5, -0.5);
         const double dt = 1e-3;
         Scene scene = fallingScene(*registry_, grid, dt);
-        scene.colliders.push_back(create<Collider>(*registry_, "plane"));
+        auto ground = create<Collider>(*registry_, "plane");
+        ground->params().set("response", std::string("stop"));
+        scene.colliders.push_back(ground);
         Simulation sim(scene);
 
         int contact = 1;
@@ -351,7 +358,8 @@ private slots:
     void inclineHoldsWhenFrictionExceedsTheSlope() {
         Cloth end;
         QVERIFY(slideOnIncline(0.6, end));
-        const double moved = (end.x[0] - Vec3(0, 0, 0)).norm();
+        // From where it rests, the default thickness (5 mm) above the incline.
+        const double moved = (end.x[0] - Real(0.005) * kInclineNormal.cast<Real>()).norm();
         qInfo("mu 0.6: moved %.3g m in 1 s (frictionless would be 2.45 m)", moved);
         QVERIFY2(moved < 1e-5, qPrintable(QString::number(moved)));
         QVERIFY(end.v[0].norm() < 1e-5f);
@@ -360,7 +368,7 @@ private slots:
 private:
     // A 2 x 2 grid in the xz plane with no springs: four free 1 kg particles, of which 0
     // (at the origin) and 2 (at z = 1) lie on the incline; 1 and 3 fall onto it. Checks after
-    // every step that 0 stays on the surface.
+    // every step that 0 stays on the surface, at the default thickness of 5 mm.
     bool slideOnIncline(double mu, Cloth& end) {
         Scene scene;
         GridSpec grid;
@@ -389,7 +397,7 @@ private:
         Simulation sim(scene);
         for (int s = 0; s < 1000; ++s) {
             sim.step();
-            const Real d = plane->signedDistance(sim.cloth().x[0]);
+            const Real d = plane->signedDistance(sim.cloth().x[0]) - Real(0.005);
             if (std::abs(d) > 1e-5f) {
                 qWarning("step %d: particle 0 is %g m off the incline", s, double(d));
                 return false;

@@ -63,7 +63,8 @@ private slots:
         auto sphere = create<Collider>(*registry_, "sphere");
         QCOMPARE(sphere->params().getVec3("center"), Vec3d(0, -3, 0));
         QCOMPARE(sphere->params().getReal("radius"), 1.0);
-        QCOMPARE(sphere->params().getString("response"), std::string("stop"));
+        QCOMPARE(sphere->params().getString("response"), std::string("contact"));
+        QCOMPARE(sphere->params().getReal("thickness"), 0.005);
         for (const Parameter& p : sphere->params().all()) {
             QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
             QVERIFY2(!p.spec.group.empty(), p.spec.name.c_str());
@@ -105,6 +106,7 @@ private slots:
     // centre goes straight up to c + (0, 1, 0); outside or pinned: untouched.
     void stopRulePutsParticlesOnTheSurface() {
         auto sphere = create<Collider>(*registry_, "sphere");
+        sphere->params().set("response", std::string("stop"));
         Cloth cloth;
         cloth.addParticle(kCenter + Vec3(0.3f, 0.4f, 0), 1);
         cloth.addParticle(kCenter, 1);
@@ -133,7 +135,8 @@ private slots:
     }
 
     // Contact, e = 0.5, mu = 0.3, dt = 0.01 s, at the top of the sphere (outward normal +y):
-    // a particle 0.1 m inside with v = (3, -2, 0) goes to the surface; vn = -2 becomes +1,
+    // a particle 0.1 m inside with v = (3, -2, 0) goes to the default thickness, 5 mm
+    // outside the surface; vn = -2 becomes +1,
     // friction takes mu |dvn| = 0.9 of vt = 3 leaving 2.1, and the step's displacement
     // loses dt 0.9 = 9 mm along x. With thickness 0.1 a particle 1.05 m from the centre
     // goes to 1.1 m.
@@ -146,7 +149,7 @@ private slots:
         cloth.v[0] = Vec3(3, -2, 0);
         sphere->attach(cloth);
         resolveOnce(*sphere, cloth, 0.01f);
-        QVERIFY((cloth.x[0] - (kCenter + Vec3(-0.009f, 1, 0))).norm() < 1e-6f);
+        QVERIFY((cloth.x[0] - (kCenter + Vec3(-0.009f, 1.005f, 0))).norm() < 1e-6f);
         QVERIFY((cloth.v[0] - Vec3(2.1f, 1, 0)).norm() < 1e-5f);
 
         sphere->params().set("thickness", 0.1);
@@ -159,8 +162,9 @@ private slots:
     }
 
     // A flat 9 x 9 cloth, 2 m square, centred 0.5 m above the top of the sphere, falls onto
-    // it and drapes (dt = 0.5 ms, 1.5 s). Both rules put every particle that entered the
-    // sphere back on its surface, so after every step no particle is inside by more than
+    // it and drapes (dt = 0.5 ms, 1.5 s). The stop rule puts every particle that entered the
+    // sphere back on its surface, contact every particle closer than the thickness (5 mm) at
+    // that distance, so after every step no particle is nearer than that by more than
     // 10 µm (float resolution at |x| = 3 is 0.24 µm). The stop rule also leaves each of
     // them at rest with zero force, exactly on the surface.
     void fallingClothStaysOutside_data() {
@@ -190,6 +194,7 @@ private slots:
         scene.colliders = {recorder, sphere};
         Simulation sim(scene);
         const bool stop = response == "stop";
+        const Real reach = stop ? Real(1) : Real(1.005);
 
         std::vector<char> touched(sim.cloth().particleCount(), 0);
         double deepest = 0;
@@ -199,9 +204,9 @@ private slots:
             for (std::size_t p = 0; p < cloth.particleCount(); ++p) {
                 const Real after = sphere->signedDistance(cloth.x[p]);
                 deepest = std::max(deepest, double(-after));
-                QVERIFY2(after >= -1e-5f,
+                QVERIFY2(after >= reach - 1 - 1e-5f,
                          qPrintable(QString("step %1 particle %2: %3 m").arg(s).arg(p).arg(after)));
-                const bool inside = (recorder->x[p] - kCenter).norm() < 1.0f;
+                const bool inside = (recorder->x[p] - kCenter).norm() < reach;
                 if (!inside) continue;
                 touched[p] = 1;
                 if (stop) {
@@ -242,7 +247,8 @@ private slots:
     }
 
 private:
-    static Vec3 start() { return kCenter + Vec3(0.5f, Real(std::sqrt(3.0) / 2), 0); }
+    // At the default thickness, 5 mm, from the surface.
+    static Vec3 start() { return kCenter + 1.005f * Vec3(0.5f, Real(std::sqrt(3.0) / 2), 0); }
 
     // A 2 x 2 grid without springs whose vertex 0 starts on the sphere at start(); the
     // other three, 1 m away along x or z, miss the sphere. Checks that vertex 0 stays on the
@@ -271,7 +277,7 @@ private:
         Simulation sim(scene);
         for (int s = 0; s < steps; ++s) {
             sim.step();
-            const Real d = sphere->signedDistance(sim.cloth().x[0]);
+            const Real d = sphere->signedDistance(sim.cloth().x[0]) - Real(0.005);
             if (std::abs(d) > 1e-5f) {
                 qWarning("step %d: particle 0 is %g m off the surface", s, double(d));
                 return false;

@@ -1,0 +1,1 @@
+weft_add_plugin(mesh MeshCollider.cpp TriangleBvh.cpp Plugin.cpp)
