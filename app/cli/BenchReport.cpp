@@ -16,6 +16,10 @@ double BenchResult::particleStepsPerSecond() const {
     return wallSeconds > 0 ? double(particles) * double(steps) / wallSeconds : 0.0;
 }
 
+double BenchResult::wallPerSimulatedSecond() const {
+    return simulatedSeconds > 0 ? wallSeconds / simulatedSeconds : 0.0;
+}
+
 std::string compactScientific(double value, int digits) {
     char text[64];
     std::snprintf(text, sizeof text, "%.*e", digits, value);
@@ -51,38 +55,44 @@ std::string benchLine(const BenchResult& r) {
         << " ms_per_step=" << general(r.msPerStep(), 3)
         << " particle_steps_per_s=" << compactScientific(r.particleStepsPerSecond(), 2)
         << " max_strain=" << general(r.maxStrain, 3)
-        << " mean_abs_strain=" << general(r.meanAbsStrain, 3);
+        << " mean_abs_strain=" << general(r.meanAbsStrain, 3)
+        << " wall_per_sim_s=" << general(r.wallPerSimulatedSecond(), 3)
+        << " intersecting_pairs=" << r.intersectingPairs;
     return out.str();
 }
 
 std::string benchTable(const std::vector<BenchResult>& results) {
-    const std::vector<std::string> header = {"scene",      "integrator", "threads",  "particles",
-                                             "springs",    "steps",      "wall s",   "ms/step",
-                                             "p-steps/s",  "ns/p-step",  "speed-up", "cost x",
-                                             "max strain", "mean strain"};
+    const std::vector<std::string> header = {"scene",    "integrator", "threads",    "particles",
+                                             "springs",  "steps",      "sim s",      "wall s",
+                                             "wall/sim", "ms/step",    "p-steps/s",  "ns/p-step",
+                                             "speed-up", "cost x",     "max strain", "mean strain",
+                                             "pairs"};
     std::vector<std::vector<std::string>> rows;
     for (const BenchResult& r : results) {
         const double nsPerParticleStep =
             r.particleStepsPerSecond() > 0 ? 1e9 / r.particleStepsPerSecond() : 0;
-        // Same scene and integrator on one thread, and the smallest scene of this integrator
-        // at this thread count; "-" when that case was not run.
+        // Same scene and integrator on one thread, and for drape-N the smallest drape of
+        // this integrator at this thread count; "-" when that case was not run, and for a
+        // scene file, which has no sizes to compare.
         std::string speedUp = "-", cost = "-";
         const BenchResult* smallest = nullptr;
         for (const BenchResult& o : results) {
             if (o.integrator != r.integrator) continue;
             if (o.scene == r.scene && o.threads == 1 && r.wallSeconds > 0)
                 speedUp = fixed(o.wallSeconds / r.wallSeconds, 2);
-            if (o.threads == r.threads && (!smallest || o.particles < smallest->particles))
+            if (r.drape && o.drape && o.threads == r.threads &&
+                (!smallest || o.particles < smallest->particles))
                 smallest = &o;
         }
         if (smallest && smallest->particleStepsPerSecond() > 0 && r.particleStepsPerSecond() > 0)
             cost = fixed(smallest->particleStepsPerSecond() / r.particleStepsPerSecond(), 2);
         rows.push_back({r.scene, r.integrator, std::to_string(r.threads),
                         std::to_string(r.particles), std::to_string(r.springs),
-                        std::to_string(r.steps), fixed(r.wallSeconds, 3), general(r.msPerStep(), 3),
-                        compactScientific(r.particleStepsPerSecond(), 2),
+                        std::to_string(r.steps), general(r.simulatedSeconds, 6),
+                        fixed(r.wallSeconds, 3), general(r.wallPerSimulatedSecond(), 3),
+                        general(r.msPerStep(), 3), compactScientific(r.particleStepsPerSecond(), 2),
                         general(nsPerParticleStep, 3), speedUp, cost, general(r.maxStrain, 3),
-                        general(r.meanAbsStrain, 3)});
+                        general(r.meanAbsStrain, 3), std::to_string(r.intersectingPairs)});
     }
     std::vector<std::size_t> width(header.size());
     for (std::size_t c = 0; c < header.size(); ++c) width[c] = header[c].size();

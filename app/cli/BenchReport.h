@@ -9,8 +9,9 @@
 namespace weft::cli {
 
 struct BenchResult {
-    std::string scene;       // "drape-64"
-    std::string integrator;  // the preset's integrator type
+    std::string scene;       // "drape-64", or a scene file's stem ("sphere")
+    std::string integrator;  // the preset's or the scene's integrator type
+    bool drape = false;      // drape-N (compared across sizes in the table's "cost x")
     int threads = 1;
     std::size_t particles = 0;
     std::size_t springs = 0;
@@ -19,19 +20,23 @@ struct BenchResult {
     double wallSeconds = 0;  // median of the repeats
     double maxStrain = 0;    // |l - L0| / L0 over structural springs, at the end of the run
     double meanAbsStrain = 0;
+    // Pairs of triangles that intersect without sharing a vertex, at the end of the run
+    // (countIntersectingTrianglePairs): layers that went through each other or touch.
+    std::size_t intersectingPairs = 0;
 
     double msPerStep() const;
     double particleStepsPerSecond() const;
+    double wallPerSimulatedSecond() const;  // wall seconds per simulated second
 };
 
 // bench scene=drape-64 integrator=xpbd threads=1 particles=4096 springs=23938 steps=1200
 // sim_s=1 wall_s=0.123 ms_per_step=0.103 particle_steps_per_s=4.00e7 max_strain=0.012
-// mean_abs_strain=0.002 (one line, no newline)
+// mean_abs_strain=0.002 wall_per_sim_s=0.123 intersecting_pairs=0 (one line, no newline)
 std::string benchLine(const BenchResult& result);
 
 // A table of every case, with each case's speed-up over the same scene and integrator on
-// one thread and its cost per particle-step relative to the smallest scene of its
-// integrator at the same thread count.
+// one thread and, for drape-N, its cost per particle-step relative to the smallest drape of
+// its integrator at the same thread count.
 std::string benchTable(const std::vector<BenchResult>& results);
 
 // 4.0e7 style: `digits` decimals, no plus sign and no leading zeros in the exponent.

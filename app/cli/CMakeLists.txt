@@ -3,6 +3,9 @@ file(GLOB WEFT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp $
 add_executable(weft_cli ${WEFT_CLI_SOURCES})
 set_target_properties(weft_cli PROPERTIES OUTPUT_NAME weft)
 target_link_libraries(weft_cli PRIVATE weft)
+# `weft bench --scenes NAME` finds NAME.yaml in the installed share/weft/scenes, and in a
+# build tree, which has no copy of the scenes, in the source tree's (as the editor does).
+target_compile_definitions(weft_cli PRIVATE WEFT_SOURCE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 weft_set_warnings(weft_cli)
 install(TARGETS weft_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

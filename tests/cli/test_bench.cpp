@@ -1,7 +1,9 @@
 // weft bench as a user runs it: one `bench key=value ...` line per case, parsed here with a
 // regular expression and checked against what the case must be (drape-8 has 64 particles and
 // 306 springs, the step count follows from the preset's dt), identical strains for 1 and 2
-// threads, a table, and clear errors for bad input and unusable presets.
+// threads, a table, and clear errors for bad input and unusable presets. Scene files named
+// with --scenes run the same way, for their own duration, and report the pairs of triangles
+// that intersect at the end (a mesh of two crossing triangles has one).
 
 #include "TestSupport.h"
 
@@ -22,14 +24,14 @@ namespace {
 struct Line {
     QString scene, integrator, simS, maxStrain, meanStrain;
     int threads = 0;
-    long long particles = 0, springs = 0, steps = 0;
-    double wall = 0, msPerStep = 0, particleStepsPerSecond = 0, max = 0, mean = 0;
+    long long particles = 0, springs = 0, steps = 0, pairs = -1;
+    double wall = 0, msPerStep = 0, particleStepsPerSecond = 0, max = 0, mean = 0, wallPerSimS = 0;
 };
 
 const QRegularExpression kLine(
-    R"(^bench scene=(drape-\d+) integrator=([a-z0-9_]+) threads=(\d+) particles=(\d+) springs=(\d+) )"
-    R"(steps=(\d+) sim_s=(\S+) wall_s=(\d+\.\d{3}) ms_per_step=(\S+) particle_steps_per_s=(\d\.\d+e\d+) )"
-    R"(max_strain=(\S+) mean_abs_strain=(\S+)$)");
+    R"(^bench scene=([A-Za-z0-9_.-]+) integrator=([a-z0-9_]+) threads=(\d+) particles=(\d+) springs=(\d+) )"
+    R"(steps=(\d+) sim_s=(\S+) wall_s=(\d+\.\d{3}) ms_per_step=(\S+) particle_steps_per_s=(\d\.\d+e-?\d+) )"
+    R"(max_strain=(\S+) mean_abs_strain=(\S+) wall_per_sim_s=(\S+) intersecting_pairs=(\d+)$)");
 
 QList<Line> benchLines(const QString& out) {
     QList<Line> lines;
@@ -56,6 +58,8 @@ QList<Line> benchLines(const QString& out) {
         l.meanStrain = m.captured(12);
         l.max = l.maxStrain.toDouble();
         l.mean = l.meanStrain.toDouble();
+        l.wallPerSimS = m.captured(13).toDouble();
+        l.pairs = m.captured(14).toLongLong();
         lines.append(l);
     }
     return lines;
@@ -111,8 +115,9 @@ private slots:
             // to the three significant figures each is printed with.
             QVERIFY2(std::abs(l.particleStepsPerSecond * l.msPerStep / 1000.0 / 64.0 - 1.0) < 0.01,
                      qPrintable(QString("%1 * %2").arg(l.particleStepsPerSecond).arg(l.msPerStep)));
-            // A drape that hangs, not one that blew apart.
+            // A drape that hangs, not one that blew apart, nor one that went through itself.
             QVERIFY(l.mean >= 0 && l.mean <= l.max && l.max < 0.5);
+            QCOMPARE(l.pairs, 0LL);
             byCase[l.integrator.toStdString()][l.threads] = l;
         }
         QCOMPARE(byCase.size(), presets.size());
@@ -139,6 +144,96 @@ private slots:
         check({"--repeat", "0"}, "--repeat");
         check({"--integrators", "no_such_integrator"}, "drape_no_such_integrator.yaml");
         check({"scene.yaml"}, "no scene file");
+        // Scenes: an unknown name (the message lists the scenes there), a missing file, an
+        // empty item, a duration out of range, a file that does not load.
+        check({"--scenes", "sphere,no_such_scene"}, "unknown scene 'no_such_scene'");
+        check({"--scenes", "no_such_scene"}, "sphere");
+        check({"--scenes", "no/such/scene.yaml"}, "no scene file no/such/scene.yaml");
+        check({"--scenes", "sphere,,ground"}, "comma-separated");
+        check({"--scenes", "sphere:0"}, "between");
+        check({"--scenes", QString::fromStdString(weft::test::dataPath("scenes/cli_bad.yaml"))},
+              "cli_bad.yaml:");
+    }
+
+    // Scene files alone: no drape-N; each scene on each thread count for the simulated
+    // seconds asked for, with the figures of drape-N's lines and the same on both counts.
+    void timesSceneFiles() {
+        const QString small = QString::fromStdString(weft::test::dataPath("scenes/cli_small.yaml"));
+        const auto r = runCli({"bench", "--scenes", "sphere," + small, "--seconds", "0.05",
+                               "--repeat", "2", "--threads", "1,2"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QList<Line> lines = benchLines(r.out);
+        QCOMPARE(lines.size(), 4);
+        const struct {
+            const char* scene;
+            const char* integrator;
+            long long particles;
+            double dt;
+        } expected[] = {{"sphere", "xpbd", 40 * 40, 1 / 60.0},
+                        {"cli_small", "semi_implicit_euler", 6 * 5, 0.001}};
+        for (int k = 0; k < 4; ++k) {
+            const Line& l = lines[k];
+            const auto& e = expected[k / 2];
+            QCOMPARE(l.scene, QString(e.scene));
+            QCOMPARE(l.integrator, QString(e.integrator));
+            QCOMPARE(l.threads, k % 2 + 1);
+            QCOMPARE(l.particles, e.particles);
+            QCOMPARE(l.steps, (long long)std::ceil(0.05 / e.dt - 1e-9));
+            QVERIFY(std::abs(l.simS.toDouble() - double(l.steps) * e.dt) <= 1e-6);
+            // Wall seconds per simulated second, to the digits each is printed with.
+            QVERIFY2(
+                std::abs(l.wallPerSimS * l.simS.toDouble() - l.wall) <= 0.0006 + 0.006 * l.wall,
+                qPrintable(QString("%1 * %2 vs %3").arg(l.wallPerSimS).arg(l.simS).arg(l.wall)));
+            QCOMPARE(l.pairs, 0LL);
+            QVERIFY(l.max < 0.5);
+        }
+        QCOMPARE(lines[0].maxStrain, lines[1].maxStrain);
+        QCOMPARE(lines[2].meanStrain, lines[3].meanStrain);
+        QVERIFY(r.out.contains(QRegularExpression(R"(\nscene +integrator +threads .* pairs\n)")));
+    }
+
+    // A duration per scene (NAME:SECONDS) wins over --seconds, which wins over the default
+    // 3 s; drape-N runs too when --sizes asks for it.
+    void durationsAndDrapeTogether() {
+        const QString small = QString::fromStdString(weft::test::dataPath("scenes/cli_small.yaml"));
+        auto r =
+            runCli({"bench", "--scenes", small + ":0.02," + small, "--sizes", "8", "--integrators",
+                    "semi_implicit_euler", "--seconds", "0.01", "--repeat", "1", "--threads", "1"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QList<Line> lines = benchLines(r.out);
+        QCOMPARE(lines.size(), 3);
+        QCOMPARE(lines[0].scene, QString("drape-8"));
+        QCOMPARE(lines[1].steps, 20LL);
+        QCOMPARE(lines[2].steps, 10LL);
+        r = runCli({"bench", "--scenes", small, "--repeat", "1", "--threads", "1"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        lines = benchLines(r.out);
+        QCOMPARE(lines.size(), 1);
+        QCOMPARE(lines[0].steps, 3000LL);
+    }
+
+    // Two triangles of one mesh that cross each other (not joined by the mesh), in a scene
+    // without forces: one intersecting pair at the end.
+    void countsIntersectingPairs() {
+        QTemporaryDir dir;
+        QFile mesh(dir.filePath("crossing.obj"));
+        QVERIFY(mesh.open(QIODevice::WriteOnly));
+        // (0,0,0) (4,0,0) (0,4,0) in the plane z = 0, pierced at (1, 1, 0) by the other.
+        mesh.write("v 0 0 0\nv 4 0 0\nv 0 4 0\nv 1 1 -1\nv 1 1 1\nv 3 3 0\nf 1 2 3\nf 4 5 6\n");
+        mesh.close();
+        QFile scene(dir.filePath("crossing.yaml"));
+        QVERIFY(scene.open(QIODevice::WriteOnly));
+        scene.write("weft: 1\ncloth: {mesh: crossing.obj}\n"
+                    "integrator: {type: semi_implicit_euler, dt: 0.01}\n");
+        scene.close();
+        const auto r = runCli({"bench", "--scenes", dir.filePath("crossing.yaml"), "--seconds",
+                               "0.1", "--repeat", "1", "--threads", "1"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QList<Line> lines = benchLines(r.out);
+        QCOMPARE(lines.size(), 1);
+        QCOMPARE(lines[0].scene, QString("crossing"));
+        QCOMPARE(lines[0].particles, 6LL);
+        QCOMPARE(lines[0].pairs, 1LL);
     }
 
     // A preset whose integrator no plugin provides is skipped with a note; the others run.
