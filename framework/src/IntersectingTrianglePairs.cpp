@@ -8,7 +8,7 @@
 // cell of the overlap's lowest corner. Boxes are closed (touching boxes overlap) because
 // touching triangles intersect.
 //
-// The cell size is the mean largest side of the boxes, so a typical triangle covers a few
+// The cell size is the median largest side of the boxes, so a typical triangle covers a few
 // cells. A triangle much larger than the others (a torn or stretched one) would cover very
 // many; such triangles stay out of the grid and are tested against every other triangle.
 
@@ -79,14 +79,16 @@ public:
     std::vector<TrianglePair> run() {
         const std::vector<Index> candidates = measureBoxes();
         if (candidates.empty()) return {};
-        const CellGrid grid(lowestCorner(candidates), meanLargestSide(candidates));
+        const CellGrid grid(lowestCorner(candidates), typicalSide(candidates));
         std::vector<CellEntry> entries;
         std::vector<Index> large;
         entries.reserve(candidates.size() * 4);
         for (Index t : candidates) {
             const Cell low = grid.cellOf(boxes_[t].min), high = grid.cellOf(boxes_[t].max);
+            // Each factor is at most 2^30: stop multiplying once past the limit (no overflow).
             std::int64_t cells = 1;
-            for (int axis = 0; axis < 3; ++axis) cells *= std::int64_t(high[axis] - low[axis]) + 1;
+            for (int axis = 0; axis < 3 && cells <= kMaxCellsPerTriangle; ++axis)
+                cells *= std::int64_t(high[axis] - low[axis]) + 1;
             if (cells > kMaxCellsPerTriangle) {
                 large.push_back(t);
                 continue;
@@ -130,10 +132,18 @@ private:
         return lowest;
     }
 
-    double meanLargestSide(const std::vector<Index>& candidates) const {
+    // The median of the boxes' largest sides: what a typical triangle needs, whatever a few
+    // huge or collapsed ones measure (the mean when more than half are points).
+    double typicalSide(const std::vector<Index>& candidates) const {
+        std::vector<double> sides;
+        sides.reserve(candidates.size());
+        for (Index t : candidates) sides.push_back((boxes_[t].max - boxes_[t].min).maxCoeff());
+        const auto middle = sides.begin() + std::ptrdiff_t(sides.size() / 2);
+        std::nth_element(sides.begin(), middle, sides.end());
+        if (*middle > 0 && std::isfinite(*middle)) return *middle;
         double sum = 0;
-        for (Index t : candidates) sum += double((boxes_[t].max - boxes_[t].min).maxCoeff());
-        const double mean = sum / double(candidates.size());
+        for (double side : sides) sum += side;
+        const double mean = sum / double(sides.size());
         // All triangles collapsed to points: any size puts equal points in one cell.
         return mean > 0 && std::isfinite(mean) ? mean : 1.0;
     }

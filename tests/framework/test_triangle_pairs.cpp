@@ -180,6 +180,28 @@ private slots:
         QCOMPARE(countIntersectingTrianglePairs(Cloth{}), std::size_t(0));
     }
 
+    // A huge triangle (it stays out of the grid) lying under a sheet, and points far away
+    // (their cells are clamped to the grid's range): every pair is still found.
+    void hugeAndFarTriangles() {
+        Cloth cloth = grid(8, 8, 2, 2);
+        const std::size_t sheet = cloth.triangles.size();
+        auto triangle = [&](const Vec3& p, const Vec3& q, const Vec3& r) {
+            cloth.triangles.add(cloth.addParticle(p, 1), cloth.addParticle(q, 1),
+                                cloth.addParticle(r, 1));
+        };
+        // In the sheet's plane y = 0, holding all of it: a pair with each sheet triangle.
+        triangle(Vec3(-1e30f, 0, -1e30f), Vec3(1e30f, 0, -1e30f), Vec3(0, 0, 1e30f));
+        // Two triangles collapsed onto one far point: a pair; a third elsewhere far away.
+        const Vec3 far(1e30f, 1e30f, 1e30f);
+        triangle(far, far, far);
+        triangle(far, far, far);
+        triangle(Vec3(-1e30f, 5, 5), Vec3(-1e30f, 5, 5), Vec3(-1e30f, 5, 5));
+        const std::vector<TrianglePair> found = intersectingTrianglePairs(cloth);
+        QCOMPARE(found.size(), sheet + 1);
+        QVERIFY(found == allPairs(cloth));
+        QVERIFY((found.back() == TrianglePair{Index(sheet + 1), Index(sheet + 2)}));
+    }
+
     // A 256 x 256 sheet (130 050 triangles) in waves: still none, in well under a second.
     void largeSheet() {
         Cloth cloth = grid(256, 256, 4, 4);
