@@ -267,6 +267,25 @@ private Q_SLOTS:
         QVERIFY2(std::abs(dt - 1e-4) < 1e-12, qPrintable(QString::number(dt, 'g', 17)));
     }
 
+    // A parameter a scene track animates is marked, read-only, and shows the value the track
+    // gives it as the simulation steps: 10 strength per second.
+    void showsTrackedParametersAsAnimated() {
+        doc_->controller().locked([&] {
+            doc_->scene().tracks.push_back({"test_force", "strength", {{0.0, 0.0}, {1.0, 10.0}}});
+        });
+        panel_->setComponent(find("test_force"));
+        ParameterEditor* animated = panel_->editor("strength");
+        QVERIFY(animated->property("animated").toBool());
+        QVERIFY(!animated->isEnabled());
+        QVERIFY(!panel_->editor("count")->property("animated").toBool());
+        QVERIFY(panel_->editor("count")->isEnabled());
+        const double dt = read([&] { return doc_->scene().integrator->timeStep(); });
+        for (int s = 0; s < 3; ++s) doc_->controller().stepOnce();
+        auto* spin = qobject_cast<RealEditor*>(animated)->spinBox();
+        QTRY_COMPARE_WITH_TIMEOUT(spin->value(), spin->valueFromText(spin->textFromValue(30 * dt)),
+                                  5 * ParameterPanel::kPollIntervalMs);
+    }
+
     void changesBehindThePanelShowAfterTheRefresh() {
         Component* force = find("test_force");
         panel_->setComponent(force);
