@@ -49,7 +49,9 @@ private slots:
         QVERIFY(std::isfinite(stats.kineticEnergy));
         // Contact colliders hold every particle outside them (within a millimetre).
         for (const auto& collider : scene.colliders) {
-            if (collider->params().getString("response") != "contact") continue;
+            if (!collider->params().contains("response") ||
+                collider->params().getString("response") != "contact")
+                continue;
             for (const Vec3& p : simulation.cloth().x)
                 QVERIFY2(collider->signedDistance(p) > -1e-3,
                          qPrintable(QString("%1 inside %2")

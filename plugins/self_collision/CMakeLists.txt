@@ -1,0 +1,10 @@
+weft_add_plugin(self_collision
+  MeshTopology.cpp
+  Geometry.cpp
+  ContinuousImpact.cpp
+  PairResponse.cpp
+  SpatialHash.cpp
+  CandidatePairs.cpp
+  CollisionPasses.cpp
+  SelfCollider.cpp
+  Plugin.cpp)

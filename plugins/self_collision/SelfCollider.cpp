@@ -1,0 +1,200 @@
+#include "SelfCollider.h"
+
+#include <weft/Parallel.h>
+
+#include <algorithm>
+#include <limits>
+#include <string>
+
+namespace weft::self_collision {
+
+namespace {
+
+// Continuous passes that push colliding pairs apart before the fail-safe takes over.
+constexpr int kImpulsePasses = 4;
+// The tiny gap of the continuous test, as a fraction of the thickness: a pair closer than it
+// collides. Far above the rounding of float positions, far below anything visible.
+constexpr double kGapFraction = 1e-3;
+constexpr double kSmallestGap = 1e-7;
+// Where the continuous response leaves a colliding pair, as a fraction of the thickness:
+// clear of the gap, and the next proximity stage takes it to the full thickness.
+constexpr double kImpactSeparation = 0.5;
+
+}  // namespace
+
+SelfCollider::SelfCollider() {
+    params()
+        .real("thickness", thickness_, 0.004)
+        .min(0)
+        .unit("m")
+        .group("Self collision")
+        .help("Distance that parts of the cloth which are not neighbours in its mesh keep "
+              "between them; must be positive.");
+    params()
+        .real("mu", mu_, 0.2)
+        .range(0, 10)
+        .group("Self collision")
+        .help("Coulomb friction coefficient between layers of the cloth in contact.");
+}
+
+void SelfCollider::attach(Cloth& cloth) {
+    if (!(thickness_ > 0)) {
+        throw ParameterError("", "thickness",
+                             std::to_string(thickness_) +
+                                 " keeps nothing apart; expected a thickness greater than 0 m");
+    }
+    topology_.clear();
+    candidates_.invalidate();
+    (void)cloth;
+}
+
+Real SelfCollider::signedDistance(const Vec3&) const {
+    return std::numeric_limits<Real>::infinity();
+}
+
+double SelfCollider::skin() const {
+    // A quarter of an edge: a list is rebuilt after a quarter of an edge's worth of relative
+    // motion, and holds the next ring of pairs beyond those within the thickness.
+    return std::max(2 * thickness_, 0.25 * meanEdge_);
+}
+
+void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
+    const std::size_t n = cloth.particleCount();
+    // Triangles change between steps (tearing, editing), never within one: their indices are
+    // compared at a step's first substep, their count at every call.
+    if (topology_.update(cloth, context.substep == 0)) {
+        candidates_.invalidate();
+        double total = 0;
+        for (const Edge& e : topology_.edges())
+            total += (cloth.restX[e[0]] - cloth.restX[e[1]]).norm();
+        meanEdge_ = topology_.edges().empty() ? 0 : total / double(topology_.edges().size());
+    }
+    if (topology_.triangles().empty()) return;
+    // A non-finite position has no place in a spatial grid; the Simulation reports it.
+    for (Index p : topology_.vertices())
+        if (!cloth.x[p].allFinite()) return;
+
+    const bool paths = context.startPositions.size() == n;
+    std::span<const Vec3> start = context.startPositions;
+    if (!paths) {
+        assumedStart_.resize(n);
+        for (std::size_t p = 0; p < n; ++p) assumedStart_[p] = cloth.x[p] - context.dt * cloth.v[p];
+        start = assumedStart_;
+    }
+    entry_ = cloth.x;
+    startMeasured_ = builtThisCall_ = false;
+    // Sized before `in` looks at them.
+    startDeviation_.assign(n, Real(0));
+    endDeviation_.resize(n);
+    deviation_.resize(n);
+    coverPaths(context, start, paths, cloth);
+    const PassInput in{topology_, candidates_, start, cloth.x, deviation_, context.threads};
+    keepApart(in, cloth);
+    if (paths) resolveImpacts(context, in, cloth);
+
+    if (!(context.dt > 0)) return;
+    const Real invDt = Real(1) / context.dt;
+    for (std::size_t p = 0; p < n; ++p)
+        if (cloth.x[p] != entry_[p]) cloth.v[p] += (cloth.x[p] - entry_[p]) * invDt;
+}
+
+bool SelfCollider::coverPaths(const StepContext& context, std::span<const Vec3> start, bool paths,
+                              Cloth& cloth) {
+    const std::size_t n = cloth.particleCount();
+    const Real half = Real(0.5 * skin());
+    bool rebuilt = false;
+    bool covered =
+        candidates_.built() && candidates_.particleCount() == n && candidates_.skin() == skin();
+    if (covered && paths && !startMeasured_) {
+        startLargest_ = candidates_.measureDeviations(topology_, start, startDeviation_);
+        startMeasured_ = true;
+    }
+    // The start of the substep is inside the boxes of a build made in this call.
+    covered = covered && (builtThisCall_ || !paths || startLargest_ <= half) &&
+              candidates_.measureDeviations(topology_, cloth.x, endDeviation_) <= half;
+    if (!covered) {
+        rebuilt = true;
+        candidates_.build(topology_, paths ? start : std::span<const Vec3>(), cloth.x, cloth.v,
+                          context.dt, thickness_, skin(), context.threads);
+        builtThisCall_ = true;
+        if (paths) {
+            startLargest_ = candidates_.measureDeviations(topology_, start, startDeviation_);
+            startMeasured_ = true;
+        }
+        candidates_.measureDeviations(topology_, cloth.x, endDeviation_);
+    }
+    for (std::size_t p = 0; p < n; ++p)
+        deviation_[p] = std::max(startDeviation_[p], endDeviation_[p]);
+    return rebuilt;
+}
+
+void SelfCollider::keepApart(const PassInput& in, Cloth& cloth) {
+    narrow_.findClose(in, thickness_, found_);
+    PairContact contact;
+    double distance;
+    for (const PairRef& ref : found_) {
+        if (!proximityContact(in, ref, thickness_, contact, distance)) continue;
+        const double depth = thickness_ - distance;
+        if (pushApart(contact, depth, cloth.x, cloth.invMass))
+            applyFriction(contact, depth, mu_, in.start, cloth.x, cloth.invMass);
+    }
+}
+
+void SelfCollider::markMoved(const PairContact& contact) {
+    for (Index p : contact.particle) moved_[p] = 1;
+}
+
+void SelfCollider::separateImpact(const PassInput& in, PairRef ref, Cloth& cloth) {
+    const double gap = std::max(kGapFraction * thickness_, kSmallestGap);
+    PairContact contact;
+    double time;
+    // Measured again: the pairs before it may have moved its particles.
+    if (!impactOf(in, ref, gap, contact, time)) return;
+    const double atEnd = separation(contact, in.x);
+    const double atStart = separation(contact, in.start);
+    double depth = kImpactSeparation * thickness_ - atEnd;
+    // A pair that grazes within the gap mid-substep and ends clear: move its end so that
+    // the path clears the gap at the time it touched.
+    if (time > 0) {
+        const double atTime = (1 - time) * atStart + time * atEnd;
+        depth = std::max(depth, std::min((2 * gap - atTime) / time, thickness_));
+    }
+    if (depth > 0 && pushApart(contact, depth, cloth.x, cloth.invMass)) markMoved(contact);
+}
+
+bool SelfCollider::revertToStart(const PassInput& in, Cloth& cloth) {
+    bool any = false;
+    Index particles[4];
+    for (const PairRef& ref : found_) {
+        pairParticles(in, ref, particles);
+        for (Index p : particles) {
+            if (cloth.invMass[p] == Real(0) || reverted_[p]) continue;
+            cloth.x[p] = in.start[p];
+            reverted_[p] = moved_[p] = 1;
+            any = true;
+        }
+    }
+    return any;
+}
+
+void SelfCollider::resolveImpacts(const StepContext& context, const PassInput& in, Cloth& cloth) {
+    const double gap = std::max(kGapFraction * thickness_, kSmallestGap);
+    moved_.assign(cloth.particleCount(), 0);
+    reverted_.assign(cloth.particleCount(), 0);
+    bool all = true;  // test every candidate, not only those the last pass moved
+    for (int pass = 0;; ++pass) {
+        // The responses may have carried particles beyond the list's skin.
+        if (coverPaths(context, in.start, true, cloth)) all = true;
+        narrow_.findImpacts(in, gap, all ? nullptr : &moved_, found_);
+        if (found_.empty()) return;
+        all = false;
+        std::fill(moved_.begin(), moved_.end(), 0);
+        if (pass < kImpulsePasses) {
+            for (const PairRef& ref : found_) separateImpact(in, ref, cloth);
+        } else if (!revertToStart(in, cloth)) {
+            return;  // what still collides involves only pinned or reverted particles
+        }
+    }
+}
+
+}  // namespace weft::self_collision
