@@ -3,8 +3,8 @@
 // pushed out to the thickness with momentum conserved; two stacked sheets dropped on the
 // ground stay a thickness apart; a sheet folding over a ball never passes through itself, on
 // 1 and 2 threads alike, bit for bit; triangles removed (tearing) leave the collision test;
-// and a thickness that is not positive is refused. Intersections are counted by an exact
-// segment-triangle test of every pair of triangles that share no vertex, independent of the
+// and a thickness that is not positive is refused. Intersections are counted by the
+// framework's exact triangle-triangle test (TriangleIntersections.h), independent of the
 // plugin's own geometry.
 
 #include "CreateComponent.h"
@@ -13,6 +13,7 @@
 #include <weft/Collider.h>
 #include <weft/SceneIO.h>
 #include <weft/Simulation.h>
+#include <weft/TriangleIntersections.h>
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -20,7 +21,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -31,59 +31,9 @@ namespace {
 
 constexpr double kThickness = 0.004;
 
-double orient(const Vec3d& a, const Vec3d& b, const Vec3d& c, const Vec3d& d) {
-    return (b - a).cross(c - a).dot(d - a);
-}
-
-// Whether segment p-q meets triangle (a, b, c), touching included; a segment in the
-// triangle's plane is left out (two triangles that overlap in one plane also cross with an
-// edge out of it as soon as either bends).
-bool segmentMeetsTriangle(const Vec3d& p, const Vec3d& q, const Vec3d& a, const Vec3d& b,
-                          const Vec3d& c) {
-    const double dp = orient(a, b, c, p), dq = orient(a, b, c, q);
-    if ((dp > 0 && dq > 0) || (dp < 0 && dq < 0) || (dp == 0 && dq == 0)) return false;
-    const double s1 = orient(p, q, a, b), s2 = orient(p, q, b, c), s3 = orient(p, q, c, a);
-    return (s1 >= 0 && s2 >= 0 && s3 >= 0) || (s1 <= 0 && s2 <= 0 && s3 <= 0);
-}
-
-bool trianglesMeet(const Vec3d* s, const Vec3d* t) {
-    for (int k = 0; k < 3; ++k) {
-        if (segmentMeetsTriangle(s[k], s[(k + 1) % 3], t[0], t[1], t[2])) return true;
-        if (segmentMeetsTriangle(t[k], t[(k + 1) % 3], s[0], s[1], s[2])) return true;
-    }
-    return false;
-}
-
-// Pairs of the cloth's triangles that share no vertex and meet: a sweep along x over their
-// boxes, then the exact test.
-int intersectingPairs(const Cloth& cloth) {
-    const auto& tris = cloth.triangles.v;
-    const std::size_t n = tris.size();
-    std::vector<std::array<Vec3d, 3>> corner(n);
-    std::vector<Vec3d> lo(n), hi(n);
-    for (std::size_t t = 0; t < n; ++t) {
-        for (int k = 0; k < 3; ++k) corner[t][k] = cloth.x[tris[t][k]].cast<double>();
-        lo[t] = corner[t][0].cwiseMin(corner[t][1]).cwiseMin(corner[t][2]);
-        hi[t] = corner[t][0].cwiseMax(corner[t][1]).cwiseMax(corner[t][2]);
-    }
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return lo[a].x() < lo[b].x(); });
-    int count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t s = order[i];
-        for (std::size_t j = i + 1; j < n && lo[order[j]].x() <= hi[s].x(); ++j) {
-            const std::size_t t = order[j];
-            if ((lo[s].array() > hi[t].array()).any() || (lo[t].array() > hi[s].array()).any())
-                continue;
-            bool adjacent = false;
-            for (Index a : tris[s])
-                for (Index b : tris[t]) adjacent = adjacent || a == b;
-            if (!adjacent && trianglesMeet(corner[s].data(), corner[t].data())) ++count;
-        }
-    }
-    return count;
-}
+// Pairs of the cloth's triangles that share no vertex and meet: the framework's exact
+// test, independent of the plugin's geometry.
+int intersectingPairs(const Cloth& cloth) { return int(countIntersectingTrianglePairs(cloth)); }
 
 // Distance from p to triangle (a, b, c), by the regions of the triangle's plane.
 double pointTriangleDistance(const Vec3d& p, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
@@ -391,6 +341,28 @@ private slots:
         QCOMPARE(worst, 0);
         QCOMPARE(one.size(), two.size());
         QVERIFY(std::memcmp(one.data(), two.data(), one.size() * sizeof(Vec3)) == 0);
+    }
+
+    // The pile scene (scenes/pile.yaml, 48 x 48) for its first second (PILE_STEPS steps if
+    // set): no two triangles that share no vertex meet after any step, on 1 thread or 2, and
+    // both give the same positions to the bit.
+    void pileSceneNeverPassesThroughItself() {
+        const int steps = qEnvironmentVariableIntValue("PILE_STEPS") > 0
+                              ? qEnvironmentVariableIntValue("PILE_STEPS")
+                              : 60;
+        std::vector<Vec3> positions[2];
+        for (int threads : {1, 2}) {
+            Scene scene = loadScene(test::scenePath("pile.yaml"), test::plugins());
+            Simulation simulation(scene);
+            simulation.setThreads(threads);
+            for (int s = 0; s < steps; ++s) {
+                simulation.step();
+                QCOMPARE(intersectingPairs(simulation.cloth()), 0);
+            }
+            positions[threads - 1] = simulation.cloth().x;
+        }
+        QVERIFY(std::memcmp(positions[0].data(), positions[1].data(),
+                            positions[0].size() * sizeof(Vec3)) == 0);
     }
 
     // Triangles removed between calls (tearing swaps the last into the hole) leave the test:
