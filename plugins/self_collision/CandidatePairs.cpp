@@ -18,7 +18,7 @@ constexpr std::size_t kQueryGrain = 512;
 constexpr std::size_t kDistanceGrain = 2048;
 // The reference leads a particle by its motion over this many substeps, at most 0.45 skin.
 constexpr Real kLeadSubsteps = 2;
-constexpr Real kLeadOfSkin = 0.45f;
+constexpr Real kLeadOfSkin = 0.3f;
 
 Box unite(const Box& a, const Box& b) { return {a.lo.cwiseMin(b.lo), a.hi.cwiseMax(b.hi)}; }
 

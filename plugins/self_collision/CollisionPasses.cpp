@@ -13,7 +13,9 @@ namespace weft::self_collision {
 namespace {
 
 // Candidates per part: most cost a few loads, so parts must be long.
-constexpr std::size_t kCandidateGrain = 4096;
+constexpr std::size_t kCandidateGrain = 8192;
+// Near pairs per part: each may cost a continuous test.
+constexpr std::size_t kNearGrain = 1024;
 
 // Whether the pair's primitives may be closer than `reach` on the substep's paths: not if
 // their distance at the build, less the largest deviation of each side, is larger.
@@ -137,58 +139,71 @@ bool impactOf(const PassInput& in, PairRef ref, double gap, PairContact& contact
     return true;
 }
 
-void NarrowPhase::findClose(const PassInput& in, double thickness, std::vector<PairRef>& found) {
-    const Real reach = Real(thickness);
+void NarrowPhase::selectNear(const PassInput& in, Real reach, std::vector<PairRef>& near) {
     const std::vector<VertexFacePair>& vf = in.candidates.vertexFace();
     const std::vector<EdgePair>& ee = in.candidates.edgeEdge();
-    const auto search = [&](bool edges) {
+    const auto select = [&](bool edges) {
         return [&, edges](std::size_t begin, std::size_t end, std::vector<PairRef>& out) {
-            PairContact contact;
-            double distance;
             Index q[4];
             for (std::size_t i = begin; i < end; ++i) {
                 const PairRef ref{Index(i), edges};
                 pairParticles(in, ref, q);
                 const Real built = edges ? ee[i].distance : vf[i].distance;
-                if (mayComeWithin(in.deviation, q, edges, built, reach) &&
-                    !planesApart(in.x, q, edges, Real(1.001) * reach) &&
-                    proximityContact(in, ref, thickness, contact, distance))
-                    out.push_back(ref);
+                if (mayComeWithin(in.deviation, q, edges, built, reach)) out.push_back(ref);
             }
         };
     };
-    parts_.run(in.threads, vf.size(), kCandidateGrain, vertexFaceFound_, search(false));
-    parts_.run(in.threads, ee.size(), kCandidateGrain, edgeEdgeFound_, search(true));
-    found = vertexFaceFound_;
-    found.insert(found.end(), edgeEdgeFound_.begin(), edgeEdgeFound_.end());
+    parts_.run(in.threads, vf.size(), kCandidateGrain, vertexFaceFound_, select(false));
+    parts_.run(in.threads, ee.size(), kCandidateGrain, edgeEdgeFound_, select(true));
+    near = vertexFaceFound_;
+    near.insert(near.end(), edgeEdgeFound_.begin(), edgeEdgeFound_.end());
 }
 
-void NarrowPhase::findImpacts(const PassInput& in, double gap, const std::vector<char>* moved,
-                              std::vector<PairRef>& found) {
+void NarrowPhase::findClose(const PassInput& in, const std::vector<PairRef>& near, double thickness,
+                            std::vector<PairRef>& found) {
+    const Real reach = Real(thickness);
+    parts_.run(in.threads, near.size(), kNearGrain, found,
+               [&](std::size_t begin, std::size_t end, std::vector<PairRef>& out) {
+                   PairContact contact;
+                   double distance;
+                   Index q[4];
+                   for (std::size_t i = begin; i < end; ++i) {
+                       const PairRef ref = near[i];
+                       pairParticles(in, ref, q);
+                       const Real built = ref.edges
+                                              ? in.candidates.edgeEdge()[ref.index].distance
+                                              : in.candidates.vertexFace()[ref.index].distance;
+                       if (mayComeWithin(in.deviation, q, ref.edges, built, reach) &&
+                           !planesApart(in.x, q, ref.edges, Real(1.001) * reach) &&
+                           proximityContact(in, ref, thickness, contact, distance))
+                           out.push_back(ref);
+                   }
+               });
+}
+
+void NarrowPhase::findImpacts(const PassInput& in, const std::vector<PairRef>& near, double gap,
+                              const std::vector<char>* moved, std::vector<PairRef>& found) {
     const Real reach = Real(gap);
-    const std::vector<VertexFacePair>& vf = in.candidates.vertexFace();
-    const std::vector<EdgePair>& ee = in.candidates.edgeEdge();
-    const auto search = [&](bool edges) {
-        return [&, edges](std::size_t begin, std::size_t end, std::vector<PairRef>& out) {
-            PairContact contact;
-            double time;
-            Index q[4];
-            for (std::size_t i = begin; i < end; ++i) {
-                const PairRef ref{Index(i), edges};
-                pairParticles(in, ref, q);
-                if (moved && !((*moved)[q[0]] | (*moved)[q[1]] | (*moved)[q[2]] | (*moved)[q[3]]))
-                    continue;
-                const Real built = edges ? ee[i].distance : vf[i].distance;
-                if (mayComeWithin(in.deviation, q, edges, built, reach) &&
-                    sweptBoxesMeet(in, q, edges, reach) && impactOf(in, ref, gap, contact, time))
-                    out.push_back(ref);
-            }
-        };
-    };
-    parts_.run(in.threads, vf.size(), kCandidateGrain, vertexFaceFound_, search(false));
-    parts_.run(in.threads, ee.size(), kCandidateGrain, edgeEdgeFound_, search(true));
-    found = vertexFaceFound_;
-    found.insert(found.end(), edgeEdgeFound_.begin(), edgeEdgeFound_.end());
+    parts_.run(in.threads, near.size(), kNearGrain, found,
+               [&](std::size_t begin, std::size_t end, std::vector<PairRef>& out) {
+                   PairContact contact;
+                   double time;
+                   Index q[4];
+                   for (std::size_t i = begin; i < end; ++i) {
+                       const PairRef ref = near[i];
+                       pairParticles(in, ref, q);
+                       if (moved &&
+                           !((*moved)[q[0]] | (*moved)[q[1]] | (*moved)[q[2]] | (*moved)[q[3]]))
+                           continue;
+                       const Real built = ref.edges
+                                              ? in.candidates.edgeEdge()[ref.index].distance
+                                              : in.candidates.vertexFace()[ref.index].distance;
+                       if (mayComeWithin(in.deviation, q, ref.edges, built, reach) &&
+                           sweptBoxesMeet(in, q, ref.edges, reach) &&
+                           impactOf(in, ref, gap, contact, time))
+                           out.push_back(ref);
+                   }
+               });
 }
 
 }  // namespace weft::self_collision

@@ -50,12 +50,15 @@ bool impactOf(const PassInput& in, PairRef ref, double gap, PairContact& contact
 
 class NarrowPhase {
 public:
-    // Every candidate closer than `thickness` at x.
-    void findClose(const PassInput& in, double thickness, std::vector<PairRef>& found);
-    // Every candidate that collides between start and x; when `moved` is given, only those
-    // with a particle flagged in it (the others are as the last search found them).
-    void findImpacts(const PassInput& in, double gap, const std::vector<char>* moved,
-                     std::vector<PairRef>& found);
+    // Every candidate that the deviations leave free to come within `reach`.
+    void selectNear(const PassInput& in, Real reach, std::vector<PairRef>& near);
+    // Every pair of `near` closer than `thickness` at x.
+    void findClose(const PassInput& in, const std::vector<PairRef>& near, double thickness,
+                   std::vector<PairRef>& found);
+    // Every pair of `near` that collides between start and x; when `moved` is given, only
+    // those with a particle flagged in it (the others are as the last search found them).
+    void findImpacts(const PassInput& in, const std::vector<PairRef>& near, double gap,
+                     const std::vector<char>* moved, std::vector<PairRef>& found);
 
 private:
     std::vector<PairRef> vertexFaceFound_, edgeEdgeFound_;

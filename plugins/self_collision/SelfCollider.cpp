@@ -45,6 +45,7 @@ void SelfCollider::attach(Cloth& cloth) {
     }
     topology_.clear();
     candidates_.invalidate();
+    nearValid_ = false;
     (void)cloth;
 }
 
@@ -55,7 +56,7 @@ Real SelfCollider::signedDistance(const Vec3&) const {
 double SelfCollider::skin() const {
     // A quarter of an edge: a list is rebuilt after a quarter of an edge's worth of relative
     // motion, and holds the next ring of pairs beyond those within the thickness.
-    return std::max(2 * thickness_, 0.25 * meanEdge_);
+    return std::max(thickness_, 0.25 * meanEdge_);
 }
 
 void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
@@ -64,6 +65,7 @@ void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
     // compared at a step's first substep, their count at every call.
     if (topology_.update(cloth, context.substep == 0)) {
         candidates_.invalidate();
+        nearValid_ = false;
         double total = 0;
         for (const Edge& e : topology_.edges())
             total += (cloth.restX[e[0]] - cloth.restX[e[1]]).norm();
@@ -87,8 +89,9 @@ void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
     startDeviation_.assign(n, Real(0));
     endDeviation_.resize(n);
     deviation_.resize(n);
-    coverPaths(context, start, paths, cloth);
+    const bool rebuilt = coverPaths(context, start, paths, cloth);
     const PassInput in{topology_, candidates_, start, cloth.x, deviation_, context.threads};
+    selectNear(in, rebuilt);
     keepApart(in, cloth);
     if (paths) resolveImpacts(context, in, cloth);
 
@@ -128,8 +131,25 @@ bool SelfCollider::coverPaths(const StepContext& context, std::span<const Vec3> 
     return rebuilt;
 }
 
+void SelfCollider::selectNear(const PassInput& in, bool rebuilt) {
+    // Pairs left out stay at least this much farther apart than the thickness until the
+    // deviations have grown by half of it.
+    const Real slack = Real(thickness_);
+    bool valid = nearValid_ && !rebuilt && nearDeviation_.size() == deviation_.size();
+    if (valid)
+        for (Index p : topology_.vertices())
+            if (!(deviation_[p] <= nearDeviation_[p] + Real(0.5) * slack)) {
+                valid = false;
+                break;
+            }
+    if (valid) return;
+    narrow_.selectNear(in, Real(thickness_) + slack, near_);
+    nearDeviation_ = deviation_;
+    nearValid_ = true;
+}
+
 void SelfCollider::keepApart(const PassInput& in, Cloth& cloth) {
-    narrow_.findClose(in, thickness_, found_);
+    narrow_.findClose(in, near_, thickness_, found_);
     PairContact contact;
     double distance;
     for (const PairRef& ref : found_) {
@@ -184,8 +204,10 @@ void SelfCollider::resolveImpacts(const StepContext& context, const PassInput& i
     bool all = true;  // test every candidate, not only those the last pass moved
     for (int pass = 0;; ++pass) {
         // The responses may have carried particles beyond the list's skin.
-        if (coverPaths(context, in.start, true, cloth)) all = true;
-        narrow_.findImpacts(in, gap, all ? nullptr : &moved_, found_);
+        const bool rebuilt = coverPaths(context, in.start, true, cloth);
+        if (rebuilt) all = true;
+        selectNear(in, rebuilt);
+        narrow_.findImpacts(in, near_, gap, all ? nullptr : &moved_, found_);
         if (found_.empty()) return;
         all = false;
         std::fill(moved_.begin(), moved_.end(), 0);

@@ -59,6 +59,10 @@ private:
     // measures the deviations that the searches read; returns whether it rebuilt.
     bool coverPaths(const StepContext& context, std::span<const Vec3> start, bool paths,
                     Cloth& cloth);
+    // Selects again the candidates near enough to be searched, unless the deviations have
+    // grown by less than half the slack since the last selection (a second Verlet list,
+    // inside the first).
+    void selectNear(const PassInput& in, bool rebuilt);
     void keepApart(const PassInput& in, Cloth& cloth);
     void resolveImpacts(const StepContext& context, const PassInput& in, Cloth& cloth);
     void separateImpact(const PassInput& in, PairRef ref, Cloth& cloth);
@@ -81,7 +85,9 @@ private:
     bool startMeasured_ = false;  // in this call
     bool builtThisCall_ = false;
     std::vector<char> moved_, reverted_;
-    std::vector<PairRef> found_;
+    std::vector<PairRef> near_, found_;
+    std::vector<Real> nearDeviation_;  // deviation_ when near_ was selected
+    bool nearValid_ = false;
 };
 
 }  // namespace weft::self_collision

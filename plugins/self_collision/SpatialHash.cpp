@@ -80,12 +80,14 @@ void SpatialHash::build(const std::vector<Box>& boxes) {
     }
     for (std::size_t c = cells; c > 0; --c) start_[c] = start_[c - 1];
     start_[0] = 0;
-    cellBox_.resize(cells);
-    for (std::size_t c = 0; c < cells; ++c) {
-        if (start_[c] == start_[c + 1]) continue;
-        Box& u = cellBox_[c];
-        u = entries_[start_[c]].box;
-        for (std::uint32_t e = start_[c] + 1; e < start_[c + 1]; ++e) {
+    const std::size_t rows = std::size_t(dims_[0]) * dims_[1];
+    rowBox_.resize(rows);
+    for (std::size_t r = 0; r < rows; ++r) {
+        const std::uint32_t begin = start_[r * dims_[2]], end = start_[(r + 1) * dims_[2]];
+        if (begin == end) continue;
+        Box& u = rowBox_[r];
+        u = entries_[begin].box;
+        for (std::uint32_t e = begin + 1; e < end; ++e) {
             u.lo = u.lo.cwiseMin(entries_[e].box.lo);
             u.hi = u.hi.cwiseMax(entries_[e].box.hi);
         }

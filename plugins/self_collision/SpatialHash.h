@@ -5,8 +5,9 @@
 // beside it so that a query reads the cell's entries in one sweep of memory. Cells are as
 // large as the boxes (all but a few outsized ones, which are kept aside and tested by every
 // query), so a box overlapping a query box has its lower corner at most one cell below the
-// query's lower corner: a query reads the cells from there to its upper corner, skipping
-// those whose union of boxes it misses. Entries sit in box order within a
+// query's lower corner: a query reads the cells from there to its upper corner, a row of
+// cells along z at a time (their entries are contiguous), skipping the rows whose union of
+// boxes it misses. Entries sit in box order within a
 // cell, so the reports come in the same order for every run.
 
 #include <weft/Types.h>
@@ -45,15 +46,14 @@ public:
         }
         for (int i = lo[0]; i <= hi[0]; ++i)
             for (int j = lo[1]; j <= hi[1]; ++j) {
-                const std::size_t row = (std::size_t(i) * dims_[1] + j) * dims_[2];
-                for (std::size_t c = row + lo[2]; c <= row + std::size_t(hi[2]); ++c) {
-                    const std::uint32_t end = start_[c + 1];
-                    std::uint32_t e = start_[c];
-                    if (e == end || !overlaps(box, cellBox_[c])) continue;
-                    for (; e < end; ++e)
-                        if (entries_[e].index > after && overlaps(box, entries_[e].box))
-                            visit(entries_[e].index);
-                }
+                const std::size_t row = std::size_t(i) * dims_[1] + j;
+                const std::size_t first = row * dims_[2];
+                const std::uint32_t end = start_[first + hi[2] + 1];
+                std::uint32_t e = start_[first + lo[2]];
+                if (e == end || !overlaps(box, rowBox_[row])) continue;
+                for (; e < end; ++e)
+                    if (entries_[e].index > after && overlaps(box, entries_[e].box))
+                        visit(entries_[e].index);
             }
         for (const Entry& entry : outsized_)
             if (entry.index > after && overlaps(box, entry.box)) visit(entry.index);
@@ -76,7 +76,7 @@ private:
     float inverse_ = 1;
     int dims_[3] = {0, 0, 0};
     std::vector<std::uint32_t> start_;  // first entry of each cell, and one past the last
-    std::vector<Box> cellBox_;          // the union of each cell's boxes
+    std::vector<Box> rowBox_;           // the union of the boxes of each row of cells along z
     std::vector<Entry> entries_;
     std::vector<Entry> outsized_;
     std::vector<std::uint32_t> cellOfBox_;  // the build's scratch
