@@ -54,8 +54,8 @@ Real SelfCollider::signedDistance(const Vec3&) const {
 }
 
 double SelfCollider::skin() const {
-    // A quarter of an edge: a list is rebuilt after a quarter of an edge's worth of relative
-    // motion, and holds the next ring of pairs beyond those within the thickness.
+    // A quarter of the mean edge, as the pile scene measures best: a smaller skin rebuilds the
+    // list too often, a larger one finds too many pairs per build.
     return std::max(thickness_, 0.25 * meanEdge_);
 }
 

@@ -29,8 +29,9 @@
 // change adds change / dt to the particle's velocity, so that the integrator's velocities
 // agree with its positions. Pairs that share a vertex are never tested; the broad phase is a
 // Verlet list (CandidatePairs.h) over the mesh of MeshTopology.h, rebuilt when the triangles
-// change (tearing). Every search is parallel and lists its pairs in candidate order, and
-// every response is serial in that order, so the result is the same for any thread count.
+// change (tearing), with a second list inside it of the pairs near enough to be measured.
+// Every search is parallel and lists its pairs in candidate order, and every response is
+// serial in that order, so the result is the same for any thread count.
 
 #include "CandidatePairs.h"
 #include "CollisionPasses.h"
