@@ -249,6 +249,40 @@ private slots:
                 0.5f * (cloth.x[0].y() + cloth.x[1].y()));
     }
 
+    // The fail-safe: vertex 6 lies between two pinned triangles that the pins sweep through
+    // each other across it in one substep, A (0, 1, 2) from 1 cm below to 5 cm above, B
+    // (3, 4, 5) from 1 cm above to 5 cm below. No position of the vertex is above A and below
+    // B at the end, so the continuous passes cannot separate it from both; it goes back to
+    // where the substep started it, and its velocity follows (the pins move nothing else).
+    void failSafePutsBackWhatCannotBeSeparated() {
+        auto collider = create<Collider>("self_collision");
+        Cloth cloth;
+        for (const Real y : {-0.01f, 0.01f}) {
+            cloth.addParticle(Vec3(-1, y, -1), 1);
+            cloth.addParticle(Vec3(0, y, 1), 1);
+            cloth.addParticle(Vec3(1, y, -1), 1);
+        }
+        cloth.addParticle(Vec3(0, 0, 0), 1);
+        cloth.addParticle(Vec3(3, 0, 0), 1);
+        cloth.addParticle(Vec3(3, 0, 1), 1);
+        cloth.triangles.add(0, 1, 2);
+        cloth.triangles.add(3, 4, 5);
+        cloth.triangles.add(6, 7, 8);
+        for (Index p = 0; p < 6; ++p) cloth.pin(p);
+        collider->attach(cloth);
+        const Real dt = 0.01f;
+        const std::vector<Vec3> start = cloth.x;
+        for (Index p = 0; p < 3; ++p) cloth.x[p].y() += 0.06f;
+        for (Index p = 3; p < 6; ++p) cloth.x[p].y() -= 0.06f;
+        cloth.x[6] = Vec3(0.01f, -0.001f, 0.01f);  // the integrator's small move
+        cloth.v[6] = (cloth.x[6] - start[6]) / dt;
+        const std::vector<Vec3> pinned(cloth.x.begin(), cloth.x.begin() + 6);
+        resolveAfterMotion(*collider, cloth, start, dt);
+        QCOMPARE(cloth.x[6], start[6]);
+        QVERIFY(cloth.v[6].norm() < 1e-5f);
+        for (Index p = 0; p < 6; ++p) QCOMPARE(cloth.x[p], pinned[p]);
+    }
+
     // Without start positions (no Simulation), only the proximity stage runs: vertex 3, 1 mm
     // above A's middle, goes to the thickness from A's plane, and A gives way in proportion
     // (equal masses: the centre of mass stays).
