@@ -16,7 +16,7 @@ namespace {
 constexpr std::size_t kQueryGrain = 512;
 // Pairs per part when measuring their distances.
 constexpr std::size_t kDistanceGrain = 2048;
-// The reference leads a particle by its motion over this many substeps, at most 0.45 skin.
+// The reference leads a particle by its motion over this many substeps, at most 0.3 skin.
 constexpr Real kLeadSubsteps = 2;
 constexpr Real kLeadOfSkin = 0.3f;
 

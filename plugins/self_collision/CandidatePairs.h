@@ -3,15 +3,16 @@
 // the thickness, kept over several substeps.
 //
 // A build fixes a reference position for every particle: where it is, moved on along its
-// velocity by up to 0.45 skin (a particle in steady motion then keeps its list about twice
-// as long). The list holds every pair of primitives that share no vertex and whose boxes,
-// each over its particles' start, current and reference positions, come within the margin
-// (thickness + skin) of each other. A particle's deviation is its distance from its
-// reference after a translation common to the whole cloth (the middle of the range of
-// displacements: a cloth falling as one block keeps its list). While every deviation, at the
-// start of the substep and now, is at most skin/2, the list is complete: two boxes more than
-// the margin apart along an axis stay more than the thickness apart along it, on the whole
-// straight path between the two positions. The first substep's path lies inside the boxes.
+// velocity by up to 0.3 skin (a particle in steady motion then keeps its list longer, and
+// the responses of a substep still have 0.2 skin to move it before the list must go). The list
+// holds every pair of primitives that share no vertex and whose boxes, each over its particles'
+// start, current and reference positions, come within the margin (thickness + skin) of each other.
+// A particle's deviation is its distance from its reference after a translation common to the whole
+// cloth (the middle of the range of displacements: a cloth falling as one block keeps its list).
+// While every deviation, at the start of the substep and now, is at most skin/2, the list is
+// complete: two boxes more than the margin apart along an axis stay more than the thickness apart
+// along it, on the whole straight path between the two positions. The first substep's path lies
+// inside the boxes.
 //
 // Each pair also keeps the distance between its primitives at the reference positions: on the
 // path, two primitives stay at least that distance, less the largest deviation of each side,
