@@ -18,3 +18,4 @@ forces:
 colliders:
   - {type: sphere, name: ball, center: [0, 0, 0], radius: 0.5, mu: 0.4, pivot: [0, 0, 0],
      angular_velocity: [0, 3.14159265358979, 0]}
+  - {type: self_collision}

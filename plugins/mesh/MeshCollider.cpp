@@ -114,7 +114,9 @@ void MeshCollider::load() const {
         corners[t[2]] += angleAt(c, a, b) * faces[f];
         for (int k = 0; k < 3; ++k) {
             const Index i = t[k], j = t[(k + 1) % 3];
-            edgeSums[{std::min(i, j), std::max(i, j)}] += faces[f];
+            // Inserted as zero: an Eigen vector left to its default constructor is not.
+            edgeSums.try_emplace({std::min(i, j), std::max(i, j)}, Vec3::Zero())
+                .first->second += faces[f];
         }
     }
     for (Vec3& n : corners) n.normalize();

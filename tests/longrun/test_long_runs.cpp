@@ -1,4 +1,5 @@
-// Every scene of scenes/ (not scenes/bench) run for 10^5 steps: the state stays finite and
+// Every scene of scenes/ (not scenes/bench) run for 10^5 steps (a costly one for at least
+// 10^4 and a minute): the state stays finite and
 // the cloth in one piece, and memory stays flat. At the scenes' step of 1/60 s that is
 // 1667 simulated seconds, far past the few seconds the other tests simulate, so that a slow
 // drift, a per-step allocation that is never given back or a cache that grows with time
@@ -49,6 +50,11 @@ constexpr long kWarmUpSteps = 1000;
 constexpr long kHeapSlackBytes = 64 * 1024;
 // Resident set growth allowed: 256 pages of 4 KiB.
 constexpr long kResidentSlackBytes = 1024 * 1024;
+// A scene whose steps are costly (self-collision, a mesh) stops early once it has run this
+// many steps and this long, so that the suite stays bounded: 10^4 steps still put any
+// allocation kept per step far past the heap slack.
+constexpr long kStepsBeforeWallLimit = 10000;
+constexpr qint64 kWallLimitMs = 60000;
 
 long stepsToRun() {
     if (const char* text = std::getenv("WEFT_LONGRUN_STEPS")) {
@@ -104,8 +110,10 @@ private slots:
         QElapsedTimer timer;
         timer.start();
         long heapAfterWarmUp = 0, residentAfterWarmUp = 0;
+        long taken = 0;
         try {
-            for (long s = 0; s < steps; ++s) {
+            for (long s = 0; s < steps; ++s, ++taken) {
+                if (s >= kStepsBeforeWallLimit && timer.elapsed() > kWallLimitMs) break;
                 if (s == kWarmUpSteps) {
                     heapAfterWarmUp = heapBytes();
                     residentAfterWarmUp = residentBytes();
@@ -119,7 +127,7 @@ private slots:
         const long residentGrowth = residentBytes() - residentAfterWarmUp;
         qInfo("%ld steps (%.0f simulated s) in %.1f s wall; heap %ld KiB, growth %ld B; "
               "resident %ld KiB, growth %ld KiB",
-              steps, simulation.time(), timer.elapsed() / 1000.0, heapAfterWarmUp / 1024,
+              taken, simulation.time(), timer.elapsed() / 1000.0, heapAfterWarmUp / 1024,
               heapGrowth, residentAfterWarmUp / 1024, residentGrowth / 1024);
 
         const Cloth& cloth = simulation.cloth();

@@ -91,10 +91,10 @@ private slots:
         QVERIFY(drawable);
         const RenderMesh mesh = drawable->renderMesh();
         const double top = 2 * 1.0 * 1.0 + 4 * 1.0 * 0.04;
-        const double legs = 4 * (2 * 0.05 * 0.05 + 4 * 0.05 * 0.72);
+        const double legs = 4 * (2 * 0.05 * 0.05 + 4 * 0.05 * 0.719);
         QVERIFY(std::abs(test::renderMeshArea(mesh) - (top + legs)) < 1e-4);
-        // (The legs' upper caps lie against the top's underside, inside the solid: the table
-        // is drawn as the file has it. A single box is drawn exactly as its surface.)
+        // Every vertex drawn where the surface is, normals outward: a single thin box (the
+        // check's probe, 1 cm along the normal, would reach across the table's 1 mm gaps).
         auto plate = test::create<Collider>(test::plugins(), "mesh");
         plate->params().set("file", dir_.filePath("plate.obj").toStdString());
         plate->attach(cloth);

@@ -1,0 +1,108 @@
+// The collision scenes (pile, table, turning_ball), as a user runs them, on 1 and 2 threads:
+// after every step no two triangles of the cloth that share no vertex intersect (the
+// framework's exact triangle test, independent of the self-collision code), no particle is
+// more than 1 mm inside a solid's surface offset by its thickness, and both thread counts give
+// the same bits. A cloth resting on the table settles to less than 1e-6 J per particle.
+//
+// WEFT_COLLISION_SCENE_SECONDS shortens the runs (the AddressSanitizer preset).
+
+#include "TestSupport.h"
+
+#include <weft/Registry.h>
+#include <weft/SceneIO.h>
+#include <weft/Simulation.h>
+#include <weft/Stats.h>
+#include <weft/SurfaceCollider.h>
+#include <weft/TriangleIntersections.h>
+
+#include <QtTest>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace weft;
+
+namespace {
+
+double secondsToRun(double full) {
+    if (const char* text = std::getenv("WEFT_COLLISION_SCENE_SECONDS")) {
+        const double seconds = std::strtod(text, nullptr);
+        if (seconds > 0) return std::min(seconds, full);
+    }
+    return full;
+}
+
+// Runs the scene for `seconds` on `threads`, checking every step; returns the final cloth.
+Cloth runChecked(const std::string& name, int threads, double seconds, bool* ok) {
+    *ok = false;
+    Scene scene = loadScene(test::scenePath(name + ".yaml"), test::plugins());
+    Simulation simulation(scene);
+    simulation.setThreads(threads);
+    std::vector<const SurfaceCollider*> solids;
+    for (const auto& c : scene.colliders)
+        if (const auto* solid = dynamic_cast<const SurfaceCollider*>(c.get())) solids.push_back(solid);
+    const long steps = long(seconds / simulation.timeStep() + 0.5);
+    for (long s = 0; s < steps; ++s) {
+        simulation.step();
+        const Cloth& cloth = simulation.cloth();
+        const std::size_t pairs = countIntersectingTrianglePairs(cloth);
+        if (pairs != 0) {
+            qWarning("%s, %d threads, step %ld: %zu intersecting triangle pairs", name.c_str(),
+                     threads, s, pairs);
+            return cloth;
+        }
+        for (const SurfaceCollider* solid : solids) {
+            const Real floor = Real(solid->response().thickness) - Real(1e-3);
+            for (std::size_t p = 0; p < cloth.particleCount(); ++p)
+                if (solid->signedDistance(cloth.x[p]) < floor) {
+                    qWarning("%s, %d threads, step %ld: particle %zu is %g m from %s", name.c_str(),
+                             threads, s, p, double(solid->signedDistance(cloth.x[p])),
+                             solid->name().c_str());
+                    return cloth;
+                }
+        }
+    }
+    *ok = true;
+    return simulation.cloth();
+}
+
+bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
+}
+
+}  // namespace
+
+class TestCollisionScenes : public QObject {
+    Q_OBJECT
+
+private slots:
+    void neverIntersectsNorEntersASolid_data() {
+        QTest::addColumn<QString>("scene");
+        for (const char* name : {"pile", "table", "turning_ball"}) QTest::newRow(name) << name;
+    }
+    void neverIntersectsNorEntersASolid() {
+        QFETCH(QString, scene);
+        const double seconds = secondsToRun(3.0);
+        bool one = false, two = false;
+        const Cloth single = runChecked(scene.toStdString(), 1, seconds, &one);
+        QVERIFY(one);
+        const Cloth dual = runChecked(scene.toStdString(), 2, seconds, &two);
+        QVERIFY(two);
+        QVERIFY(sameBits(single.x, dual.x));
+        QVERIFY(sameBits(single.v, dual.v));
+    }
+
+    // Friction holds the tablecloth still on the top: no jitter left once it has settled.
+    void theTableclothComesToRest() {
+        bool ok = false;
+        const Cloth cloth = runChecked("table", 2, secondsToRun(6.0), &ok);
+        QVERIFY(ok);
+        const double perParticle = measure(cloth).kineticEnergy / double(cloth.particleCount());
+        qInfo("kinetic energy %.3g J per particle", perParticle);
+        if (secondsToRun(6.0) == 6.0) QVERIFY(perParticle < 1e-6);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCollisionScenes)
+#include "test_collision_scenes.moc"
