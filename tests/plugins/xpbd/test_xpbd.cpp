@@ -265,10 +265,11 @@ private slots:
         scene.colliders.push_back(plane);
         Simulation simulation(scene);
         runSeconds(simulation, 1.5);
-        for (const Vec3& p : simulation.cloth().x) QVERIFY(p.y() > -1e-4f);
+        // Never nearer the plane than its thickness (5 mm by default) by more than 0.1 mm.
+        for (const Vec3& p : simulation.cloth().x) QVERIFY(p.y() > 0.005f - 1e-4f);
         // It lies flat on the plane, at rest.
         const ClothStats stats = measure(simulation.cloth());
-        QVERIFY(stats.lowestY < 1e-3);
+        QVERIFY(std::abs(stats.lowestY - 0.005) < 1e-3);
         QVERIFY(stats.kineticEnergy < 1e-4);
         QVERIFY(stats.maxStrain < 0.01);
     }
