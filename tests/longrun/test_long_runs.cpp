@@ -17,6 +17,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QtTest>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -111,9 +112,12 @@ private slots:
         timer.start();
         long heapAfterWarmUp = 0, residentAfterWarmUp = 0;
         long taken = 0;
+        // A shortened run (the sanitizer preset) may stop early too, past half its steps.
+        const long enough =
+            std::min(kStepsBeforeWallLimit, std::max(kWarmUpSteps + 1000, steps / 2));
         try {
             for (long s = 0; s < steps; ++s, ++taken) {
-                if (s >= kStepsBeforeWallLimit && timer.elapsed() > kWallLimitMs) break;
+                if (s >= enough && timer.elapsed() > kWallLimitMs) break;
                 if (s == kWarmUpSteps) {
                     heapAfterWarmUp = heapBytes();
                     residentAfterWarmUp = residentBytes();
