@@ -1,31 +1,31 @@
 #include "BoxCollider.h"
 
-#include <weft/Cloth.h>
-
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace tutorial {
 
 using weft::Real;
+using weft::SurfacePoint;
 using weft::Vec3;
 using weft::Vec3d;
 
-BoxCollider::BoxCollider() {
+BoxCollider::BoxCollider()
+    // The base declares response, mu, restitution, thickness, velocity, angular_velocity and
+    // pivot; this says what the report's rule does here.
+    : SurfaceCollider("stop particles inside and put them on the nearest face") {
     params()
         .vec3("center", center_, Vec3d(0, -1, 0))
         .unit("m")
         .group("Box")
-        .help("Centre of the box.");
+        .help("Centre of the box (at time 0, when it moves).");
     params()
         .vec3("half_extents", halfExtents_, Vec3d(0.5, 0.5, 0.5))
         .unit("m")
         .group("Box")
         .help("Half its size along x, y and z; each must be positive.");
-    // response, mu (the friction coefficient), restitution and thickness, as on every
-    // collider of the standard plugins.
-    response_.declare(params(), "stop particles inside and put them on the nearest face");
 
     weft::ParamSpec offset;
     offset.name = "offset";
@@ -33,15 +33,19 @@ BoxCollider::BoxCollider() {
     offset.defaultValue = Vec3d(0, 0, 0);
     offset.unit = "m";
     offset.help = "Displacement of the box.";
+    // A jump, not a motion: attach() starts the pose over, so that the next substep does not
+    // sweep the box from its old place to the new one through the cloth (as it does for a
+    // centre that a track animates), flinging what lies in its way at offset / dt.
     addAction(weft::Action{"move",
-                           "Moves the box by an offset (the cloth stays where it is).",
+                           "Moves the box by an offset at once (the cloth stays where it is).",
                            {offset},
-                           [this](weft::ActionContext&, const weft::ActionArgs& args) {
+                           [this](weft::ActionContext& context, const weft::ActionArgs& args) {
                                params().set("center", center_ + std::get<Vec3d>(args.at("offset")));
+                               attach(context.cloth);
                            }});
 }
 
-void BoxCollider::checkHalfExtents() const {
+void BoxCollider::checkShape() const {
     if (!(halfExtents_.minCoeff() > 0)) {
         throw weft::ParameterError(
             name(), "half_extents",
@@ -51,62 +55,72 @@ void BoxCollider::checkHalfExtents() const {
     }
 }
 
-void BoxCollider::attach(weft::Cloth&) { checkHalfExtents(); }
-
-Real BoxCollider::signedDistance(const Vec3& p) const {
-    // d > 0 along an axis where p is beyond the slab of that axis.
-    const Vec3d d = (p.cast<double>() - center_).cwiseAbs() - halfExtents_;
-    const double outside = d.cwiseMax(0.0).norm();
-    const double inside = std::min(d.maxCoeff(), 0.0);
-    return static_cast<Real>(outside + inside);
+Eigen::Isometry3d BoxCollider::placement() const {
+    return Eigen::Isometry3d(Eigen::Translation3d(center_));
 }
 
-weft::RenderMesh BoxCollider::renderMesh() const {
-    if (!(halfExtents_.minCoeff() > 0)) return {};  // attach() reports it; nothing to draw
-    return weft::boxRenderMesh(center_.cast<Real>(), halfExtents_.cast<Real>());
-}
-
-void BoxCollider::resolve(const weft::StepContext& context, weft::Cloth& cloth) {
-    checkHalfExtents();  // a panel may have changed it since attach()
-    const Vec3 c = center_.cast<Real>();
+std::optional<SurfacePoint> BoxCollider::nearest(const Vec3& p, Real within) const {
     const Vec3 h = halfExtents_.cast<Real>();
-    const Real thickness = static_cast<Real>(response_.thickness);
-    const Vec3 reach = h + Vec3::Constant(thickness);
-    const bool stop = response_.kind == weft::ContactResponse::Kind::Stop;
-    const Real mu = static_cast<Real>(response_.mu);
-    const Real e = static_cast<Real>(response_.restitution);
-    const std::size_t count = cloth.particleCount();
-    for (std::size_t p = 0; p < count; ++p) {
-        if (cloth.invMass[p] == Real(0)) continue;
-        const Vec3 q = cloth.x[p] - c;
-        // Cheap rejection: outside the box grown by the thickness on every side.
-        if ((q.cwiseAbs() - reach).maxCoeff() >= Real(0)) continue;
-        Vec3 n = Vec3::Zero();
-        Vec3 surface;
-        const Vec3 d = q.cwiseAbs() - h;
-        if (d.maxCoeff() <= Real(0)) {
-            // Inside: out through the face it is nearest to (the largest d, least negative).
-            int axis = 0;
-            d.maxCoeff(&axis);
-            n[axis] = q[axis] < Real(0) ? Real(-1) : Real(1);
-            surface = q;
-            surface[axis] = n[axis] * h[axis];
-        } else {
-            // Outside but within the thickness: from the nearest point of the surface.
-            surface = q.cwiseMax(-h).cwiseMin(h);
-            const Vec3 away = q - surface;
-            const Real distance = away.norm();
-            if (distance >= thickness) continue;  // beyond a rounded edge or corner
-            n = away / distance;
-        }
-        cloth.x[p] = c + surface + thickness * n;
-        if (stop) {
-            cloth.v[p].setZero();
-            cloth.force[p].setZero();
-        } else {
-            weft::respondToContact(cloth.x[p], cloth.v[p], n, mu, e, context.dt);
-        }
+    // d > 0 along an axis where p is beyond the slab of that axis.
+    const Vec3 d = p.cwiseAbs() - h;
+    SurfacePoint surface;
+    if (d.maxCoeff() <= Real(0)) {
+        // Inside (or on a face): out through the face it is nearest to, the largest d.
+        int axis = 0;
+        surface.distance = d.maxCoeff(&axis);
+        surface.normal = Vec3::Zero();
+        surface.normal[axis] = p[axis] < Real(0) ? Real(-1) : Real(1);
+        surface.point = p;
+        surface.point[axis] = surface.normal[axis] * h[axis];
+    } else {
+        // Outside: from the nearest point of the surface, p clamped to the box.
+        surface.point = p.cwiseMax(-h).cwiseMin(h);
+        const Vec3 away = p - surface.point;
+        surface.distance = away.norm();
+        surface.normal = away / surface.distance;
     }
+    if (!(surface.distance < within)) return std::nullopt;
+    return surface;
+}
+
+std::optional<SurfacePoint> BoxCollider::firstCrossing(const Vec3& from, const Vec3& to) const {
+    const Vec3d h = halfExtents_;
+    const Vec3d f = from.cast<double>();
+    if ((f.cwiseAbs() - h).maxCoeff() < 0) return std::nullopt;  // starts inside
+    const Vec3d d = (to - from).cast<double>();
+    // The path is inside the slab |x_a| <= h_a for s in [in_a, out_a]; inside the box for
+    // s in [enter, leave], entering through the face of the axis whose slab it enters last.
+    double enter = -std::numeric_limits<double>::infinity();
+    double leave = std::numeric_limits<double>::infinity();
+    int axis = -1;
+    for (int a = 0; a < 3; ++a) {
+        if (d[a] == 0) {
+            if (std::abs(f[a]) > h[a]) return std::nullopt;  // beside the slab all the way
+            continue;
+        }
+        const double s1 = (-h[a] - f[a]) / d[a];
+        const double s2 = (h[a] - f[a]) / d[a];
+        const double in = std::min(s1, s2), out = std::max(s1, s2);
+        if (in > enter) {
+            enter = in;
+            axis = a;
+        }
+        leave = std::min(leave, out);
+    }
+    if (axis < 0 || enter < 0 || enter > 1 || !(enter < leave)) return std::nullopt;
+    SurfacePoint surface;
+    surface.normal = Vec3::Zero();
+    surface.normal[axis] = d[axis] > 0 ? Real(-1) : Real(1);
+    const Vec3d at = (f + enter * d).cwiseMax(-h).cwiseMin(h);
+    surface.point = at.cast<Real>();
+    surface.point[axis] = surface.normal[axis] * static_cast<Real>(h[axis]);
+    surface.distance = 0;
+    return surface;
+}
+
+weft::RenderMesh BoxCollider::localRenderMesh() const {
+    checkShape();  // nothing to draw for a shape that is refused
+    return weft::boxRenderMesh(Vec3::Zero(), halfExtents_.cast<Real>());
 }
 
 }  // namespace tutorial

@@ -1,44 +1,47 @@
 #pragma once
-// The tutorial's collider (docs/writing-plugins.md): an axis-aligned box, solid inside.
+// The tutorial's collider (docs/writing-plugins.md): a box, solid inside, written as a
+// SurfaceCollider. It only describes the box in its own frame, centred at the origin with
+// `half_extents`, and where that frame is (`center`); weft::SurfaceCollider does the rest:
 //
-// A particle that ends a substep inside the box (or closer to it than `thickness`) is put
-// back on the surface where it is nearest: through the face it penetrates least when it is
-// inside, along the direction from the nearest surface point when it is within the thickness
-// outside (round edges and corners). Then the response that every collider shares
-// (ContactResponse.h): `stop` stops it, as the report's sphere does; `contact` removes the
-// approaching normal velocity, or reflects it by the restitution, and applies Coulomb
-// friction along the surface.
+// - `contact` (the default): continuous contact. A particle whose path over a substep
+//   enters the box is put back on the side it came from, however fast it moves, and one
+//   closer to the surface than `thickness` (5 mm by default) is put at that distance; then
+//   restitution and Coulomb friction, relative to the box's own motion.
+// - `stop`, the report's rule: a particle inside is put on the nearest face and stopped.
+// - `velocity`, `angular_velocity` and `pivot` move the box (RigidMotion.h); a moving box
+//   pushes the particles in its way and drags the ones lying on it.
 //
-// A particle that moves more than half the box's smallest size in one substep can come out
-// on the far side: keep boxes thicker than a substep's travel.
+// Its `move` action makes the box jump by an offset: particles then inside are put out
+// through the nearest face, not swept along as they are by a centre that a track animates.
 //
-// Besides its kind it takes one role, Drawable: the editor draws it from its render mesh.
+// It is drawn from its render mesh (SurfaceCollider takes the Drawable role).
 
-#include <weft/Collider.h>
-#include <weft/ContactResponse.h>
-#include <weft/Drawable.h>
+#include <weft/SurfaceCollider.h>
 
 namespace tutorial {
 
-class BoxCollider final : public weft::Collider, public weft::Drawable {
+class BoxCollider final : public weft::SurfaceCollider {
 public:
     BoxCollider();
 
+protected:
     // Refuses a half extent that is not positive (a ParameterError naming NAME.half_extents).
-    void attach(weft::Cloth& cloth) override;
-    void resolve(const weft::StepContext& context, weft::Cloth& cloth) override;
-    // Exact distance to the box surface, negative inside.
-    weft::Real signedDistance(const weft::Vec3& p) const override;
-    // Drawable: the shape changes only with the parameters (the `move` action sets center).
-    std::uint64_t renderRevision() const override { return params().revision(); }
-    weft::RenderMesh renderMesh() const override;
+    void checkShape() const override;
+    // Translates the box's frame to `center` (the `move` action changes it).
+    Eigen::Isometry3d placement() const override;
+    // Inside: out through the face it penetrates least (that face's normal, the distance
+    // negative). Outside: from the nearest surface point, so edges and corners are round.
+    std::optional<weft::SurfacePoint> nearest(const weft::Vec3& p,
+                                              weft::Real within) const override;
+    // Where a path that starts outside first enters the box (the slabs of the three axes),
+    // with the normal of the face it enters through.
+    std::optional<weft::SurfacePoint> firstCrossing(const weft::Vec3& from,
+                                                    const weft::Vec3& to) const override;
+    weft::RenderMesh localRenderMesh() const override;
 
 private:
-    void checkHalfExtents() const;
-
     weft::Vec3d center_;
     weft::Vec3d halfExtents_;
-    weft::ContactResponse response_;
 };
 
 }  // namespace tutorial

@@ -13,8 +13,8 @@ void registerComponents(weft::ComponentRegistrar& registrar) {
     registrar.add<tutorial::Vortex>(
         "vortex", "Wind swirling about an axis: a Rankine, solid-body or constant vortex.");
     registrar.add<tutorial::BoxCollider>(
-        "box",
-        "An axis-aligned box: the report's stop, or a contact with restitution and friction.");
+        "box", "A box that may move and turn: continuous contact with restitution and friction, or "
+               "the report's stop.");
 }
 
 }  // namespace

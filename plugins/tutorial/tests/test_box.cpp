@@ -1,10 +1,12 @@
-// The tutorial's box collider: the signed distance and the push back to the nearest face
-// worked out by hand, both responses (the report's stop; contact with restitution and
-// friction), its action and refusals; then with the standard plugins in a Simulation: a
-// cloth dropped on the box ends on its top face, one dropped beside it falls past in exact
-// free fall, and on the top Coulomb friction stops a sliding particle after v0² / (2 mu g)
-// and holds or lets go of a pushed one as mu g compares with the push. Last, the tutorial's
-// scene turns the cloth at the speed where the torques about the axis balance.
+// The tutorial's box collider, a SurfaceCollider: the signed distance, the push back to the
+// nearest face and the first crossing of a path worked out by hand, both responses (the
+// report's stop; contact at the 5 mm thickness with restitution and friction), its action
+// and refusals; then with the standard plugins in a Simulation: a particle too fast to be
+// seen inside a thin wall is stopped on its near side, a moving box pushes a particle ahead
+// of it, a cloth dropped on the box ends on its top face, one dropped beside it falls past in
+// exact free fall, and on the top Coulomb friction stops a sliding particle after
+// v0² / (2 mu g) and holds or lets go of a pushed one as mu g compares with the push. Last,
+// the tutorial's scene turns the cloth at the speed where the torques about the axis balance.
 
 #include "TutorialRegistry.h"
 
@@ -21,6 +23,8 @@
 #include <QtTest>
 #include <cmath>
 #include <memory>
+#include <string>
+#include <vector>
 
 using namespace weft;
 using tutorial::test::create;
@@ -39,10 +43,13 @@ std::shared_ptr<Collider> handBox() {
     return box;
 }
 
-void resolveOnce(Collider& collider, Cloth& cloth, Real dt) {
+// One substep of dt from time 0; with `start`, the particles' positions at its start (their
+// paths, for the continuous contact), without, only where they end.
+void resolveOnce(Collider& collider, Cloth& cloth, Real dt, const std::vector<Vec3>& start = {}) {
     collider.attach(cloth);
     StepContext context;
     context.dt = dt;
+    context.startPositions = start;
     collider.resolve(context, cloth);
 }
 
@@ -86,6 +93,35 @@ Scene sceneOverBox(const std::shared_ptr<Collider>& box, int rows, double size, 
     return scene;
 }
 
+// A number as YAML, to the last digit.
+std::string number(double value) { return QString::number(value, 'g', 17).toStdString(); }
+
+// Particle 0 of 1 kg at `origin`, at rest, with no force on it: a 2 x 2 grid without springs
+// whose other three vertices are 100 m away along x and z, clear of the box; semi-implicit
+// Euler without viscosity at dt.
+Scene particleScene(const std::string& origin, double dt, const std::string& box) {
+    const std::string text =
+        "weft: 1\n"
+        "cloth:\n"
+        "  grid: {rows: 2, cols: 2, width: 100, height: 100, plane: xz, origin: " +
+        origin +
+        "}\n"
+        "  vertex_mass: 1\n"
+        "  springs: {structural: false, shear: false, bend: false}\n"
+        "integrator: {type: semi_implicit_euler, dt: " +
+        number(dt) +
+        ", viscosity: 1}\n"
+        "colliders:\n"
+        "  - " +
+        box + "\n";
+    try {
+        return parseScene(text, "particle.yaml", tutorial::test::registry());
+    } catch (const SceneError& e) {
+        qFatal("%s", e.what());
+    }
+    return {};
+}
+
 }  // namespace
 
 class TestBox : public QObject {
@@ -96,16 +132,22 @@ private slots:
         QVERIFY2(origin.ends_with("weft_tutorial.so"), origin.c_str());
         auto box = createBox();
         const ParameterSet& params = box->params();
-        QCOMPARE(params.names(), (std::vector<std::string>{"center", "half_extents", "response",
-                                                           "mu", "restitution", "thickness"}));
+        // The base class declares the response and the motion, then the box its shape.
+        QCOMPARE(params.names(),
+                 (std::vector<std::string>{"response", "mu", "restitution", "thickness", "velocity",
+                                           "angular_velocity", "pivot", "center", "half_extents"}));
         for (const Parameter& p : params.all()) {
             QVERIFY2(!p.spec.help.empty(), p.spec.name.c_str());
             QVERIFY2(!p.spec.group.empty(), p.spec.name.c_str());
         }
         QCOMPARE(params.getVec3("center"), Vec3d(0, -1, 0));
         QCOMPARE(params.getVec3("half_extents"), Vec3d(0.5, 0.5, 0.5));
-        QCOMPARE(params.getString("response"), std::string("stop"));
+        QCOMPARE(params.getString("response"), std::string("contact"));
         QCOMPARE(params.getReal("mu"), 0.3);
+        QCOMPARE(params.getReal("restitution"), 0.0);
+        QCOMPARE(params.getReal("thickness"), 0.005);
+        for (const char* still : {"velocity", "angular_velocity", "pivot"})
+            QCOMPARE(params.getVec3(still), Vec3d(0, 0, 0));
         // Drawn as itself (the Drawable role): every vertex on the box's surface (its signed
         // distance 0), normals outward, and the area 8 (hx hy + hy hz + hz hx) = 28 m^2.
         const auto hand = handBox();
@@ -144,51 +186,67 @@ private slots:
         QVERIFY(std::abs(box->signedDistance(Vec3(1, 0, -1.7f)) - Real(-0.3)) < 1e-6f);
     }
 
-    // The stop rule: inside goes to the nearest face and stops. (1.2, 0.4, 0.1) is 0.1 m
-    // under the top (0.8 m from +x, 1.9 m from +z): to (1.2, 0.5, 0.1). (1.95, 0, 0) is 5 cm
-    // inside the +x face: to (2, 0, 0). Outside or pinned: untouched.
+    // The stop rule (`response: stop`; no thickness): inside goes to the nearest face and
+    // stops, velocity and force 0. (1.2, 0.4, 0.1) is 0.1 m under the top (0.8 m from +x,
+    // 1.9 m from +z): to (1.2, 0.5, 0.1). (1.95, 0, 0) is 5 cm inside the +x face: to
+    // (2, 0, 0). Outside (even 1 mm above the top, within what would be the thickness) or
+    // pinned: untouched.
     void stopRuleByHand() {
         auto box = handBox();
+        box->params().set("response", std::string("stop"));
         Cloth cloth;
         cloth.addParticle(Vec3(1.2f, 0.4f, 0.1f), 1);
         cloth.addParticle(Vec3(1.95f, 0, 0), 1);
         cloth.addParticle(Vec3(1, 0.6f, 0), 1);
+        cloth.addParticle(Vec3(1, 0.501f, 0), 1);
         cloth.addParticle(Vec3(1, 0, 0), 1);
-        cloth.pin(3);
-        for (Vec3& v : cloth.v) v = Vec3(1, -2, 3);
+        cloth.pin(4);
+        for (std::size_t p = 0; p < cloth.particleCount(); ++p) {
+            cloth.v[p] = Vec3(1, -2, 3);
+            cloth.force[p] = Vec3(4, 5, 6);
+        }
         const Cloth before = cloth;
         resolveOnce(*box, cloth, 0.01f);
         QVERIFY2(near(cloth.x[0], Vec3(1.2f, 0.5f, 0.1f)), text(cloth.x[0]));
-        QCOMPARE(cloth.v[0], Vec3(Vec3::Zero()));
         QVERIFY2(near(cloth.x[1], Vec3(2, 0, 0)), text(cloth.x[1]));
-        QCOMPARE(cloth.v[1], Vec3(Vec3::Zero()));
-        for (int p : {2, 3}) {
+        for (int p : {0, 1}) {
+            QCOMPARE(cloth.v[p], Vec3(Vec3::Zero()));
+            QCOMPARE(cloth.force[p], Vec3(Vec3::Zero()));
+        }
+        for (int p : {2, 3, 4}) {
             QCOMPARE(cloth.x[p], before.x[p]);
             QCOMPARE(cloth.v[p], before.v[p]);
+            QCOMPARE(cloth.force[p], before.force[p]);
         }
     }
 
-    // Contact, e = 0.5, mu = 0.3, dt = 0.01 s, the plane test's figures on the top face: 1 cm
-    // under it with v = (3, -2, 0), back to y = 0.5; vn = -2 becomes +1 (|dvn| = 3); friction
-    // takes 0.3 × 3 = 0.9 from vt = 3, leaving 2.1, and the step's displacement loses
-    // 0.01 × 0.9 = 9 mm along x. On the -z face (normal -z), 1 cm inside, moving in at
-    // v = (0, 0, 1): back to z = -2, v = (0, 0, -0.5), no friction without sliding.
-    // Thickness 0.1: (2.03, 0.54, 0) is outside, 3 cm beyond +x and 4 cm above, 5 cm from the
-    // edge (2, 0.5, z): pushed along (0.6, 0.8, 0) to 10 cm from it, (2.06, 0.58, 0).
+    // Contact (the default), e = 0.5, mu = 0.3, dt = 0.01 s, thickness 5 mm, the plane test's
+    // figures on the top face: 1 cm under it with v = (3, -2, 0), out to the thickness,
+    // y = 0.505; vn = -2 becomes +1 (|dvn| = 3); friction takes 0.3 × 3 = 0.9 from vt = 3,
+    // leaving 2.1, and the step's displacement loses 0.01 × 0.9 = 9 mm along x. On the -z
+    // face (normal -z), 1 cm inside, moving in at v = (0, 0, 1): out to z = -2.005,
+    // v = (0, 0, -0.5), no friction without sliding. 3 mm above the top, at rest: lifted to
+    // 5 mm; 6 mm above: untouched. Thickness 0.1: (2.03, 0.54, 0) is outside, 3 cm beyond +x
+    // and 4 cm above, 5 cm from the edge (2, 0.5, z): pushed along (0.6, 0.8, 0) to 10 cm
+    // from it, (2.06, 0.58, 0).
     void contactByHand() {
         auto box = handBox();
-        box->params().set("response", std::string("contact"));
         box->params().set("restitution", 0.5);
         Cloth cloth;
         cloth.addParticle(Vec3(1, 0.49f, 0), 1);
         cloth.addParticle(Vec3(1, 0, -1.99f), 1);
+        cloth.addParticle(Vec3(1, 0.503f, 0), 1);
+        cloth.addParticle(Vec3(1, 0.506f, 0), 1);
         cloth.v[0] = Vec3(3, -2, 0);
         cloth.v[1] = Vec3(0, 0, 1);
         resolveOnce(*box, cloth, 0.01f);
-        QVERIFY2(near(cloth.x[0], Vec3(0.991f, 0.5f, 0)), text(cloth.x[0]));
+        QVERIFY2(near(cloth.x[0], Vec3(0.991f, 0.505f, 0)), text(cloth.x[0]));
         QVERIFY2(near(cloth.v[0], Vec3(2.1f, 1, 0), 1e-5f), text(cloth.v[0]));
-        QVERIFY2(near(cloth.x[1], Vec3(1, 0, -2)), text(cloth.x[1]));
+        QVERIFY2(near(cloth.x[1], Vec3(1, 0, -2.005f)), text(cloth.x[1]));
         QVERIFY2(near(cloth.v[1], Vec3(0, 0, -0.5f)), text(cloth.v[1]));
+        QVERIFY2(near(cloth.x[2], Vec3(1, 0.505f, 0)), text(cloth.x[2]));
+        QCOMPARE(cloth.v[2], Vec3(Vec3::Zero()));
+        QCOMPARE(cloth.x[3], Vec3(1, 0.506f, 0));
 
         box->params().set("thickness", 0.1);
         Cloth edge;
@@ -199,6 +257,88 @@ private slots:
         edge.x[0] = Vec3(2.066f, 0.588f, 0);
         resolveOnce(*box, edge, 0.01f);
         QCOMPARE(edge.x[0], Vec3(2.066f, 0.588f, 0));
+    }
+
+    // Paths over one substep of 0.01 s (mu 0, so that friction leaves the figures alone).
+    // From (1.5, 1, 0) to (0.5, -1, 0): in the box's frame from (0.5, 1, 0) along
+    // (-1, -2, 0), inside the x slab [-1, 1] for s in [-0.5, 1.5] and the y slab [-0.5, 0.5]
+    // for s in [0.25, 0.75]: it enters through the top at s = 0.25, at (1.25, 0.5, 0), and is
+    // put there at the thickness, (1.25, 0.505, 0), keeping v = (-100, 0, 0) of
+    // (-100, -200, 0). From (-0.5, 1, 0) to (0.5, 0.6, 0) it passes over the box: untouched.
+    // From (-0.5, 0.2, 0) to (2.5, 0.2, 0) it goes right through the 2 m of the box: caught
+    // at the -x face, (-0.005, 0.2, 0), with v = (300, 0, 0) removed; but without the path
+    // (a collider that sees only where particles end) it is not touched, being 0.5 m beyond
+    // the +x face.
+    void firstCrossingByHand() {
+        auto box = handBox();
+        box->params().set("mu", 0.0);
+        Cloth cloth;
+        cloth.addParticle(Vec3(0.5f, -1, 0), 1);
+        cloth.addParticle(Vec3(0.5f, 0.6f, 0), 1);
+        cloth.addParticle(Vec3(2.5f, 0.2f, 0), 1);
+        cloth.v[0] = Vec3(-100, -200, 0);
+        cloth.v[1] = Vec3(100, -40, 0);
+        cloth.v[2] = Vec3(300, 0, 0);
+        const Cloth end = cloth;
+        resolveOnce(*box, cloth, 0.01f,
+                    {Vec3(1.5f, 1, 0), Vec3(-0.5f, 1, 0), Vec3(-0.5f, 0.2f, 0)});
+        QVERIFY2(near(cloth.x[0], Vec3(1.25f, 0.505f, 0)), text(cloth.x[0]));
+        QVERIFY2(near(cloth.v[0], Vec3(-100, 0, 0), 1e-4f), text(cloth.v[0]));
+        QCOMPARE(cloth.x[1], end.x[1]);
+        QCOMPARE(cloth.v[1], end.v[1]);
+        QVERIFY2(near(cloth.x[2], Vec3(-0.005f, 0.2f, 0)), text(cloth.x[2]));
+        QVERIFY2(near(cloth.v[2], Vec3(0, 0, 0), 1e-4f), text(cloth.v[2]));
+
+        Cloth endOnly = end;
+        resolveOnce(*box, endOnly, 0.01f);
+        QCOMPARE(endOnly.x[2], end.x[2]);
+        QCOMPARE(endOnly.v[2], end.v[2]);
+    }
+
+    // A wall 10 cm thick (x in [-0.05, 0.05]) and a particle 0.2 m before it at 20 m/s, one
+    // step of 1/60 s: it would end at x = -0.2 + 20/60 = 0.133 m, 8.3 cm past the wall, and
+    // is stopped on the near side instead, at the thickness, x = -0.055, at rest.
+    void aFastParticleIsStoppedOnTheNearSide() {
+        Scene scene =
+            particleScene("[-0.2, 0, 0]", 1.0 / 60,
+                          "{type: box, center: [0, 0, 0], half_extents: [0.05, 0.5, 0.5]}");
+        Simulation sim(scene);
+        sim.cloth().v[0] = Vec3(20, 0, 0);
+        sim.step();
+        const Vec3 x = sim.cloth().x[0];
+        QVERIFY2(near(x, Vec3(-0.055f, 0, 0), 1e-5f), text(x));
+        QVERIFY2(sim.cloth().v[0].norm() < 1e-4f, text(sim.cloth().v[0]));
+    }
+
+    // A slab 10 cm thick under a particle at rest at the origin (top at y = -0.05), rising at
+    // 1 m/s for 1 s in steps of 1 ms: it reaches the particle at 45 ms and lifts it at the
+    // thickness, so at 1 s, with the top at 0.95, the particle is at 0.955 moving at 1 m/s.
+    // At 20 m/s, one step of 1/60 s takes the top from -0.05 to 0.283, past the particle and
+    // beyond (the bottom ends at 0.183): the particle is swept ahead, at 0.288, at 20 m/s.
+    void aMovingBoxPushesAParticle_data() {
+        QTest::addColumn<double>("speed");
+        QTest::addColumn<double>("dt");
+        QTest::addColumn<int>("steps");
+        QTest::addColumn<double>("y");
+        QTest::newRow("1 m/s for 1 s") << 1.0 << 1e-3 << 1000 << 0.955;
+        QTest::newRow("20 m/s, one step") << 20.0 << 1.0 / 60 << 1 << -0.05 + 20.0 / 60 + 0.005;
+    }
+    void aMovingBoxPushesAParticle() {
+        QFETCH(double, speed);
+        QFETCH(double, dt);
+        QFETCH(int, steps);
+        QFETCH(double, y);
+        Scene scene = particleScene("[0, 0, 0]", dt,
+                                    "{type: box, center: [0, -0.1, 0], half_extents: [0.5, "
+                                    "0.05, 0.5], velocity: [0, " +
+                                        number(speed) + ", 0]}");
+        Simulation sim(scene);
+        for (int s = 0; s < steps; ++s) sim.step();
+        const Vec3 x = sim.cloth().x[0];
+        qInfo("particle at y = %.5f m (expected %.5f), %.4f m/s", double(x.y()), y,
+              double(sim.cloth().v[0].y()));
+        QVERIFY2(std::abs(double(x.y()) - y) < 1e-4 && x.x() == 0 && x.z() == 0, text(x));
+        QVERIFY2(near(sim.cloth().v[0], Vec3(0, Real(speed), 0), 1e-3f), text(sim.cloth().v[0]));
     }
 
     void moveActionMovesTheBox() {
@@ -221,6 +361,27 @@ private slots:
         QVERIFY((centre - Vec3(1, 1, 0)).norm() < 1e-6f);
     }
 
+    // Mid-run the box jumps: a 1 kg particle resting on the top of the default box centred
+    // at the origin (y = 0.505, gravity, dt = 1 ms) is 9.5 cm inside it once the box is moved
+    // up by 0.1 m, and the next step puts it out through the top at the thickness, at
+    // y = 0.605, its falling velocity removed: at rest, not flung up at 0.1 m / 1 ms.
+    void moveMidRunJumpsTheBox() {
+        auto box = createBox();
+        box->params().set("center", Vec3d(0, 0, 0));
+        Scene scene = sceneOverBox(box, 2, 0.2, Vec3d(0, 0.505, 0), 1.0, 1e-3, false);
+        Simulation sim(scene);
+        for (int s = 0; s < 10; ++s) sim.step();
+        QVERIFY2(near(sim.cloth().x[0], Vec3(0, 0.505f, 0), 1e-5f), text(sim.cloth().x[0]));
+        ActionContext context{sim.cloth(), sim.time()};
+        ActionArgs args;
+        args["offset"] = Vec3d(0, 0.1, 0);
+        box->invoke("move", context, args);
+        QVERIFY(std::abs(box->signedDistance(Vec3(0, 0.7f, 0)) - Real(0.1)) < 1e-6f);  // top 0.6
+        sim.step();
+        QVERIFY2(near(sim.cloth().x[0], Vec3(0, 0.605f, 0), 1e-5f), text(sim.cloth().x[0]));
+        QVERIFY2(sim.cloth().v[0].norm() < 1e-6f, text(sim.cloth().v[0]));
+    }
+
     void aFlatBoxIsRefused() {
         auto box = createBox();
         box->params().set("half_extents", Vec3d(1, 0, 1));
@@ -237,8 +398,9 @@ private slots:
 
     // A flat 3 x 3 cloth, 0.4 m square, 0.5 m above the top of the box centred at the origin
     // (half extents 0.5 m, top at y = 0.5), falls as one body onto the top and stays there:
-    // after 2 s (dt = 1 ms) every particle is on the top face (to 10 µm), where it started in
-    // x and z, at rest.
+    // after 2 s (dt = 1 ms) every particle is on the top face (to 10 µm) under the report's
+    // rule, at the thickness above it (y = 0.505) under contact, where it started in x and z,
+    // at rest.
     void droppedClothEndsOnTheTopFace_data() {
         QTest::addColumn<QString>("response");
         QTest::newRow("stop") << "stop";
@@ -252,10 +414,11 @@ private slots:
         Scene scene = sceneOverBox(box, 3, 0.4, Vec3d(-0.2, 1.0, -0.2), 0.01, 1e-3, true);
         Simulation sim(scene);
         const Cloth start = sim.cloth();
+        const Real top = response == "stop" ? Real(0.5) : Real(0.505);
         for (int s = 0; s < 2000; ++s) sim.step();
         for (std::size_t p = 0; p < sim.cloth().particleCount(); ++p) {
             const Vec3& x = sim.cloth().x[p];
-            QVERIFY2(std::abs(x.y() - 0.5f) < 1e-5f, text(x));
+            QVERIFY2(std::abs(x.y() - top) < 1e-5f, text(x));
             QVERIFY2(std::abs(x.x() - start.x[p].x()) < 1e-5f &&
                          std::abs(x.z() - start.x[p].z()) < 1e-5f,
                      text(x));
@@ -278,16 +441,16 @@ private slots:
             QVERIFY2(std::abs(double(x.y()) - (1.0 - drop)) < 1e-4, text(x));
     }
 
-    // A particle sliding on the top at v0 = 2 m/s with mu = 0.4 decelerates at mu g = 3.924
-    // m/s² and stops after v0² / (2 mu g) = 0.50968 m (semi-implicit Euler falls short of it
-    // by at most v0 dt = 2 mm at dt = 1 ms), then stays: friction never reverses it.
+    // A particle sliding on the top, at the thickness above it (y = 0.505), at v0 = 2 m/s with
+    // mu = 0.4 decelerates at mu g = 3.924 m/s² and stops after v0² / (2 mu g) = 0.50968 m
+    // (semi-implicit Euler falls short of it by at most v0 dt = 2 mm at dt = 1 ms), then
+    // stays: friction never reverses it.
     void slidingStopsAfterTheCoulombDistance() {
         auto box = createBox();
         box->params().set("center", Vec3d(0, 0, 0));
         box->params().set("half_extents", Vec3d(2, 0.5, 2));
-        box->params().set("response", std::string("contact"));
         box->params().set("mu", 0.4);
-        Scene scene = sceneOverBox(box, 2, 0.2, Vec3d(0, 0.5, 0), 1.0, 1e-3, false);
+        Scene scene = sceneOverBox(box, 2, 0.2, Vec3d(0, 0.505, 0), 1.0, 1e-3, false);
         Simulation sim(scene);
         for (Vec3& v : sim.cloth().v) v = Vec3(2, 0, 0);
         const Cloth start = sim.cloth();
@@ -295,7 +458,7 @@ private slots:
         QVERIFY(std::abs(expected - 0.50968) < 1e-5);
         for (int s = 0; s < 1000; ++s) {
             sim.step();
-            QVERIFY2(std::abs(sim.cloth().x[0].y() - 0.5f) < 1e-5f, text(sim.cloth().x[0]));
+            QVERIFY2(std::abs(sim.cloth().x[0].y() - 0.505f) < 1e-5f, text(sim.cloth().x[0]));
         }
         const double travelled = double(sim.cloth().x[0].x() - start.x[0].x());
         qInfo("stopped after %.5f m (v0^2 / (2 mu g) = %.5f m)", travelled, expected);
@@ -306,7 +469,8 @@ private slots:
         QVERIFY2(near(sim.cloth().x[0], stopped, 1e-6f), text(sim.cloth().x[0]));
     }
 
-    // The standard wind pushes each 1 kg particle with 2 N along x. With mu = 0.1 friction
+    // On the top at the thickness, the standard wind pushes each 1 kg particle with 2 N along
+    // x. With mu = 0.1 friction
     // takes mu g = 0.981 N: it slides with a = 2 - 0.981 = 1.019 m/s², v(1 s) = 1.019 m/s.
     // With mu = 0.5 friction could take 4.905 N, more than the push: it does not move.
     void pushedParticleSlidesOrSticks_data() {
@@ -321,9 +485,8 @@ private slots:
         auto box = createBox();
         box->params().set("center", Vec3d(0, 0, 0));
         box->params().set("half_extents", Vec3d(2, 0.5, 2));
-        box->params().set("response", std::string("contact"));
         box->params().set("mu", mu);
-        Scene scene = sceneOverBox(box, 2, 0.2, Vec3d(0, 0.5, 0), 1.0, 1e-3, false);
+        Scene scene = sceneOverBox(box, 2, 0.2, Vec3d(0, 0.505, 0), 1.0, 1e-3, false);
         auto wind = create<Force>("wind", ComponentKind::Force);
         wind->params().set("force", Vec3d(2, 0, 0));
         scene.forces.push_back(wind);
