@@ -116,8 +116,14 @@ void SurfaceCollider::stop(Cloth& cloth, const Eigen::Isometry3d& start,
     }
 }
 
+Eigen::Isometry3d SurfaceCollider::currentPose() const {
+    // From the parameters as they are now, at the time of the last substep: a placement edited
+    // while the simulation is paused shows, and is measured, where it was put.
+    return poseAt(pose_ ? poseTime_ : 0.0);
+}
+
 Real SurfaceCollider::signedDistance(const Vec3& p) const {
-    const Eigen::Isometry3d pose = pose_ ? *pose_ : poseAt(0);
+    const Eigen::Isometry3d pose = currentPose();
     const std::optional<SurfacePoint> surface =
         nearest(apply(pose.inverse(), p), std::numeric_limits<Real>::infinity());
     return surface ? surface->distance : std::numeric_limits<Real>::infinity();
@@ -135,7 +141,7 @@ RenderMesh SurfaceCollider::renderMesh() const {
     } catch (const std::exception&) {
         return {};  // nothing sensible to draw; attach() reports the error
     }
-    const Eigen::Isometry3d pose = pose_ ? *pose_ : poseAt(0);
+    const Eigen::Isometry3d pose = currentPose();
     const Eigen::Matrix3d turn = pose.linear();
     for (Vec3& p : mesh.positions) p = apply(pose, p);
     for (Vec3& n : mesh.normals) n = (turn * n.cast<double>()).cast<Real>();

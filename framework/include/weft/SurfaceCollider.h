@@ -45,7 +45,8 @@ public:
     // substep has no pose before it to move from.
     void attach(Cloth& cloth) final;
     void resolve(const StepContext& context, Cloth& cloth) final;
-    // At the pose of the last substep (the placement at time 0 before the first).
+    // At the end time of the last substep (time 0 before the first), with the placement as
+    // the parameters say now.
     Real signedDistance(const Vec3& p) const final;
     std::uint64_t renderRevision() const final;
     RenderMesh renderMesh() const final;
@@ -78,6 +79,8 @@ protected:
     virtual RenderMesh localRenderMesh() const = 0;
 
 private:
+    // The pose at the end of the last substep, or at time 0 before the first.
+    Eigen::Isometry3d currentPose() const;
     void contact(const StepContext& context, Cloth& cloth, const Eigen::Isometry3d& start,
                  const Eigen::Isometry3d& end) const;
     void stop(Cloth& cloth, const Eigen::Isometry3d& start, const Eigen::Isometry3d& end,
