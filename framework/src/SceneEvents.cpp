@@ -45,15 +45,15 @@ void readEvents(SceneReader& reader, const Field& f, Scene& scene, std::vector<W
         const Field* doField = fields->find("do");
         if (doField) {
             const auto target = reader.text(*doField, what + ".do");
-            const auto dot = target ? target->find('.') : std::string::npos;
-            if (target && (dot == std::string::npos || dot == 0 || dot + 1 == target->size())) {
+            const auto parts = target ? splitComponentDot(*target) : std::nullopt;
+            if (target && !parts) {
                 reader.error(doField->where(),
                              what + ".do: expected COMPONENT.ACTION (like pins.release), got " +
                                  describe(doField->value));
                 ok = false;
-            } else if (target) {
-                event.component = target->substr(0, dot);
-                event.action = target->substr(dot + 1);
+            } else if (parts) {
+                event.component = parts->first;
+                event.action = parts->second;
             } else {
                 ok = false;
             }

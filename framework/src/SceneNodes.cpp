@@ -12,6 +12,12 @@ Where whereOf(const YAML::Node& node) {
     return whereOf(node.Mark());
 }
 
+std::optional<std::pair<std::string, std::string>> splitComponentDot(const std::string& text) {
+    const auto dot = text.find('.');
+    if (dot == std::string::npos || dot == 0 || dot + 1 == text.size()) return std::nullopt;
+    return std::pair{text.substr(0, dot), text.substr(dot + 1)};
+}
+
 std::string joinNames(const std::vector<std::string>& names) {
     std::string text;
     for (std::size_t k = 0; k < names.size(); ++k) text += (k ? ", " : "") + names[k];

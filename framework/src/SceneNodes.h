@@ -5,7 +5,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace weft::detail {
@@ -45,6 +47,10 @@ struct Fields {
 
 // "a, b, c"
 std::string joinNames(const std::vector<std::string>& names);
+
+// "COMPONENT.NAME" (an event's `do`, a track's `param`) split at its first dot; nothing when
+// either side is empty or there is no dot.
+std::optional<std::pair<std::string, std::string>> splitComponentDot(const std::string& text);
 
 // How a node looks, for "expected X, got Y".
 std::string describe(const YAML::Node& node);

@@ -25,15 +25,15 @@ const ParamSpec* keyframedSpec(const Scene& scene, const SceneTrack& track) {
 bool readTarget(SceneReader& reader, const Field& f, const std::string& what, SceneTrack& track) {
     const auto target = reader.text(f, what + ".param");
     if (!target) return false;
-    const auto dot = target->find('.');
-    if (dot == std::string::npos || dot == 0 || dot + 1 == target->size()) {
+    const auto parts = splitComponentDot(*target);
+    if (!parts) {
         reader.error(f.where(),
                      what + ".param: expected COMPONENT.PARAM (like table.translate), got " +
                          describe(f.value));
         return false;
     }
-    track.component = target->substr(0, dot);
-    track.parameter = target->substr(dot + 1);
+    track.component = parts->first;
+    track.parameter = parts->second;
     return true;
 }
 

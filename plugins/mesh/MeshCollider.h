@@ -22,10 +22,6 @@ class MeshCollider final : public SurfaceCollider {
 public:
     MeshCollider();
 
-    // Whether the loaded mesh is a closed solid (see above).
-    bool closed() const { return closed_; }
-    std::size_t triangleCount() const { return bvh_.triangles().size(); }
-
 protected:
     // Loads the file (again, when `file` or `scale` changed since the last load); throws a
     // ParameterError naming `file` for a file that is missing, empty, unreadable or holds no

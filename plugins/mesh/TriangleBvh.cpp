@@ -1,5 +1,7 @@
 #include "TriangleBvh.h"
 
+#include <weft/ClosestPoints.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,27 +14,29 @@ constexpr std::uint32_t kLeafSize = 4;
 using Nearest = TriangleBvh::Nearest;
 using Feature = TriangleBvh::Feature;
 
-// The point of triangle abc nearest to p, and the feature it lies on: the Voronoi regions of
-// the corners, then of the edges, then the face (Ericson, Real-Time Collision Detection, 5.1.5).
+// The point of triangle abc nearest to p, and the feature it lies on: a corner when one
+// weight is all of it, an edge (from corner k to k + 1) when one weight is 0, else the face.
 Nearest nearestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const Real d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return {a, 0, Feature::Corner, 0, 0};
-    const Vec3 bp = p - b;
-    const Real d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return {b, 0, Feature::Corner, 1, 0};
-    const Real vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return {a + d1 / (d1 - d3) * ab, 0, Feature::Edge, 0, 0};
-    const Vec3 cp = p - c;
-    const Real d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return {c, 0, Feature::Corner, 2, 0};
-    const Real vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return {a + d2 / (d2 - d6) * ac, 0, Feature::Edge, 2, 0};
-    const Real va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return {b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b), 0, Feature::Edge, 1, 0};
-    const Real scale = Real(1) / (va + vb + vc);
-    return {a + ab * (vb * scale) + ac * (vc * scale), 0, Feature::Face, 0, 0};
+    const PointTriangleClosest closest =
+        closestOnTriangle(p.cast<double>(), a.cast<double>(), b.cast<double>(), c.cast<double>());
+    const double* w = closest.weight;
+    Nearest out;
+    out.point =
+        (w[0] * a.cast<double>() + w[1] * b.cast<double>() + w[2] * c.cast<double>()).cast<Real>();
+    out.distance = Real(closest.distance);
+    for (int k = 0; k < 3; ++k) {
+        if (w[k] == 1) {
+            out.feature = Feature::Corner;
+            out.index = k;
+            return out;
+        }
+        // The weight opposite edge k (corners k and k + 1) is that of corner k + 2.
+        if (w[(k + 2) % 3] == 0) {
+            out.feature = Feature::Edge;
+            out.index = k;
+        }
+    }
+    return out;
 }
 
 // Where the segment from + s (to - from), s in [0, 1], meets triangle abc, computed in double

@@ -1,6 +1,5 @@
 weft_add_plugin(self_collision
   MeshTopology.cpp
-  Geometry.cpp
   ContinuousImpact.cpp
   PairResponse.cpp
   SpatialHash.cpp

@@ -1,6 +1,6 @@
 #include "CandidatePairs.h"
 
-#include "Geometry.h"
+#include <weft/ClosestPoints.h>
 
 #include <weft/Parallel.h>
 

@@ -1,6 +1,6 @@
 #include "ContinuousImpact.h"
 
-#include "Geometry.h"
+#include <weft/ClosestPoints.h>
 
 #include <algorithm>
 #include <cmath>

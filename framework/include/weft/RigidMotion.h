@@ -18,7 +18,6 @@ struct RigidMotion {
 
     // Declares velocity, angular_velocity and pivot in group "Motion".
     void declare(ParameterSet& params);
-    bool moves() const { return !velocity.isZero(0) || !angularVelocity.isZero(0); }
     // The motion from time 0 to `time` (s), as a transform of world space.
     Eigen::Isometry3d at(double time) const;
 };

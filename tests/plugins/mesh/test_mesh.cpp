@@ -5,6 +5,7 @@
 // law; the editor draws exactly the surface the particles meet.
 
 #include "CreateComponent.h"
+#include "ParticleScene.h"
 #include "RenderMeshChecks.h"
 #include "TestSupport.h"
 
@@ -41,20 +42,10 @@ std::string boxObj(const Vec3d& low, const Vec3d& high) {
     return text;
 }
 
-// Particle 0 of 1 kg at `origin`, the other three of a 2 x 2 grid without springs 100 m
-// away; semi-implicit Euler without viscosity at dt, in the folder `dir`.
+// The particle scene (ParticleScene.h) written in the folder `dir`, where its mesh files are.
 Scene particleScene(const QString& dir, const std::string& origin, double dt,
                     const std::string& colliders, bool gravity) {
-    Scene scene = parseScene(
-        "weft: 1\ncloth:\n  grid: {rows: 2, cols: 2, width: 100, height: 100, plane: xz, "
-        "origin: " +
-            origin +
-            "}\n  vertex_mass: 1\n  springs: {structural: false, shear: false, bend: false}\n"
-            "integrator: {type: semi_implicit_euler, dt: " +
-            std::to_string(dt) + ", viscosity: 1}\n" + (gravity ? "forces: [{type: gravity}]\n" : "") +
-            "colliders:\n" + colliders,
-        (dir + "/scene.yaml").toStdString(), test::plugins());
-    return scene;
+    return test::particleScene(origin, dt, colliders, gravity, (dir + "/scene.yaml").toStdString());
 }
 
 void write(const QString& file, const std::string& text) {
@@ -127,8 +118,8 @@ private slots:
     void aFastParticleStopsOnItsSideOfAThinPlate() {
         QFETCH(double, from);
         QFETCH(double, stopsAt);
-        Scene scene = particleScene(dir_.path(), "[0, " + std::to_string(from) + ", 0]",
-                                    1.0 / 60, "  - {type: mesh, file: plate.obj}\n", false);
+        Scene scene = particleScene(dir_.path(), "[0, " + std::to_string(from) + ", 0]", 1.0 / 60,
+                                    "  - {type: mesh, file: plate.obj}\n", false);
         Simulation simulation(scene);
         simulation.cloth().v[0] = Vec3(0, from > 0 ? -20 : 20, 0);
         simulation.step();
@@ -161,11 +152,11 @@ private slots:
     void anInclineMeshSlidesLikeThePlane() {
         const double a = kG * (0.5 - 0.3 * std::sqrt(3.0) / 2);
         const Vec3 normal(-0.5f, Real(std::sqrt(3.0) / 2), 0);  // the quad's +y turned by 30°
-        const std::string start =
-            "[" + std::to_string(0.005 * normal.x()) + ", " + std::to_string(0.005 * normal.y()) + ", 0]";
-        Scene onMesh = particleScene(
-            dir_.path(), start, 1e-3, "  - {type: mesh, file: quad.obj, rotate: [0, 0, 30], mu: 0.3}\n",
-            true);
+        const std::string start = "[" + std::to_string(0.005 * normal.x()) + ", " +
+                                  std::to_string(0.005 * normal.y()) + ", 0]";
+        Scene onMesh =
+            particleScene(dir_.path(), start, 1e-3,
+                          "  - {type: mesh, file: quad.obj, rotate: [0, 0, 30], mu: 0.3}\n", true);
         Scene onPlane = particleScene(dir_.path(), start, 1e-3,
                                       "  - {type: plane, point: [0, 0, 0], normal: [-0.5, "
                                       "0.8660254037844386, 0], mu: 0.3}\n",

@@ -3,6 +3,7 @@
 // from; friction drags a particle along with a sliding plane (Coulomb: the relative speed falls
 // at mu g) and turns a cloth with a turning ball; a solid moving into a particle pushes it.
 
+#include "ParticleScene.h"
 #include "TestSupport.h"
 
 #include <weft/Registry.h>
@@ -15,28 +16,11 @@
 #include <string>
 
 using namespace weft;
+using test::particleScene;
 
 namespace {
 
 constexpr double kG = 9.81;
-
-// Particle 0 of 1 kg at `origin`: a 2 x 2 grid without springs whose other three vertices are
-// 100 m away, clear of the colliders; semi-implicit Euler without viscosity.
-Scene particleScene(const std::string& origin, double dt, const std::string& colliders,
-                    bool gravity = true) {
-    return parseScene("weft: 1\n"
-                      "cloth:\n"
-                      "  grid: {rows: 2, cols: 2, width: 100, height: 100, plane: xz, origin: " +
-                          origin +
-                          "}\n"
-                          "  vertex_mass: 1\n"
-                          "  springs: {structural: false, shear: false, bend: false}\n"
-                          "integrator: {type: semi_implicit_euler, dt: " +
-                          std::to_string(dt) + ", viscosity: 1}\n" +
-                          (gravity ? "forces: [{type: gravity}]\n" : "") + "colliders:\n" +
-                          colliders,
-                      "moving.yaml", test::plugins());
-}
 
 }  // namespace
 
@@ -81,7 +65,8 @@ private slots:
     void aSlidingPlaneDragsAParticleWithCoulombFriction() {
         Scene scene = particleScene("[0, 0.005, 0]", 1e-3,
                                     "  - {type: plane, point: [0, 0, 0], mu: 0.5, "
-                                    "velocity: [1, 0, 0]}\n");
+                                    "velocity: [1, 0, 0]}\n",
+                                    true);
         Simulation simulation(scene);
         for (int s = 0; s < 100; ++s) simulation.step();
         const double speed = double(simulation.cloth().v[0].x());
@@ -104,7 +89,8 @@ private slots:
         Scene scene = particleScene("[0, 0.005, 0]", 1e-3,
                                     "  - {type: plane, point: [0, 0, 0], velocity: [0, 1, 0], "
                                     "response: " +
-                                        response.toStdString() + "}\n");
+                                        response.toStdString() + "}\n",
+                                    true);
         Simulation simulation(scene);
         for (int s = 0; s < 1000; ++s) simulation.step();
         const Vec3 x = simulation.cloth().x[0];

@@ -1,11 +1,11 @@
 #pragma once
-// Closest points between the primitives of two triangles, in double: a point and a triangle,
-// two segments. The continuous tests evaluate them at the times the coplanarity cubic gives,
-// the proximity stage at the end of the substep.
+// Closest points between the primitives of triangles, in double: a point and a triangle, two
+// segments. Self-collision evaluates them between parts of the cloth, the mesh collider
+// between a particle and the mesh's triangles.
 
 #include <weft/Types.h>
 
-namespace weft::self_collision {
+namespace weft {
 
 // The point of triangle (a, b, c) nearest to p is weight[0] a + weight[1] b + weight[2] c.
 struct PointTriangleClosest {
@@ -23,4 +23,4 @@ struct SegmentsClosest {
 SegmentsClosest closestBetweenSegments(const Vec3d& p0, const Vec3d& p1, const Vec3d& q0,
                                        const Vec3d& q1);
 
-}  // namespace weft::self_collision
+}  // namespace weft

@@ -1,9 +1,9 @@
-#include "Geometry.h"
+#include <weft/ClosestPoints.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace weft::self_collision {
+namespace weft {
 
 // Ericson, Real-Time Collision Detection (2005), 5.1.5: the Voronoi regions of the vertices,
 // then of the edges, then the face.
@@ -86,4 +86,4 @@ SegmentsClosest closestBetweenSegments(const Vec3d& p0, const Vec3d& p1, const V
     return out;
 }
 
-}  // namespace weft::self_collision
+}  // namespace weft
