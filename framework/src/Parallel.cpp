@@ -1,19 +1,26 @@
-// parallelFor on a small persistent pool of std::threads.
+// parallelFor, parallelChunks and parallelPhases on a small persistent pool of std::threads.
 //
-// Part 0 belongs to the calling thread and part k + 1 to worker k. Each worker has a mailbox,
-// one cache line holding its part of the job and a slot that says which job it is and
-// whether someone has taken it, and a line of its own on which the part is reported done:
-// handing a part over and back moves two cache lines. A part runs exactly once, by its
-// worker or, when that worker has not taken it by the time the caller finished its own part,
-// by the caller: a worker whose core is busy elsewhere (a loaded machine, a virtual CPU the
-// hypervisor holds back) then costs nothing but its share of parallelism. Who runs a part
+// All three hand the pool a job: pieces numbered 0 .. total - 1 (parts or chunks), grouped into
+// phases. Pieces are claimed in increasing order from one shared counter by whichever thread
+// comes free; the caller takes piece 0 before it even publishes the job, so that a loop's first
+// part stays in the caller's cache from one loop to the next. A piece of phase p + 1 waits, once
+// claimed, until every piece of phase p has finished: the pieces are claimed in order, so all of
+// phase p's are already running, and the sweep needs no other synchronisation. Who runs a piece
 // never changes what it computes.
 //
-// Waiting threads spin for a short while, then sleep (C++20 atomic wait, a futex on Linux):
-// a step makes several parallel loops a few microseconds apart, which spinning catches
-// without a system call, while an idle pool never keeps a core busy for long. The spin has
-// no PAUSE instruction: in a virtual machine a loop of them can make the hypervisor
-// deschedule the virtual CPU (pause-loop exiting).
+// A worker may come late, or not at all (its core busy elsewhere): the caller then runs what is
+// left, and the job ends once every worker that joined it has left it. Joining is a handshake on
+// two words: the worker writes the job into its `busy` line and then reads the job word again;
+// the caller closes the job word and then reads every `busy` line. Both in sequential
+// consistency, so at least one of them sees the other's write: either the caller waits for the
+// worker, or the worker sees the job closed and does nothing. A worker therefore touches a job's
+// counters and description only while the caller waits for it.
+//
+// Waiting threads spin for a short while, then sleep (C++20 atomic wait, a futex on Linux): a
+// step makes several parallel loops a few microseconds apart, which spinning catches without a
+// system call, while an idle pool never keeps a core busy for long. The spin has no PAUSE
+// instruction: in a virtual machine a loop of them can make the hypervisor deschedule the
+// virtual CPU (pause-loop exiting).
 
 #include <weft/Parallel.h>
 
@@ -22,8 +29,10 @@
 #include <chrono>
 #include <cstdint>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -48,141 +57,188 @@ std::uint32_t awaitChange(const std::atomic<std::uint32_t>& value, std::uint32_t
     }
 }
 
-// Set while a thread runs a part, so that a parallelFor inside a body runs inline rather
-// than waiting for a pool that is busy with its caller.
-thread_local bool insidePart = false;
-
-// Runs one part, keeping what it throws.
-void runPart(const RangeBody& body, std::size_t begin, std::size_t end, std::exception_ptr& error) {
-    insidePart = true;
-    try {
-        body(begin, end);
-    } catch (...) {
-        error = std::current_exception();
-    }
-    insidePart = false;
+// Returns once `value` is at least `target` (it only grows while anyone waits on it).
+void awaitAtLeast(const std::atomic<std::uint32_t>& value, std::uint32_t target) {
+    for (std::uint32_t now = value.load(std::memory_order_acquire); now < target;)
+        now = awaitChange(value, now);
 }
 
-// A mailbox slot: the job number shifted left, and the low bit set once the job is taken.
-constexpr std::uint32_t kTaken = 1;
-constexpr std::uint32_t kJobMask = 0x7fffffffu;
-constexpr std::uint32_t openSlot(std::uint32_t job) { return job << 1; }
+// Set while a thread runs a piece, so that a parallel loop inside a body runs inline rather
+// than waiting for a pool that is busy with its caller.
+thread_local bool insidePiece = false;
+
+constexpr std::size_t kNoPiece = std::numeric_limits<std::size_t>::max();
+
+// The exception of the lowest piece that threw, among those one thread ran.
+struct Failure {
+    std::size_t piece = kNoPiece;
+    std::exception_ptr error;
+
+    void keep(const Failure& other) {
+        if (other.piece < piece) *this = other;
+    }
+};
+
+// What a job runs: pieces 0 .. phaseEnd.back() - 1, phase p ending before piece phaseEnd[p].
+struct Job {
+    std::span<const std::size_t> phaseEnd;
+    void (*run)(const void* context, std::size_t phase, std::size_t piece) = nullptr;
+    const void* context = nullptr;
+
+    std::size_t total() const { return phaseEnd.empty() ? 0 : phaseEnd.back(); }
+};
+
+template <class Run>
+Job makeJob(std::span<const std::size_t> phaseEnd, const Run& run) {
+    return {phaseEnd,
+            [](const void* context, std::size_t phase, std::size_t piece) {
+                (*static_cast<const Run*>(context))(phase, piece);
+            },
+            &run};
+}
+
+// The pieces claimed and finished so far.
+struct Counters {
+    std::atomic<std::uint32_t> next{0};
+    std::atomic<std::uint32_t> done{0};
+};
+
+// Runs `first` (a piece already claimed, or kNoPiece) and then claims pieces until none is left.
+void work(const Job& job, Counters& counters, std::size_t first, Failure& failure) {
+    const std::size_t total = job.total();
+    std::size_t phase = 0;
+    for (std::size_t piece = first;; piece = counters.next.fetch_add(1, std::memory_order_relaxed)) {
+        if (piece == kNoPiece) continue;
+        if (piece >= total) return;
+        while (piece >= job.phaseEnd[phase]) ++phase;
+        if (phase > 0) awaitAtLeast(counters.done, std::uint32_t(job.phaseEnd[phase - 1]));
+        insidePiece = true;
+        try {
+            job.run(job.context, phase, piece);
+        } catch (...) {
+            failure.keep({piece, std::current_exception()});
+        }
+        insidePiece = false;
+        // Release: the piece's writes happen before anyone sees it finished. The piece that
+        // completes a phase wakes whoever sleeps waiting for it.
+        const std::size_t finished = counters.done.fetch_add(1, std::memory_order_acq_rel) + 1;
+        if (finished == job.phaseEnd[phase]) counters.done.notify_all();
+    }
+}
+
+// The job word: a sequence number, whether the job is open, and how many workers may join it.
+constexpr std::uint32_t kOpen = 0x100;
+constexpr std::uint32_t kHelperMask = 0xff;
+constexpr int kMostHelpers = 255;
+constexpr std::uint32_t kSequenceMask = (1u << 23) - 1;
 
 class ThreadPool {
 public:
     ~ThreadPool() {
-        for (auto& worker : workers_) {
-            worker->mail.stop.store(true, std::memory_order_release);
-            worker->mail.slot.fetch_add(2, std::memory_order_release);
-            worker->mail.slot.notify_one();
-        }
+        stop_.store(true, std::memory_order_release);
+        word_.fetch_add(1u << 9, std::memory_order_release);
+        word_.notify_all();
         for (auto& worker : workers_) worker->thread.join();
     }
 
-    // Runs parts [0, parts) of the job; false when the pool is busy with another caller, in
-    // which case nothing ran.
-    bool run(const RangeBody& body, std::size_t count, std::size_t grain, int parts) {
+    // Runs every piece of the job with up to threads - 1 workers; false when the pool is busy
+    // with another caller, in which case nothing ran.
+    bool run(const Job& job, int threads) {
         std::unique_lock lock(submit_, std::try_to_lock);
         if (!lock.owns_lock()) return false;
-        while (int(workers_.size()) < parts - 1) addWorker();
-        job_ = (job_ + 1) & kJobMask;
-        // The mailbox's fields are written before its slot opens: whoever takes the job from
-        // the slot sees the part.
-        for (int k = 0; k + 1 < parts; ++k) {
-            Mailbox& mail = workers_[std::size_t(k)]->mail;
-            const auto [begin, end] = partRange(count, grain, parts, k + 1);
-            mail.body = &body;
-            mail.begin = begin;
-            mail.end = end;
-            mail.slot.store(openSlot(job_), std::memory_order_release);
-            mail.slot.notify_one();
-        }
-        std::exception_ptr error;
-        const auto [begin, end] = partRange(count, grain, parts, 0);
-        runPart(body, begin, end, error);
-        for (int k = 0; k + 1 < parts; ++k) {
+        const std::size_t total = job.total();
+        const int helpers = int(std::min<std::size_t>(
+            {std::size_t(std::max(threads - 1, 0)), total - 1, std::size_t(kMostHelpers)}));
+        while (int(workers_.size()) < helpers) addWorker();
+        // The job's fields are written before its word opens: whoever reads the open word
+        // sees them. Piece 0 is the caller's.
+        job_ = &job;
+        counters_.next.store(1, std::memory_order_relaxed);
+        counters_.done.store(0, std::memory_order_relaxed);
+        sequence_ = (sequence_ + 1) & kSequenceMask;
+        const std::uint32_t open = (sequence_ << 9) | kOpen | std::uint32_t(helpers);
+        word_.store(open, std::memory_order_seq_cst);
+        word_.notify_all();
+
+        Failure failure;
+        work(job, counters_, 0, failure);
+
+        word_.store(open & ~kOpen, std::memory_order_seq_cst);
+        for (int k = 0; k < helpers; ++k) {
             Worker& worker = *workers_[std::size_t(k)];
-            // Usually the worker is done already: one look at its report line then suffices,
-            // without touching the mailbox line the worker last wrote.
-            std::uint32_t open = openSlot(job_);
-            if (worker.report.done.load(std::memory_order_acquire) != job_ &&
-                worker.mail.slot.load(std::memory_order_relaxed) == open &&
-                worker.mail.slot.compare_exchange_strong(open, open | kTaken,
-                                                         std::memory_order_acq_rel)) {
-                // Not taken yet: its worker is not running, so the part runs here.
-                std::exception_ptr stolen;
-                runPart(body, worker.mail.begin, worker.mail.end, stolen);
-                if (!error && stolen) error = stolen;
-                continue;
-            }
-            for (std::uint32_t done = worker.report.done.load(std::memory_order_acquire);
-                 done != job_;)
-                done = awaitChange(worker.report.done, done);
-            // The lowest part's exception, whichever thread finished first.
-            if (!error && worker.report.error) error = worker.report.error;
-            worker.report.error = nullptr;
+            for (std::uint32_t busy = worker.busy.load(std::memory_order_seq_cst); busy == open;)
+                busy = awaitChange(worker.busy, busy);
+            failure.keep(worker.failure);
+            worker.failure = {};
         }
-        if (error) std::rethrow_exception(error);
+        if (failure.error) std::rethrow_exception(failure.error);
         return true;
     }
 
 private:
-    struct alignas(64) Mailbox {
-        std::atomic<std::uint32_t> slot{0};
-        std::atomic<bool> stop{false};
-        const RangeBody* body = nullptr;
-        std::size_t begin = 0, end = 0;
-    };
-    struct alignas(64) Report {
-        std::atomic<std::uint32_t> done{0};
-        std::exception_ptr error;
-    };
-    struct Worker {
-        Mailbox mail;
-        Report report;
+    struct alignas(64) Worker {
+        std::atomic<std::uint32_t> busy{0};  // the job word it has joined, 0 when out of jobs
+        Failure failure;                     // written while busy, read once it is out
+        int index = 0;
         std::thread thread;
     };
 
     void addWorker() {
         auto worker = std::make_unique<Worker>();
         Worker* self = worker.get();
-        // A new worker has seen every job so far: its slot starts closed at the current job.
-        const std::uint32_t closed = openSlot(job_) | kTaken;
-        worker->mail.slot.store(closed, std::memory_order_relaxed);
-        worker->report.done.store(job_, std::memory_order_relaxed);
-        worker->thread = std::thread([self, closed] { workerLoop(*self, closed); });
+        self->index = int(workers_.size());
+        // A new worker has seen every job so far.
+        const std::uint32_t seen = word_.load(std::memory_order_relaxed);
+        worker->thread = std::thread([this, self, seen] { workerLoop(*self, seen); });
         workers_.push_back(std::move(worker));
     }
 
-    static void workerLoop(Worker& worker, std::uint32_t last) {
+    void workerLoop(Worker& worker, std::uint32_t last) {
         for (;;) {
-            std::uint32_t slot = awaitChange(worker.mail.slot, last);
-            last = slot;
-            if (worker.mail.stop.load(std::memory_order_acquire)) return;
-            if (slot & kTaken) continue;  // the caller ran it
-            // Take exactly the job read, or none: a newer one has its own open slot.
-            if (!worker.mail.slot.compare_exchange_strong(slot, slot | kTaken,
-                                                          std::memory_order_acq_rel)) {
-                last = slot;
-                continue;
-            }
-            last = slot | kTaken;
-            runPart(*worker.mail.body, worker.mail.begin, worker.mail.end, worker.report.error);
-            // Release: the part's writes happen before the caller sees it done.
-            worker.report.done.store(slot >> 1, std::memory_order_release);
-            worker.report.done.notify_one();
+            const std::uint32_t word = awaitChange(word_, last);
+            last = word;
+            if (stop_.load(std::memory_order_acquire)) return;
+            if (!(word & kOpen) || worker.index >= int(word & kHelperMask)) continue;
+            worker.busy.store(word, std::memory_order_seq_cst);
+            if (word_.load(std::memory_order_seq_cst) == word)
+                work(*job_, counters_, kNoPiece, worker.failure);
+            // Release: the pieces' writes and the failure happen before the caller sees it out.
+            worker.busy.store(0, std::memory_order_release);
+            worker.busy.notify_one();
         }
     }
 
     std::mutex submit_;
     std::vector<std::unique_ptr<Worker>> workers_;
-    // Jobs are numbered modulo 2^31 (kJobMask): a slot holds the number shifted left by one.
-    std::uint32_t job_ = 0;
+    std::uint32_t sequence_ = 0;
+    // One line for what every job touches: its word, its description and its counters.
+    alignas(64) std::atomic<std::uint32_t> word_{0};
+    std::atomic<bool> stop_{false};
+    const Job* job_ = nullptr;
+    Counters counters_;
 };
 
 ThreadPool& pool() {
     static ThreadPool instance;
     return instance;
+}
+
+// Runs the job on the pool, or inline in piece order when there is one thread or one piece,
+// inside another piece, or while another thread has the pool: the pieces are the same either
+// way, so the results are too.
+void runJob(const Job& job, int threads) {
+    const std::size_t total = job.total();
+    if (total == 0) return;
+    if (total > std::numeric_limits<std::uint32_t>::max() - 1)
+        throw std::length_error("weft: a parallel loop of more than 2^32 pieces");
+    if (threads > 1 && total > 1 && !insidePiece && pool().run(job, threads)) return;
+    const bool outer = !insidePiece;
+    Counters counters;
+    counters.next.store(1, std::memory_order_relaxed);
+    Failure failure;
+    work(job, counters, 0, failure);
+    if (!outer) insidePiece = true;  // work() cleared it
+    if (failure.error) std::rethrow_exception(failure.error);
 }
 
 std::size_t blockCount(std::size_t count, std::size_t grain) { return (count + grain - 1) / grain; }
@@ -211,15 +267,43 @@ std::pair<std::size_t, std::size_t> partRange(std::size_t count, std::size_t gra
 void parallelFor(int threads, std::size_t count, const RangeBody& body, std::size_t grain) {
     grain = std::max<std::size_t>(grain, 1);
     const int parts = partCount(threads, count, grain);
-    if (parts == 0) return;
-    // Inline when there is one part, inside another part, or while another thread has the
-    // pool: the parts are the same either way, so the results are too.
-    if (parts == 1 || insidePart || !pool().run(body, count, grain, parts)) {
-        for (int part = 0; part < parts; ++part) {
-            const auto [begin, end] = partRange(count, grain, parts, part);
-            body(begin, end);
-        }
+    const std::size_t phaseEnd[1] = {std::size_t(parts)};
+    const auto run = [&](std::size_t, std::size_t part) {
+        const auto [begin, end] = partRange(count, grain, parts, int(part));
+        body(begin, end);
+    };
+    runJob(makeJob(phaseEnd, run), threads);
+}
+
+void parallelChunks(int threads, std::size_t count, std::size_t chunk, const RangeBody& body) {
+    chunk = std::max<std::size_t>(chunk, 1);
+    const std::size_t phaseEnd[1] = {chunkCount(count, chunk)};
+    const auto run = [&](std::size_t, std::size_t piece) {
+        body(piece * chunk, std::min(count, (piece + 1) * chunk));
+    };
+    runJob(makeJob(phaseEnd, run), threads);
+}
+
+void parallelPhases(int threads, std::span<const Phase> phases, const PhaseBody& body) {
+    // Up to 16 phases without an allocation: a sweep runs every substep.
+    std::size_t fixed[16];
+    std::vector<std::size_t> grown;
+    std::span<std::size_t> phaseEnd(fixed, phases.size());
+    if (phases.size() > std::size(fixed)) {
+        grown.resize(phases.size());
+        phaseEnd = grown;
     }
+    std::size_t total = 0;
+    for (std::size_t p = 0; p < phases.size(); ++p) {
+        total += chunkCount(phases[p].count, std::max<std::size_t>(phases[p].chunk, 1));
+        phaseEnd[p] = total;
+    }
+    const auto run = [&](std::size_t phase, std::size_t piece) {
+        const std::size_t chunk = std::max<std::size_t>(phases[phase].chunk, 1);
+        const std::size_t first = (phase == 0 ? piece : piece - phaseEnd[phase - 1]) * chunk;
+        body(phase, first, std::min(phases[phase].count, first + chunk));
+    };
+    runJob(makeJob(phaseEnd, run), threads);
 }
 
 int hardwareThreads() {

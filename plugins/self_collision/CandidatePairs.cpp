@@ -12,10 +12,11 @@ namespace weft::self_collision {
 
 namespace {
 
-// Vertices or edges per part of the parallel queries: a query costs about a microsecond.
-constexpr std::size_t kQueryGrain = 512;
-// Pairs per part when measuring their distances.
-constexpr std::size_t kDistanceGrain = 2048;
+// Chunks of the parallel loops (weft::parallelChunks), each a few tens of microseconds: vertices
+// or edges per chunk of the queries (a query costs a few hundred nanoseconds), pairs per chunk
+// when measuring their distances (a few tens of nanoseconds each).
+constexpr std::size_t kQueryChunk = 128;
+constexpr std::size_t kDistanceChunk = 1024;
 // The reference leads a particle by its motion over this many substeps, at most 0.3 skin.
 constexpr Real kLeadSubsteps = 2;
 constexpr Real kLeadOfSkin = 0.3f;
@@ -54,29 +55,26 @@ void CandidatePairs::measureDistances(const MeshTopology& topology, int threads)
     const auto at = [&](Index p) { return reference_[p].cast<double>(); };
     // Rounded down, by more than the rounding of the float deviations it is compared with.
     const auto down = [](double d) { return Real(d * (1 - 1e-6) - 1e-6); };
-    parallelFor(
-        threads, vertexFace_.size(),
-        [&](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i) {
-                VertexFacePair& pair = vertexFace_[i];
-                const Triangle& t = triangles[pair.triangle];
-                pair.distance =
-                    down(closestOnTriangle(at(pair.vertex), at(t[0]), at(t[1]), at(t[2])).distance);
-            }
-        },
-        kDistanceGrain);
-    parallelFor(
-        threads, edgeEdge_.size(),
-        [&](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i) {
-                EdgePair& pair = edgeEdge_[i];
-                const Edge& e = edges[pair.first];
-                const Edge& f = edges[pair.second];
-                pair.distance =
-                    down(closestBetweenSegments(at(e[0]), at(e[1]), at(f[0]), at(f[1])).distance);
-            }
-        },
-        kDistanceGrain);
+    // Both lists as one range: vertex-face pairs, then edge-edge pairs.
+    const std::size_t vertexFaceCount = vertexFace_.size();
+    parallelChunks(threads, vertexFaceCount + edgeEdge_.size(), kDistanceChunk,
+                   [&](std::size_t begin, std::size_t end) {
+                       for (std::size_t i = begin; i < std::min(end, vertexFaceCount); ++i) {
+                           VertexFacePair& pair = vertexFace_[i];
+                           const Triangle& t = triangles[pair.triangle];
+                           pair.distance = down(
+                               closestOnTriangle(at(pair.vertex), at(t[0]), at(t[1]), at(t[2]))
+                                   .distance);
+                       }
+                       for (std::size_t i = std::max(begin, vertexFaceCount); i < end; ++i) {
+                           EdgePair& pair = edgeEdge_[i - vertexFaceCount];
+                           const Edge& e = edges[pair.first];
+                           const Edge& f = edges[pair.second];
+                           pair.distance = down(
+                               closestBetweenSegments(at(e[0]), at(e[1]), at(f[0]), at(f[1]))
+                                   .distance);
+                       }
+                   });
 }
 
 void CandidatePairs::build(const MeshTopology& topology, std::span<const Vec3> start,
@@ -119,7 +117,7 @@ void CandidatePairs::build(const MeshTopology& topology, std::span<const Vec3> s
     const Real margin = Real(thickness + skin);
 
     const std::vector<Index>& vertices = topology.vertices();
-    vertexFaceParts_.run(threads, vertices.size(), kQueryGrain, vertexFace_,
+    vertexFaceLists_.run(threads, vertices.size(), kQueryChunk, vertexFace_,
                          [&](std::size_t begin, std::size_t end, std::vector<VertexFacePair>& out) {
                              for (std::size_t i = begin; i < end; ++i) {
                                  const Index p = vertices[i];
@@ -131,7 +129,7 @@ void CandidatePairs::build(const MeshTopology& topology, std::span<const Vec3> s
                              }
                          });
     // Each pair once: the second edge's index is above the first's.
-    edgeEdgeParts_.run(threads, edges.size(), kQueryGrain, edgeEdge_,
+    edgeEdgeLists_.run(threads, edges.size(), kQueryChunk, edgeEdge_,
                        [&](std::size_t begin, std::size_t end, std::vector<EdgePair>& out) {
                            for (std::size_t e = begin; e < end; ++e) {
                                edgeHash_.forEachOverlap(

@@ -20,7 +20,7 @@
 // bound clears at the cost of a few loads.
 
 #include "MeshTopology.h"
-#include "PerPartLists.h"
+#include "ChunkLists.h"
 #include "SpatialHash.h"
 
 #include <weft/Types.h>
@@ -71,8 +71,8 @@ private:
     SpatialHash triangleHash_, edgeHash_;
     std::vector<VertexFacePair> vertexFace_;
     std::vector<EdgePair> edgeEdge_;
-    PerPartLists<VertexFacePair> vertexFaceParts_;
-    PerPartLists<EdgePair> edgeEdgeParts_;
+    ChunkLists<VertexFacePair> vertexFaceLists_;
+    ChunkLists<EdgePair> edgeEdgeLists_;
 };
 
 }  // namespace weft::self_collision

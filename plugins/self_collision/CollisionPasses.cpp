@@ -12,10 +12,10 @@ namespace weft::self_collision {
 
 namespace {
 
-// Candidates per part: most cost a few loads, so parts must be long.
-constexpr std::size_t kCandidateGrain = 8192;
-// Near pairs per part: each may cost a continuous test.
-constexpr std::size_t kNearGrain = 1024;
+// Candidates per chunk (weft::parallelChunks): most cost a few loads, so chunks are long.
+constexpr std::size_t kCandidateChunk = 4096;
+// Near pairs per chunk: each may cost a continuous test.
+constexpr std::size_t kNearChunk = 512;
 
 // Whether the pair's primitives may be closer than `reach` on the substep's paths: not if
 // their distance at the build, less the largest deviation of each side, is larger.
@@ -153,8 +153,8 @@ void NarrowPhase::selectNear(const PassInput& in, Real reach, std::vector<PairRe
             }
         };
     };
-    parts_.run(in.threads, vf.size(), kCandidateGrain, vertexFaceFound_, select(false));
-    parts_.run(in.threads, ee.size(), kCandidateGrain, edgeEdgeFound_, select(true));
+    lists_.run(in.threads, vf.size(), kCandidateChunk, vertexFaceFound_, select(false));
+    lists_.run(in.threads, ee.size(), kCandidateChunk, edgeEdgeFound_, select(true));
     near = vertexFaceFound_;
     near.insert(near.end(), edgeEdgeFound_.begin(), edgeEdgeFound_.end());
 }
@@ -162,7 +162,7 @@ void NarrowPhase::selectNear(const PassInput& in, Real reach, std::vector<PairRe
 void NarrowPhase::findClose(const PassInput& in, const std::vector<PairRef>& near, double thickness,
                             std::vector<PairRef>& found) {
     const Real reach = Real(thickness);
-    parts_.run(in.threads, near.size(), kNearGrain, found,
+    lists_.run(in.threads, near.size(), kNearChunk, found,
                [&](std::size_t begin, std::size_t end, std::vector<PairRef>& out) {
                    PairContact contact;
                    double distance;
@@ -184,7 +184,7 @@ void NarrowPhase::findClose(const PassInput& in, const std::vector<PairRef>& nea
 void NarrowPhase::findImpacts(const PassInput& in, const std::vector<PairRef>& near, double gap,
                               const std::vector<char>* moved, std::vector<PairRef>& found) {
     const Real reach = Real(gap);
-    parts_.run(in.threads, near.size(), kNearGrain, found,
+    lists_.run(in.threads, near.size(), kNearChunk, found,
                [&](std::size_t begin, std::size_t end, std::vector<PairRef>& out) {
                    PairContact contact;
                    double time;

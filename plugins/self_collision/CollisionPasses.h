@@ -9,7 +9,7 @@
 #include "ContinuousImpact.h"
 #include "MeshTopology.h"
 #include "PairResponse.h"
-#include "PerPartLists.h"
+#include "ChunkLists.h"
 #include "SpatialHash.h"
 
 #include <weft/Types.h>
@@ -62,7 +62,7 @@ public:
 
 private:
     std::vector<PairRef> vertexFaceFound_, edgeEdgeFound_;
-    PerPartLists<PairRef> parts_;
+    ChunkLists<PairRef> lists_;
 };
 
 }  // namespace weft::self_collision

@@ -1,7 +1,5 @@
 #include "Tethers.h"
 
-#include <weft/Parallel.h>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -153,10 +151,9 @@ void Tethers::build(const Cloth& cloth) {
     }
 }
 
-void Tethers::project(Cloth& cloth, int threads) {
-    if (pinned_.empty()) return;
-    std::vector<Vec3>& x = cloth.x;
-    // The anchors' axes, once per pair of anchors (particles share a few pairs).
+void Tethers::measureAxes(const Cloth& cloth) {
+    const std::vector<Vec3>& x = cloth.x;
+    // Once per pair of anchors (particles share a few pairs).
     axes_.resize(pairs_.size());
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
         const Vec3 ab = x[pairs_[k].second] - x[pairs_[k].first];
@@ -166,33 +163,33 @@ void Tethers::project(Cloth& cloth, int threads) {
         axis.u = axis.span > Real(0) ? Vec3(ab / axis.span) : Vec3(Vec3::Zero());
         axis.halfInverse = axis.span > Real(0) ? Real(0.5) / axis.span : Real(0);
     }
-    parallelFor(
-        threads, cloth.particleCount(),
-        [&](std::size_t begin, std::size_t end) {
-            for (std::size_t p = begin; p < end; ++p) {
-                const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
-                if (a < 0) continue;
-                const Real ra = length_[2 * p];
-                const Real da2 = (x[p] - x[a]).squaredNorm();
-                if (b < 0) {
-                    if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
-                    continue;
-                }
-                const Real rb = length_[2 * p + 1];
-                const Real db2 = (x[p] - x[b]).squaredNorm();
-                // Most particles are within their tethers.
-                if (da2 <= ra * ra && db2 <= rb * rb) continue;
-                const Axis& axis = axes_[std::size_t(pair_[p])];
-                // Pins moved further apart than the cloth between them reaches: both tethers
-                // cannot hold, and the nearer one does.
-                if (axis.span > ra + rb) {
-                    if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
-                    continue;
-                }
-                x[p] = intoLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
-            }
-        },
-        2048);
+}
+
+void Tethers::projectRange(Cloth& cloth, std::size_t begin, std::size_t end) const {
+    if (pinned_.empty()) return;
+    std::vector<Vec3>& x = cloth.x;
+    for (std::size_t p = begin; p < end; ++p) {
+        const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
+        if (a < 0) continue;
+        const Real ra = length_[2 * p];
+        const Real da2 = (x[p] - x[a]).squaredNorm();
+        if (b < 0) {
+            if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+            continue;
+        }
+        const Real rb = length_[2 * p + 1];
+        const Real db2 = (x[p] - x[b]).squaredNorm();
+        // Most particles are within their tethers.
+        if (da2 <= ra * ra && db2 <= rb * rb) continue;
+        const Axis& axis = axes_[std::size_t(pair_[p])];
+        // Pins moved further apart than the cloth between them reaches: both tethers
+        // cannot hold, and the nearer one does.
+        if (axis.span > ra + rb) {
+            if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+            continue;
+        }
+        x[p] = intoLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
+    }
 }
 
 }  // namespace weft::xpbd

@@ -37,9 +37,12 @@ public:
     // Rebuilds the tethers when the pinned particles or the spring topology changed since
     // the last build; cheap otherwise (one pass over the inverse masses).
     void update(const Cloth& cloth);
-    // Puts every particle back within its tethers, each particle independently (the anchors
-    // do not move), split between `threads` threads.
-    void project(Cloth& cloth, int threads);
+    // Measures the lines between the anchors as they are now; then projectRange() puts the
+    // particles of [begin, end) back within their tethers, each particle independently (the
+    // anchors do not move), so that ranges may run on any threads.
+    void measureAxes(const Cloth& cloth);
+    void projectRange(Cloth& cloth, std::size_t begin, std::size_t end) const;
+    bool active() const { return !pinned_.empty(); }
 
     std::size_t count() const;
     // Anchor and rest distance of particle p's first (nearest) and second tether; anchor -1

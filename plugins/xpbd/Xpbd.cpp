@@ -15,10 +15,10 @@ namespace weft::xpbd {
 namespace {
 
 constexpr std::size_t L = SpringChains::kLanes;
-// Parts no smaller than this many particles, or batches of chains: waking a thread costs
-// about as much as a few thousand cheap particle updates, and a substep has a dozen loops.
-constexpr std::size_t kParticleGrain = 4096;
-constexpr std::size_t kBatchGrain = 8;
+// Chunks of particles, or of batches of chains, that the threads claim: a few microseconds
+// of work each, so that a thread that finishes early finds more to do.
+constexpr std::size_t kParticleChunk = 1024;
+constexpr std::size_t kBatchChunk = 1;
 
 }  // namespace
 
@@ -103,12 +103,13 @@ void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScal
     }
 }
 
-void Xpbd::projectSprings(const StepContext& context, Cloth& cloth) {
-    const Real h = context.dt;
+void Xpbd::solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to) {
+    // One solver per thread, kept: its arrays are sized once.
+    thread_local ChainSolver solver;
     std::vector<Vec3>& x = cloth.x;
     const std::vector<Real>& w = cloth.invMass;
     const std::vector<std::int32_t>& particles = chains_.particles();
-    const auto solve = [&](std::size_t b, ChainSolver& solver) {
+    for (std::size_t b = from; b < to; ++b) {
         const SpringChains::Batch& batch = chains_.batch(b);
         const std::int32_t* p = &particles[batch.particle];
         const std::size_t entries = (batch.length + 1) * L;
@@ -136,20 +137,48 @@ void Xpbd::projectSprings(const StepContext& context, Cloth& cloth) {
             if (q != SpringChains::kNone && inverseMass[e] != 0)
                 x[q] += Vec3(motion[0][e], motion[1][e], motion[2][e]);
         }
-    };
-
-    for (std::size_t g = 0; g < chains_.groupCount(); ++g) {
-        const std::size_t begin = chains_.groupBegin(g);
-        const std::size_t count = chains_.groupBegin(g + 1) - begin;
-        parallelFor(
-            context.threads, count,
-            [&](std::size_t from, std::size_t to) {
-                // One solver per worker thread, kept: its arrays are sized once.
-                thread_local ChainSolver solver;
-                for (std::size_t b = from; b < to; ++b) solve(begin + b, solver);
-            },
-            kBatchGrain);
     }
+}
+
+void Xpbd::predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end) {
+    const Vec3 g = cloth.acceleration;
+    const std::vector<Real>& w = cloth.invMass;
+    for (std::size_t p = begin; p < end; ++p) {
+        previous_[p] = cloth.x[p];
+        // A pinned particle has no motion of its own; pins move it in project().
+        if (w[p] == Real(0)) {
+            cloth.v[p].setZero();
+            continue;
+        }
+        cloth.v[p] += h * (w[p] * cloth.force[p] + g);
+        cloth.x[p] += h * cloth.v[p];
+    }
+}
+
+void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
+    const Real h = context.dt;
+    const std::size_t n = cloth.particleCount();
+    const bool tethers = useTethers_ && tethers_.active();
+    // The pinned anchors do not move in the prediction: their lines can be measured first.
+    if (tethers) tethers_.measureAxes(cloth);
+    // Each stage reads what the one before wrote, anywhere in the cloth: each is a phase.
+    phases_.clear();
+    if (predict) phases_.push_back({n, kParticleChunk});
+    if (tethers) phases_.push_back({n, kParticleChunk});
+    const std::size_t firstGroup = phases_.size();
+    for (std::size_t g = 0; g < chains_.groupCount(); ++g)
+        phases_.push_back({chains_.groupBegin(g + 1) - chains_.groupBegin(g), kBatchChunk});
+    parallelPhases(context.threads, phases_,
+                   [&](std::size_t phase, std::size_t begin, std::size_t end) {
+                       if (phase >= firstGroup) {
+                           const std::size_t first = chains_.groupBegin(phase - firstGroup);
+                           solveBatches(h, cloth, first + begin, first + end);
+                       } else if (predict && phase == 0) {
+                           predictRange(h, cloth, begin, end);
+                       } else {
+                           tethers_.projectRange(cloth, begin, end);
+                       }
+                   });
 }
 
 void Xpbd::step(const StepContext& context, Cloth& cloth) {
@@ -172,44 +201,23 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     external.forces = forces_;
     external.computeForces(cloth);
 
-    const Real h = context.dt;
-    const Vec3 g = cloth.acceleration;
-    const std::vector<Real>& w = cloth.invMass;
     const std::size_t n = cloth.particleCount();
-    parallelFor(
-        context.threads, n,
-        [&](std::size_t begin, std::size_t end) {
-            for (std::size_t p = begin; p < end; ++p) {
-                previous_[p] = cloth.x[p];
-                // A pinned particle has no motion of its own; pins move it in project().
-                if (w[p] == Real(0)) {
-                    cloth.v[p].setZero();
-                    continue;
-                }
-                cloth.v[p] += h * (w[p] * cloth.force[p] + g);
-                cloth.x[p] += h * cloth.v[p];
-            }
-        },
-        kParticleGrain);
-
     if (useTethers_) tethers_.update(cloth);
     std::fill(lambda_.begin(), lambda_.end(), Real(0));
     for (int it = 0; it < iterations_; ++it) {
-        if (useTethers_) tethers_.project(cloth, context.threads);
-        projectSprings(context, cloth);
+        sweep(context, cloth, it == 0);
         context.projectConstraints(cloth);
     }
 
     // In double: exp(-r h) differs from 1 by less than float epsilon for small substeps.
+    const Real h = context.dt;
     const Real keep = static_cast<Real>(std::exp(-dampingRate_ * double(h)));
     const Real invH = Real(1) / h;
-    parallelFor(
-        context.threads, n,
-        [&](std::size_t begin, std::size_t end) {
-            for (std::size_t p = begin; p < end; ++p)
-                if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
-        },
-        kParticleGrain);
+    const std::vector<Real>& w = cloth.invMass;
+    parallelChunks(context.threads, n, kParticleChunk, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t p = begin; p < end; ++p)
+            if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
+    });
 
     context.resolveCollisions(cloth);
 }

@@ -39,6 +39,7 @@
 #include <weft/Cloth.h>
 #include <weft/Force.h>
 #include <weft/Integrator.h>
+#include <weft/Parallel.h>
 
 #include <cstdint>
 #include <vector>
@@ -56,7 +57,11 @@ private:
     // Rebuilds the chains when the springs' topology changed, and gathers their constants
     // when those or the scales changed (checked when checkValues is set).
     void prepare(const Cloth& cloth, double stiffnessScale, double dampingScale, bool checkValues);
-    void projectSprings(const StepContext& context, Cloth& cloth);
+    // One iteration over the cloth, as one parallel sweep (weft::parallelPhases): the
+    // prediction (first iteration only), the tethers, then the chains group after group.
+    void sweep(const StepContext& context, Cloth& cloth, bool predict);
+    void predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end);
+    void solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to);
 
     bool useTethers_ = true;
     int iterations_ = 1;
@@ -75,6 +80,7 @@ private:
     std::vector<Real> rest_, compliance_, damping_, lambda_;
     std::vector<Vec3> previous_;  // positions at the start of the substep
     std::vector<Force*> forces_;  // the forces applied as forces (all but spring sources)
+    std::vector<Phase> phases_;   // of the sweep
 };
 
 }  // namespace weft::xpbd
