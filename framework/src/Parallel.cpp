@@ -1,24 +1,37 @@
 // parallelFor, parallelChunks and parallelPhases on a small persistent pool of std::threads.
 //
-// All three hand the pool a job: pieces numbered 0 .. total - 1 (parts or chunks), grouped into
-// phases. Pieces are claimed in increasing order from one shared counter by whichever thread
-// comes free; the caller takes piece 0 before it even publishes the job, so that a loop's first
-// part stays in the caller's cache from one loop to the next. A piece of phase p + 1 waits, once
-// claimed, until every piece of phase p has finished: the pieces are claimed in order, so all of
-// phase p's are already running, and the sweep needs no other synchronisation. Who runs a piece
-// never changes what it computes.
+// All three hand the pool a job: one or more phases, each a number of pieces (parts or chunks),
+// every piece of a phase finishing before any piece of the next starts. The threads of a job
+// are its slots: slot 0 is the caller, slot k + 1 worker k. Each phase's pieces are shared out
+// between the slots as contiguous ranges (partRange), the same ranges in every phase's turn;
+// a thread takes the pieces of its own range from the front, one at a time, and once it has
+// none left it takes pieces of the others' ranges from the back. A thread's range lives on its
+// own cache line: while every thread has work of its own, claiming a piece touches no line
+// that another thread uses, and a thread keeps its part of the cloth in its own cache from
+// one loop to the next. Lines move between cores only where threads meet: at the end of a
+// phase, when one takes over what another has left, and when they wait for each other.
 //
-// A worker may come late, or not at all (its core busy elsewhere): the caller then runs what is
-// left, and the job ends once every worker that joined it has left it. Joining is a handshake on
-// two words: the worker writes the job into its `busy` line and then reads the job word again;
-// the caller closes the job word and then reads every `busy` line. Both in sequential
-// consistency, so at least one of them sees the other's write: either the caller waits for the
-// worker, or the worker sees the job closed and does nothing. A worker therefore touches a job's
-// counters and description only while the caller waits for it.
+// A thread may come late, or not at all (its core busy elsewhere): the others then take its
+// pieces, so that a busy core costs its share of parallelism and nothing more. Who runs a
+// piece never changes what it computes.
 //
-// Waiting threads spin for a short while, then sleep (C++20 atomic wait, a futex on Linux): a
-// step makes several parallel loops a few microseconds apart, which spinning catches without a
-// system call, while an idle pool never keeps a core busy for long. The spin has no PAUSE
+// Between phases a thread publishes how many pieces it has finished in the job, and waits
+// until the counts of all slots add up to every piece of the phases so far. A range for a
+// later phase is set by whichever thread first reaches it after that wait (a compare and
+// swap on the range's word: every earlier range is used up by then, so no other thread can
+// still be claiming from it).
+//
+// A worker joins a job by a handshake on two words: it writes the job into its `busy` word and
+// then reads the job word again; the caller, once it has nothing left to claim, closes the job
+// word and then reads every `busy` word. Both in sequential consistency, so at least one of
+// them sees the other's write: either the caller waits for the worker, or the worker sees the
+// job closed and does nothing. A worker therefore touches a job only while the caller waits
+// for it.
+//
+// Waiting threads spin for a short while, then sleep (C++20 atomic wait, a futex on Linux) or,
+// while waiting for a thread in the middle of a piece, yield the processor: a step makes
+// several parallel loops a few microseconds apart, which spinning catches without a system
+// call, while an idle pool never keeps a core busy for long. The spin has no PAUSE
 // instruction: in a virtual machine a loop of them can make the hypervisor deschedule the
 // virtual CPU (pause-loop exiting).
 
@@ -57,83 +70,90 @@ std::uint32_t awaitChange(const std::atomic<std::uint32_t>& value, std::uint32_t
     }
 }
 
-// Returns once `value` is at least `target` (it only grows while anyone waits on it).
-void awaitAtLeast(const std::atomic<std::uint32_t>& value, std::uint32_t target) {
-    for (std::uint32_t now = value.load(std::memory_order_acquire); now < target;)
-        now = awaitChange(value, now);
+// Returns once ready() holds: spins for up to kSpinTime, then yields the processor between
+// looks, for waits on threads that are running a piece (and may need this core to finish it).
+template <class Ready>
+void awaitReady(const Ready& ready) {
+    const auto until = std::chrono::steady_clock::now() + kSpinTime;
+    bool spinning = true;
+    for (unsigned n = 1; !ready(); ++n) {
+        if (spinning && n % 64 == 0) spinning = std::chrono::steady_clock::now() < until;
+        if (!spinning) std::this_thread::yield();
+    }
 }
 
 // Set while a thread runs a piece, so that a parallel loop inside a body runs inline rather
 // than waiting for a pool that is busy with its caller.
 thread_local bool insidePiece = false;
 
-constexpr std::size_t kNoPiece = std::numeric_limits<std::size_t>::max();
+// A piece: its phase and its index in the phase.
+struct PieceId {
+    std::size_t phase = std::numeric_limits<std::size_t>::max();
+    std::size_t piece = 0;
+
+    bool operator<(const PieceId& other) const {
+        return phase != other.phase ? phase < other.phase : piece < other.piece;
+    }
+};
 
 // The exception of the lowest piece that threw, among those one thread ran.
 struct Failure {
-    std::size_t piece = kNoPiece;
+    PieceId at;
     std::exception_ptr error;
 
     void keep(const Failure& other) {
-        if (other.piece < piece) *this = other;
+        if (other.error && (!error || other.at < at)) *this = other;
     }
 };
 
-// What a job runs: pieces 0 .. phaseEnd.back() - 1, phase p ending before piece phaseEnd[p].
+// What a job runs: phases firstPhase, firstPhase + 1, ..., phase firstPhase + p having
+// pieces[p] pieces; run(context, phase, piece) runs one.
 struct Job {
-    std::span<const std::size_t> phaseEnd;
+    std::span<const std::size_t> pieces;
+    std::size_t firstPhase = 0;
     void (*run)(const void* context, std::size_t phase, std::size_t piece) = nullptr;
     const void* context = nullptr;
 
-    std::size_t total() const { return phaseEnd.empty() ? 0 : phaseEnd.back(); }
-};
-
-template <class Run>
-Job makeJob(std::span<const std::size_t> phaseEnd, const Run& run) {
-    return {phaseEnd,
-            [](const void* context, std::size_t phase, std::size_t piece) {
-                (*static_cast<const Run*>(context))(phase, piece);
-            },
-            &run};
-}
-
-// The pieces claimed and finished so far.
-struct Counters {
-    std::atomic<std::uint32_t> next{0};
-    std::atomic<std::uint32_t> done{0};
-};
-
-// Runs `first` (a piece already claimed, or kNoPiece) and then claims pieces until none is left.
-void work(const Job& job, Counters& counters, std::size_t first, Failure& failure) {
-    const std::size_t total = job.total();
-    std::size_t phase = 0;
-    for (std::size_t piece = first;; piece = counters.next.fetch_add(1, std::memory_order_relaxed)) {
-        if (piece == kNoPiece) continue;
-        if (piece >= total) return;
-        while (piece >= job.phaseEnd[phase]) ++phase;
-        if (phase > 0) awaitAtLeast(counters.done, std::uint32_t(job.phaseEnd[phase - 1]));
+    // Runs a piece of phase p of this job, keeping what it throws.
+    void runPiece(std::size_t p, std::size_t piece, Failure& failure) const {
+        const bool outer = !insidePiece;
         insidePiece = true;
         try {
-            job.run(job.context, phase, piece);
+            run(context, firstPhase + p, piece);
         } catch (...) {
-            failure.keep({piece, std::current_exception()});
+            failure.keep({{firstPhase + p, piece}, std::current_exception()});
         }
-        insidePiece = false;
-        // Release: the piece's writes happen before anyone sees it finished. The piece that
-        // completes a phase wakes whoever sleeps waiting for it.
-        const std::size_t finished = counters.done.fetch_add(1, std::memory_order_acq_rel) + 1;
-        if (finished == job.phaseEnd[phase]) counters.done.notify_all();
+        if (outer) insidePiece = false;
     }
+};
+
+// A slot's unclaimed pieces [front, back) of one phase of the job, packed in one word.
+struct Range {
+    std::uint64_t phase = 0, front = 0, back = 0;
+};
+constexpr int kIndexBits = 28;
+constexpr std::uint64_t kIndexMask = (std::uint64_t(1) << kIndexBits) - 1;
+constexpr std::size_t kMostPiecesPerPhase = kIndexMask;
+constexpr std::size_t kMostPhasesPerJob = 255;
+constexpr int kMostSlots = 256;
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+
+constexpr std::uint64_t pack(Range r) {
+    return (r.phase << (2 * kIndexBits)) | (r.front << kIndexBits) | r.back;
+}
+constexpr Range unpack(std::uint64_t word) {
+    return {word >> (2 * kIndexBits), (word >> kIndexBits) & kIndexMask, word & kIndexMask};
 }
 
-// The job word: a sequence number, whether the job is open, and how many workers may join it.
+// The job word: a sequence number, whether the job is open, and its number of slots - 1.
 constexpr std::uint32_t kOpen = 0x100;
 constexpr std::uint32_t kHelperMask = 0xff;
-constexpr int kMostHelpers = 255;
 constexpr std::uint32_t kSequenceMask = (1u << 23) - 1;
 
 class ThreadPool {
 public:
+    ThreadPool() { slots_.push_back(std::make_unique<Slot>()); }
+
     ~ThreadPool() {
         stop_.store(true, std::memory_order_release);
         word_.fetch_add(1u << 9, std::memory_order_release);
@@ -141,81 +161,152 @@ public:
         for (auto& worker : workers_) worker->thread.join();
     }
 
-    // Runs every piece of the job with up to threads - 1 workers; false when the pool is busy
-    // with another caller, in which case nothing ran.
-    bool run(const Job& job, int threads) {
+    // Runs every piece of the job on up to `slots` threads; false when the pool is busy with
+    // another caller, in which case nothing ran.
+    bool run(const Job& job, int slots) {
         std::unique_lock lock(submit_, std::try_to_lock);
         if (!lock.owns_lock()) return false;
-        const std::size_t total = job.total();
-        const int helpers = int(std::min<std::size_t>(
-            {std::size_t(std::max(threads - 1, 0)), total - 1, std::size_t(kMostHelpers)}));
-        while (int(workers_.size()) < helpers) addWorker();
-        // The job's fields are written before its word opens: whoever reads the open word
-        // sees them. Piece 0 is the caller's.
+        while (int(workers_.size()) < slots - 1) addWorker();
+        // Everything a worker reads is written before the job word opens. The caller's first
+        // piece is its own before any worker can look.
+        std::size_t first = kNone;
+        for (int s = 0; s < slots; ++s) {
+            Slot& slot = *slots_[std::size_t(s)];
+            auto [front, back] = partRange(job.pieces[0], 1, slots, s);
+            if (s == 0 && front < back) first = front++;
+            slot.range.store(pack({0, front, back}), std::memory_order_relaxed);
+            slot.done.store(0, std::memory_order_relaxed);
+        }
         job_ = &job;
-        counters_.next.store(1, std::memory_order_relaxed);
-        counters_.done.store(0, std::memory_order_relaxed);
         sequence_ = (sequence_ + 1) & kSequenceMask;
-        const std::uint32_t open = (sequence_ << 9) | kOpen | std::uint32_t(helpers);
-        word_.store(open, std::memory_order_seq_cst);
+        const std::uint32_t open = (sequence_ << 9) | kOpen | std::uint32_t(slots - 1);
+        word_.store(open, std::memory_order_release);
         word_.notify_all();
 
         Failure failure;
-        work(job, counters_, 0, failure);
+        work(job, 0, slots, failure, first);
 
         word_.store(open & ~kOpen, std::memory_order_seq_cst);
-        for (int k = 0; k < helpers; ++k) {
-            Worker& worker = *workers_[std::size_t(k)];
-            for (std::uint32_t busy = worker.busy.load(std::memory_order_seq_cst); busy == open;)
-                busy = awaitChange(worker.busy, busy);
-            failure.keep(worker.failure);
-            worker.failure = {};
+        for (int s = 1; s < slots; ++s) {
+            Slot& slot = *slots_[std::size_t(s)];
+            for (std::uint32_t busy = slot.busy.load(std::memory_order_seq_cst); busy == open;)
+                busy = awaitChange(slot.busy, busy);
+            failure.keep(slot.failure);
+            slot.failure = {};
         }
         if (failure.error) std::rethrow_exception(failure.error);
         return true;
     }
 
 private:
-    struct alignas(64) Worker {
-        std::atomic<std::uint32_t> busy{0};  // the job word it has joined, 0 when out of jobs
-        Failure failure;                     // written while busy, read once it is out
-        int index = 0;
+    // What a thread of a job shares with the others, on a line of its own.
+    struct alignas(64) Slot {
+        std::atomic<std::uint64_t> range{0};  // its unclaimed pieces
+        std::atomic<std::uint64_t> done{0};   // pieces it finished in the job, at a phase's end
+        std::atomic<std::uint32_t> busy{0};   // a worker's: the job word it joined, or 0
+        Failure failure;                      // a worker's: written while busy
+    };
+    struct Worker {
+        int slot = 0;
         std::thread thread;
     };
 
     void addWorker() {
         auto worker = std::make_unique<Worker>();
-        Worker* self = worker.get();
-        self->index = int(workers_.size());
+        worker->slot = int(workers_.size()) + 1;
+        slots_.push_back(std::make_unique<Slot>());
         // A new worker has seen every job so far.
         const std::uint32_t seen = word_.load(std::memory_order_relaxed);
-        worker->thread = std::thread([this, self, seen] { workerLoop(*self, seen); });
+        worker->thread = std::thread([this, slot = worker->slot, seen] { workerLoop(slot, seen); });
         workers_.push_back(std::move(worker));
     }
 
-    void workerLoop(Worker& worker, std::uint32_t last) {
+    void workerLoop(int me, std::uint32_t last) {
+        Slot& slot = *slots_[std::size_t(me)];
         for (;;) {
             const std::uint32_t word = awaitChange(word_, last);
             last = word;
             if (stop_.load(std::memory_order_acquire)) return;
-            if (!(word & kOpen) || worker.index >= int(word & kHelperMask)) continue;
-            worker.busy.store(word, std::memory_order_seq_cst);
+            const int slots = int(word & kHelperMask) + 1;
+            if (!(word & kOpen) || me >= slots) continue;
+            slot.busy.store(word, std::memory_order_seq_cst);
             if (word_.load(std::memory_order_seq_cst) == word)
-                work(*job_, counters_, kNoPiece, worker.failure);
+                work(*job_, me, slots, slot.failure, kNone);
             // Release: the pieces' writes and the failure happen before the caller sees it out.
-            worker.busy.store(0, std::memory_order_release);
-            worker.busy.notify_one();
+            slot.busy.store(0, std::memory_order_release);
+            slot.busy.notify_one();
+        }
+    }
+
+    // Runs pieces of every phase of the job, as slot `me` of `slots`, until none is left,
+    // starting with piece `first` of phase 0 when it is one already claimed.
+    void work(const Job& job, int me, int slots, Failure& failure, std::size_t first) {
+        Slot& own = *slots_[std::size_t(me)];
+        std::uint64_t finished = 0;  // by this thread
+        std::uint64_t before = 0;    // pieces of the phases before this one
+        for (std::size_t p = 0; p < job.pieces.size(); ++p) {
+            if (p > 0) awaitReady([&] { return finishedBySlots(slots) >= before; });
+            std::size_t piece = first;
+            first = kNone;
+            while (piece != kNone || claim(job, p, me, slots, piece)) {
+                job.runPiece(p, piece, failure);
+                ++finished;
+                piece = kNone;
+            }
+            // Release: the pieces' writes happen before anyone counts them finished.
+            own.done.store(finished, std::memory_order_release);
+            before += job.pieces[p];
+        }
+    }
+
+    std::uint64_t finishedBySlots(int slots) const {
+        std::uint64_t total = 0;
+        for (int s = 0; s < slots; ++s)
+            total += slots_[std::size_t(s)]->done.load(std::memory_order_acquire);
+        return total;
+    }
+
+    // A piece of phase p: the front of slot me's range, or else the back of another's.
+    bool claim(const Job& job, std::size_t p, int me, int slots, std::size_t& piece) {
+        if (take(job, p, me, slots, true, piece)) return true;
+        for (int k = 1; k < slots; ++k)
+            if (take(job, p, (me + k) % slots, slots, false, piece)) return true;
+        return false;
+    }
+
+    bool take(const Job& job, std::size_t p, int s, int slots, bool front, std::size_t& piece) {
+        std::atomic<std::uint64_t>& word = slots_[std::size_t(s)]->range;
+        std::uint64_t seen = word.load(std::memory_order_acquire);
+        for (;;) {
+            const Range r = unpack(seen);
+            if (r.phase > p) return false;  // phase p is over
+            if (r.phase < p) {
+                // The range of an earlier phase, used up: this thread is the first here.
+                const auto [first, last] = partRange(job.pieces[p], 1, slots, s);
+                const std::uint64_t fresh = pack({p, first, last});
+                if (word.compare_exchange_weak(seen, fresh, std::memory_order_acq_rel,
+                                               std::memory_order_acquire))
+                    seen = fresh;
+                continue;
+            }
+            if (r.front >= r.back) return false;
+            const Range rest = front ? Range{p, r.front + 1, r.back} : Range{p, r.front, r.back - 1};
+            if (word.compare_exchange_weak(seen, pack(rest), std::memory_order_acq_rel,
+                                           std::memory_order_acquire)) {
+                piece = front ? r.front : r.back - 1;
+                return true;
+            }
         }
     }
 
     std::mutex submit_;
     std::vector<std::unique_ptr<Worker>> workers_;
+    std::vector<std::unique_ptr<Slot>> slots_;  // slot 0 is the caller's
     std::uint32_t sequence_ = 0;
-    // One line for what every job touches: its word, its description and its counters.
+    // One line for what starts a job: its word and its description.
     alignas(64) std::atomic<std::uint32_t> word_{0};
     std::atomic<bool> stop_{false};
     const Job* job_ = nullptr;
-    Counters counters_;
 };
 
 ThreadPool& pool() {
@@ -223,22 +314,44 @@ ThreadPool& pool() {
     return instance;
 }
 
-// Runs the job on the pool, or inline in piece order when there is one thread or one piece,
-// inside another piece, or while another thread has the pool: the pieces are the same either
-// way, so the results are too.
+// Runs the job on the pool, or inline in order when there is one thread, inside another piece,
+// or while another thread has the pool: the pieces are the same either way, so the results are
+// too. A job of more phases than a range's word can name runs as several.
 void runJob(const Job& job, int threads) {
-    const std::size_t total = job.total();
-    if (total == 0) return;
-    if (total > std::numeric_limits<std::uint32_t>::max() - 1)
-        throw std::length_error("weft: a parallel loop of more than 2^32 pieces");
-    if (threads > 1 && total > 1 && !insidePiece && pool().run(job, threads)) return;
-    const bool outer = !insidePiece;
-    Counters counters;
-    counters.next.store(1, std::memory_order_relaxed);
+    std::size_t most = 0;
+    for (std::size_t count : job.pieces) {
+        if (count > kMostPiecesPerPhase)
+            throw std::length_error("weft: a parallel loop of more than 2^28 pieces");
+        most = std::max(most, count);
+    }
+    if (most == 0) return;
+    if (job.pieces.size() > kMostPhasesPerJob) {
+        for (std::size_t first = 0; first < job.pieces.size(); first += kMostPhasesPerJob) {
+            Job part = job;
+            part.pieces = job.pieces.subspan(first, std::min(kMostPhasesPerJob,
+                                                             job.pieces.size() - first));
+            part.firstPhase = job.firstPhase + first;
+            runJob(part, threads);
+        }
+        return;
+    }
+    const int slots = int(std::min<std::size_t>({std::size_t(std::max(threads, 1)), most,
+                                                 std::size_t(kMostSlots)}));
+    if (slots > 1 && !insidePiece && pool().run(job, slots)) return;
     Failure failure;
-    work(job, counters, 0, failure);
-    if (!outer) insidePiece = true;  // work() cleared it
+    for (std::size_t p = 0; p < job.pieces.size(); ++p)
+        for (std::size_t piece = 0; piece < job.pieces[p]; ++piece) job.runPiece(p, piece, failure);
     if (failure.error) std::rethrow_exception(failure.error);
+}
+
+template <class Run>
+void runJob(std::span<const std::size_t> pieces, const Run& run, int threads) {
+    const Job job{pieces, 0,
+                  [](const void* context, std::size_t phase, std::size_t piece) {
+                      (*static_cast<const Run*>(context))(phase, piece);
+                  },
+                  &run};
+    runJob(job, threads);
 }
 
 std::size_t blockCount(std::size_t count, std::size_t grain) { return (count + grain - 1) / grain; }
@@ -267,43 +380,45 @@ std::pair<std::size_t, std::size_t> partRange(std::size_t count, std::size_t gra
 void parallelFor(int threads, std::size_t count, const RangeBody& body, std::size_t grain) {
     grain = std::max<std::size_t>(grain, 1);
     const int parts = partCount(threads, count, grain);
-    const std::size_t phaseEnd[1] = {std::size_t(parts)};
-    const auto run = [&](std::size_t, std::size_t part) {
-        const auto [begin, end] = partRange(count, grain, parts, int(part));
-        body(begin, end);
-    };
-    runJob(makeJob(phaseEnd, run), threads);
+    const std::size_t pieces[1] = {std::size_t(parts)};
+    runJob(
+        pieces,
+        [&](std::size_t, std::size_t part) {
+            const auto [begin, end] = partRange(count, grain, parts, int(part));
+            body(begin, end);
+        },
+        threads);
 }
 
 void parallelChunks(int threads, std::size_t count, std::size_t chunk, const RangeBody& body) {
     chunk = std::max<std::size_t>(chunk, 1);
-    const std::size_t phaseEnd[1] = {chunkCount(count, chunk)};
-    const auto run = [&](std::size_t, std::size_t piece) {
-        body(piece * chunk, std::min(count, (piece + 1) * chunk));
-    };
-    runJob(makeJob(phaseEnd, run), threads);
+    const std::size_t pieces[1] = {chunkCount(count, chunk)};
+    runJob(
+        pieces,
+        [&](std::size_t, std::size_t piece) {
+            body(piece * chunk, std::min(count, (piece + 1) * chunk));
+        },
+        threads);
 }
 
 void parallelPhases(int threads, std::span<const Phase> phases, const PhaseBody& body) {
     // Up to 16 phases without an allocation: a sweep runs every substep.
     std::size_t fixed[16];
     std::vector<std::size_t> grown;
-    std::span<std::size_t> phaseEnd(fixed, phases.size());
+    std::span<std::size_t> pieces(fixed, std::min(phases.size(), std::size(fixed)));
     if (phases.size() > std::size(fixed)) {
         grown.resize(phases.size());
-        phaseEnd = grown;
+        pieces = grown;
     }
-    std::size_t total = 0;
-    for (std::size_t p = 0; p < phases.size(); ++p) {
-        total += chunkCount(phases[p].count, std::max<std::size_t>(phases[p].chunk, 1));
-        phaseEnd[p] = total;
-    }
-    const auto run = [&](std::size_t phase, std::size_t piece) {
-        const std::size_t chunk = std::max<std::size_t>(phases[phase].chunk, 1);
-        const std::size_t first = (phase == 0 ? piece : piece - phaseEnd[phase - 1]) * chunk;
-        body(phase, first, std::min(phases[phase].count, first + chunk));
-    };
-    runJob(makeJob(phaseEnd, run), threads);
+    for (std::size_t p = 0; p < phases.size(); ++p)
+        pieces[p] = chunkCount(phases[p].count, std::max<std::size_t>(phases[p].chunk, 1));
+    runJob(
+        std::span<const std::size_t>(pieces),
+        [&](std::size_t phase, std::size_t piece) {
+            const std::size_t chunk = std::max<std::size_t>(phases[phase].chunk, 1);
+            body(phase, piece * chunk, std::min(phases[phase].count, (piece + 1) * chunk));
+        },
+        threads);
 }
 
 int hardwareThreads() {

@@ -19,8 +19,8 @@
 // apart. Most pairs of the list are neighbours a ring or two apart in the cloth, which that
 // bound clears at the cost of a few loads.
 
-#include "MeshTopology.h"
 #include "ChunkLists.h"
+#include "MeshTopology.h"
 #include "SpatialHash.h"
 
 #include <weft/Types.h>
@@ -55,7 +55,7 @@ public:
     // Every particle's deviation at `positions`, into `deviation` (sized to the particle
     // count); returns the largest. The lists must be built for this particle count.
     Real measureDeviations(const MeshTopology& topology, std::span<const Vec3> positions,
-                           std::vector<Real>& deviation) const;
+                           std::vector<Real>& deviation, int threads);
 
     const std::vector<VertexFacePair>& vertexFace() const { return vertexFace_; }
     const std::vector<EdgePair>& edgeEdge() const { return edgeEdge_; }
@@ -73,6 +73,9 @@ private:
     std::vector<EdgePair> edgeEdge_;
     ChunkLists<VertexFacePair> vertexFaceLists_;
     ChunkLists<EdgePair> edgeEdgeLists_;
+    // measureDeviations' ranges of displacements and largest deviations, per chunk.
+    std::vector<Vec3> chunkLo_, chunkHi_;
+    std::vector<Real> chunkLargest_;
 };
 
 }  // namespace weft::self_collision

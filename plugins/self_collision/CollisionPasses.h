@@ -6,10 +6,10 @@
 // again with the positions as the pairs before it left them.
 
 #include "CandidatePairs.h"
+#include "ChunkLists.h"
 #include "ContinuousImpact.h"
 #include "MeshTopology.h"
 #include "PairResponse.h"
-#include "ChunkLists.h"
 #include "SpatialHash.h"
 
 #include <weft/Types.h>

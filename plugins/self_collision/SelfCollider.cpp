@@ -109,22 +109,25 @@ bool SelfCollider::coverPaths(const StepContext& context, std::span<const Vec3> 
     bool covered =
         candidates_.built() && candidates_.particleCount() == n && candidates_.skin() == skin();
     if (covered && paths && !startMeasured_) {
-        startLargest_ = candidates_.measureDeviations(topology_, start, startDeviation_);
+        startLargest_ =
+            candidates_.measureDeviations(topology_, start, startDeviation_, context.threads);
         startMeasured_ = true;
     }
     // The start of the substep is inside the boxes of a build made in this call.
-    covered = covered && (builtThisCall_ || !paths || startLargest_ <= half) &&
-              candidates_.measureDeviations(topology_, cloth.x, endDeviation_) <= half;
+    covered =
+        covered && (builtThisCall_ || !paths || startLargest_ <= half) &&
+        candidates_.measureDeviations(topology_, cloth.x, endDeviation_, context.threads) <= half;
     if (!covered) {
         rebuilt = true;
         candidates_.build(topology_, paths ? start : std::span<const Vec3>(), cloth.x, cloth.v,
                           context.dt, thickness_, skin(), context.threads);
         builtThisCall_ = true;
         if (paths) {
-            startLargest_ = candidates_.measureDeviations(topology_, start, startDeviation_);
+            startLargest_ =
+                candidates_.measureDeviations(topology_, start, startDeviation_, context.threads);
             startMeasured_ = true;
         }
-        candidates_.measureDeviations(topology_, cloth.x, endDeviation_);
+        candidates_.measureDeviations(topology_, cloth.x, endDeviation_, context.threads);
     }
     for (std::size_t p = 0; p < n; ++p)
         deviation_[p] = std::max(startDeviation_[p], endDeviation_[p]);
