@@ -5,6 +5,7 @@
 
 #include "StepGuard.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <new>
@@ -19,6 +20,9 @@ double Simulation::timeStep() const {
 }
 
 namespace {
+
+// Particles per chunk when copying the start positions: some 100 kB.
+constexpr std::size_t kStartCopyChunk = 8192;
 
 // A ParameterError that left `component`'s attach() without naming a component is that
 // component's: the plugin author need not write its name. A plugin written before the error
@@ -178,6 +182,16 @@ void Simulation::checkFinite(const char* /*phase: what ran, now named from `last
     throw SimulationError(message + ": " + where);
 }
 
+void Simulation::copyStartPositions() {
+    // On the step's threads: copying a large cloth takes as long as one of its parallel loops.
+    const std::size_t n = cloth_.particleCount();
+    substepStart_.resize(n);
+    parallelChunks(threads_, n, kStartCopyChunk, [&](std::size_t begin, std::size_t end) {
+        std::copy(cloth_.x.begin() + std::ptrdiff_t(begin), cloth_.x.begin() + std::ptrdiff_t(end),
+                  substepStart_.begin() + std::ptrdiff_t(begin));
+    });
+}
+
 void Simulation::step() {
     Integrator* integrator = scene_.integrator.get();
     if (!integrator) throw SimulationError("the scene has no integrator");
@@ -213,7 +227,7 @@ void Simulation::step() {
         context.time = time_ + dt * s / substeps;
         StepContext::Trace trace;
         context.trace = &trace;
-        substepStart_ = cloth_.x;
+        copyStartPositions();
         context.startPositions = substepStart_;
         applyTracks(time_ + dt * (s + 1) / substeps);
         detail::runGuarded(*integrator, "step", steps_, context.time,

@@ -5,6 +5,7 @@
 #include <weft/Roles.h>
 #include <weft/SpringSource.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -19,6 +20,8 @@ constexpr std::size_t L = SpringChains::kLanes;
 // of work each, so that a thread that finishes early finds more to do.
 constexpr std::size_t kParticleChunk = 1024;
 constexpr std::size_t kBatchChunk = 1;
+// Springs per chunk when comparing their constants with the constraints' sources.
+constexpr std::size_t kCompareChunk = 16384;
 
 }  // namespace
 
@@ -45,12 +48,12 @@ Xpbd::Xpbd() : Integrator(1.0 / 60.0, 0.1, 10) {
 
 void Xpbd::attach(Cloth& cloth) {
     builtFor_ = std::numeric_limits<std::uint64_t>::max();
-    prepare(cloth, 1.0, 1.0, true);
+    prepare(cloth, 1.0, 1.0, true, 1);
     previous_.assign(cloth.particleCount(), Vec3::Zero());
 }
 
-void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScale,
-                   bool checkValues) {
+void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScale, bool checkValues,
+                   int threads) {
     const SpringArrays& springs = cloth.springs;
     bool changed = false;
     if (builtFor_ != springs.topologyRevision() || builtParticles_ != cloth.particleCount() ||
@@ -64,16 +67,9 @@ void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScal
     // Rest lengths, stiffness and damping may change without a new topology, and the scales
     // between any two steps (never within one): compared at each step's first substep with
     // the values the constraints were made from.
-    // An empty vector's data() may be null, which memcmp must not get even for 0 bytes.
-    const auto same = [](const std::vector<Real>& a, const std::vector<Real>& b) {
-        return a.size() == b.size() &&
-               (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Real)) == 0);
-    };
     if (!changed &&
-        !(checkValues &&
-          (stiffnessScale != stiffnessScale_ || dampingScale != dampingScale_ ||
-           !same(springs.restLength, restSource_) || !same(springs.stiffness, stiffnessSource_) ||
-           !same(springs.damping, dampingSource_))))
+        !(checkValues && (stiffnessScale != stiffnessScale_ || dampingScale != dampingScale_ ||
+                          !sameSources(springs, threads))))
         return;
     stiffnessScale_ = stiffnessScale;
     dampingScale_ = dampingScale;
@@ -103,7 +99,24 @@ void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScal
     }
 }
 
-void Xpbd::solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to) {
+bool Xpbd::sameSources(const SpringArrays& springs, int threads) const {
+    const std::size_t m = springs.size();
+    if (restSource_.size() != m || stiffnessSource_.size() != m || dampingSource_.size() != m)
+        return false;
+    // Compared on the step's threads: three arrays of a float per spring, every step.
+    std::atomic<bool> same{true};
+    parallelChunks(threads, m, kCompareChunk, [&](std::size_t begin, std::size_t end) {
+        const std::size_t bytes = (end - begin) * sizeof(Real);
+        if (std::memcmp(&springs.restLength[begin], &restSource_[begin], bytes) != 0 ||
+            std::memcmp(&springs.stiffness[begin], &stiffnessSource_[begin], bytes) != 0 ||
+            std::memcmp(&springs.damping[begin], &dampingSource_[begin], bytes) != 0)
+            same.store(false, std::memory_order_relaxed);
+    });
+    return same.load();
+}
+
+void Xpbd::solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to,
+                        bool firstIteration) {
     // One solver per thread, kept: its arrays are sized once.
     thread_local ChainSolver solver;
     std::vector<Vec3>& x = cloth.x;
@@ -113,6 +126,9 @@ void Xpbd::solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to) 
         const SpringChains::Batch& batch = chains_.batch(b);
         const std::int32_t* p = &particles[batch.particle];
         const std::size_t entries = (batch.length + 1) * L;
+        // The multipliers start each substep at zero, cleared by the thread that uses them.
+        if (firstIteration)
+            std::fill_n(lambda_.begin() + std::ptrdiff_t(batch.slot), batch.length * L, Real(0));
         solver.begin(batch.length);
         Real* position[3] = {solver.position(0), solver.position(1), solver.position(2)};
         Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
@@ -172,7 +188,7 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
                    [&](std::size_t phase, std::size_t begin, std::size_t end) {
                        if (phase >= firstGroup) {
                            const std::size_t first = chains_.groupBegin(phase - firstGroup);
-                           solveBatches(h, cloth, first + begin, first + end);
+                           solveBatches(h, cloth, first + begin, first + end, predict);
                        } else if (predict && phase == 0) {
                            predictRange(h, cloth, begin, end);
                        } else {
@@ -194,7 +210,7 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
             forces_.push_back(force);
         }
     }
-    prepare(cloth, stiffnessScale, dampingScale, context.substep == 0);
+    prepare(cloth, stiffnessScale, dampingScale, context.substep == 0, context.threads);
     if (previous_.size() != cloth.particleCount()) previous_.resize(cloth.particleCount());
 
     StepContext external = context;
@@ -203,7 +219,6 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
 
     const std::size_t n = cloth.particleCount();
     if (useTethers_) tethers_.update(cloth);
-    std::fill(lambda_.begin(), lambda_.end(), Real(0));
     for (int it = 0; it < iterations_; ++it) {
         sweep(context, cloth, it == 0);
         context.projectConstraints(cloth);

@@ -56,12 +56,16 @@ public:
 private:
     // Rebuilds the chains when the springs' topology changed, and gathers their constants
     // when those or the scales changed (checked when checkValues is set).
-    void prepare(const Cloth& cloth, double stiffnessScale, double dampingScale, bool checkValues);
+    void prepare(const Cloth& cloth, double stiffnessScale, double dampingScale, bool checkValues,
+                 int threads);
+    // Whether the springs' constants are those the constraints were made from.
+    bool sameSources(const SpringArrays& springs, int threads) const;
     // One iteration over the cloth, as one parallel sweep (weft::parallelPhases): the
     // prediction (first iteration only), the tethers, then the chains group after group.
     void sweep(const StepContext& context, Cloth& cloth, bool predict);
     void predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end);
-    void solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to);
+    // Solves batches [from, to); the first iteration of a substep clears their multipliers.
+    void solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to, bool firstIteration);
 
     bool useTethers_ = true;
     int iterations_ = 1;

@@ -73,6 +73,8 @@ private:
     // Scene::applyTracks, its failure (a value the parameter refuses) a SimulationError.
     void applyTracks(double time);
     void checkFinite(const char* phase, const Component* last);
+    // cloth.x into substepStart_.
+    void copyStartPositions();
 
     Scene& scene_;
     Cloth initial_;

@@ -350,7 +350,7 @@ private slots:
 
     // A 32 x 32 sheet, 1 m wide, falls over a ball of radius 0.15 m and folds onto itself
     // on the ground: without self-collision its folds pass through each other; with it, no
-    // two triangles that share no vertex ever meet, and 1 and 2 threads give the same
+    // two triangles that share no vertex ever meet, and 1, 2 and 3 threads give the same
     // positions to the bit (32 x 32 is large enough for the parallel searches to split).
     void foldingSheetNeverPassesThroughItself() {
         const int steps = 75;
@@ -371,10 +371,13 @@ private slots:
         QVERIFY2(worst > 0, "the scene does not fold through itself without self_collision");
         const std::vector<Vec3> one = run(1, true, worst);
         QCOMPARE(worst, 0);
-        const std::vector<Vec3> two = run(2, true, worst);
-        QCOMPARE(worst, 0);
-        QCOMPARE(one.size(), two.size());
-        QVERIFY(std::memcmp(one.data(), two.data(), one.size() * sizeof(Vec3)) == 0);
+        for (int threads : {2, 3}) {
+            const std::vector<Vec3> other = run(threads, true, worst);
+            QCOMPARE(worst, 0);
+            QCOMPARE(one.size(), other.size());
+            QVERIFY2(std::memcmp(one.data(), other.data(), one.size() * sizeof(Vec3)) == 0,
+                     qPrintable(QString("%1 threads").arg(threads)));
+        }
     }
 
     // The pile scene (scenes/pile.yaml, 48 x 48) for its first second (PILE_STEPS steps if
