@@ -59,6 +59,10 @@ foreach(source IN LISTS WEFT_TEST_SOURCES)
   weft_add_test(${area} ${name} ${source})
 endforeach()
 target_link_libraries(weft_test_framework_fuzz_regressions PRIVATE weft_fuzz_inputs)
+# The xpbd chains' halves are tested on the plugin's own classes, compiled into the test.
+target_sources(weft_test_plugins_xpbd_chain_halves PRIVATE
+  ${CMAKE_SOURCE_DIR}/plugins/xpbd/ChainSolver.cpp ${CMAKE_SOURCE_DIR}/plugins/xpbd/SpringChains.cpp)
+target_include_directories(weft_test_plugins_xpbd_chain_halves PRIVATE ${CMAKE_SOURCE_DIR}/plugins/xpbd)
 # The long runs take minutes (docs/reliability.md): a timeout of their own, and a high cost
 # so that CTest starts them first and runs the other tests beside them.
 set_tests_properties(longrun.long_runs PROPERTIES TIMEOUT 3600 COST 1000 LABELS longrun)

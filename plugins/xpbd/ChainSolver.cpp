@@ -99,6 +99,16 @@ void ChainSolver::begin(std::size_t length) {
         if (a.size() < length * L) a.resize(length * L);
 }
 
+void ChainSolver::assembleRows(const Real* compliance, const Real* damping, const Real* rest,
+                               const Real* lambda, Real h) {
+    const std::size_t springs = length_ * L;
+    assemble(springs, particle_[0].data(), particle_[1].data(), particle_[2].data(),
+             particle_[3].data(), particle_[4].data(), particle_[5].data(), particle_[6].data(),
+             compliance, damping, rest, lambda, spring_[0].data(), spring_[1].data(),
+             spring_[2].data(), spring_[3].data(), spring_[4].data(), spring_[5].data(),
+             spring_[6].data(), Real(1) / h);
+}
+
 void ChainSolver::solve(const Real* compliance, const Real* damping, const Real* rest, Real* lambda,
                         Real h) {
     const std::size_t m = length_;
@@ -118,8 +128,10 @@ void ChainSolver::solve(const Real* compliance, const Real* damping, const Real*
     Real* upper = spring_[5].data();
     Real* rhs = spring_[6].data();
 
-    assemble(springs, px, py, pz, mx, my, mz, w, compliance, damping, rest, lambda, nx, ny, nz,
-             lower, diagonal, upper, rhs, Real(1) / h);
+    (void)px;
+    (void)py;
+    (void)pz;
+    assembleRows(compliance, damping, rest, lambda, h);
     for (std::size_t e = 0; e < L; ++e) lower[e] = 0;
     for (std::size_t e = L; e < springs; ++e)
         lower[e] *= nx[e] * nx[e - L] + ny[e] * ny[e - L] + nz[e] * nz[e - L];
@@ -131,6 +143,130 @@ void ChainSolver::solve(const Real* compliance, const Real* damping, const Real*
     displace(m, w, nx, rhs, mx);
     displace(m, w, ny, rhs, my);
     displace(m, w, nz, rhs, mz);
+}
+
+namespace {
+
+Row& row(Real* entries, std::size_t k) { return reinterpret_cast<Row*>(entries)[k]; }
+Row row(const Real* entries, std::size_t k) { return reinterpret_cast<const Row*>(entries)[k]; }
+
+// Row k's directions' product with row j's, lane by lane.
+Row product(const Real* const n[3], std::size_t k, const Real* const m[3], std::size_t j) {
+    return row(n[0], k) * row(m[0], j) + row(n[1], k) * row(m[1], j) + row(n[2], k) * row(m[2], j);
+}
+
+}  // namespace
+
+void ChainSolver::eliminateFirst(const Real* compliance, const Real* damping, const Real* rest,
+                                 const Real* lambda, Real h, const Reduction& out) {
+    const std::size_t m = length_;
+    assembleRows(compliance, damping, rest, lambda, h);
+    const Real* n[3] = {spring_[0].data(), spring_[1].data(), spring_[2].data()};
+    const Real* lower = spring_[3].data();
+    const Real* diagonal = spring_[4].data();
+    const Real* upper = spring_[5].data();
+    const Real* rhs = spring_[6].data();
+    const Row one = {1, 1, 1, 1};
+    // Thomas forwards, as solve() does, up to the row before the meeting particle, whose
+    // coupling to the second half keeps its factor.
+    Row c = {0, 0, 0, 0}, d = {0, 0, 0, 0};
+    for (std::size_t k = 0; k < m; ++k) {
+        const Row l = k == 0 ? Row{0, 0, 0, 0} : row(lower, k) * product(n, k, n, k - 1);
+        const Row inverse = one / (row(diagonal, k) - l * c);
+        const Row u = k + 1 < m ? row(upper, k) * product(n, k, n, k + 1) : row(upper, k);
+        c = u * inverse;
+        d = (row(rhs, k) - l * d) * inverse;
+        row(out.coefficient, k) = c;
+        row(out.rhs, k) = d;
+    }
+    for (int a = 0; a < 3; ++a)
+        for (std::size_t k = 0; k < m; ++k) row(out.direction[a], k) = row(n[a], k);
+}
+
+void ChainSolver::eliminateSecond(const Real* compliance, const Real* damping, const Real* rest,
+                                  const Real* lambda, Real h, const Reduction& out) {
+    const std::size_t m = length_;
+    assembleRows(compliance, damping, rest, lambda, h);
+    const Real* n[3] = {spring_[0].data(), spring_[1].data(), spring_[2].data()};
+    const Real* lower = spring_[3].data();
+    const Real* diagonal = spring_[4].data();
+    const Real* upper = spring_[5].data();
+    const Real* rhs = spring_[6].data();
+    const Row one = {1, 1, 1, 1};
+    // Thomas backwards, from the outer end to the row after the meeting particle, whose
+    // coupling to the first half keeps its factor.
+    Row e = {0, 0, 0, 0}, f = {0, 0, 0, 0};
+    for (std::size_t k = m; k-- > 0;) {
+        const Row u = k + 1 < m ? row(upper, k) * product(n, k, n, k + 1) : Row{0, 0, 0, 0};
+        const Row inverse = one / (row(diagonal, k) - u * e);
+        const Row l = k > 0 ? row(lower, k) * product(n, k, n, k - 1) : row(lower, k);
+        e = l * inverse;
+        f = (row(rhs, k) - u * f) * inverse;
+        row(out.coefficient, k) = e;
+        row(out.rhs, k) = f;
+    }
+    for (int a = 0; a < 3; ++a)
+        for (std::size_t k = 0; k < m; ++k) row(out.direction[a], k) = row(n[a], k);
+}
+
+void ChainSolver::meet(const Reduction& lastOfFirst, const Reduction& second, Real* before,
+                       Real* after) {
+    // The first half's last row and the second's first row, in their unknowns b and a:
+    // b + (c' n.n') a = d' and a + (e' n.n') b = f'.
+    const Row one = {1, 1, 1, 1};
+    const Row coupling = product(lastOfFirst.direction, 0, second.direction, 0);
+    const Row a = row(lastOfFirst.coefficient, 0) * coupling;
+    const Row b = row(second.coefficient, 0) * coupling;
+    const Row dlBefore = (row(lastOfFirst.rhs, 0) - a * row(second.rhs, 0)) / (one - a * b);
+    row(before, 0) = dlBefore;
+    row(after, 0) = row(second.rhs, 0) - b * dlBefore;
+}
+
+void ChainSolver::substituteFirst(const Reduction& first, const Reduction& second, Real* lambda) {
+    const std::size_t m = length_;
+    Real* dl = spring_[6].data();
+    const Reduction lastOfFirst{{first.direction[0] + (m - 1) * L, first.direction[1] + (m - 1) * L,
+                                 first.direction[2] + (m - 1) * L},
+                                first.coefficient + (m - 1) * L,
+                                first.rhs + (m - 1) * L};
+    Row after;
+    meet(lastOfFirst, second, dl + (m - 1) * L, reinterpret_cast<Real*>(&after));
+    for (std::size_t k = m - 1; k-- > 0;)
+        row(dl, k) = row(first.rhs, k) - row(first.coefficient, k) * row(dl, k + 1);
+    for (std::size_t e = 0; e < m * L; ++e) lambda[e] += dl[e];
+    const Real* w = particle_[6].data();
+    for (int a = 0; a < 3; ++a) {
+        const Real* n = first.direction[a];
+        Real* out = particle_[3 + a].data();
+        for (std::size_t e = 0; e < L; ++e) out[e] = -w[e] * (dl[e] * n[e]);
+        for (std::size_t e = L; e < m * L; ++e)
+            out[e] = w[e] * (dl[e - L] * n[e - L] - dl[e] * n[e]);
+        // The meeting particle, between the halves.
+        const Row across = row(second.direction[a], 0) * after;
+        for (std::size_t l = 0; l < L; ++l) {
+            const std::size_t e = m * L + l;
+            out[e] = w[e] * (dl[e - L] * n[e - L] - across[l]);
+        }
+    }
+}
+
+void ChainSolver::substituteSecond(const Reduction& lastOfFirst, const Reduction& second,
+                                   Real* lambda) {
+    const std::size_t m = length_;
+    Real* dl = spring_[6].data();
+    Row before;
+    meet(lastOfFirst, second, reinterpret_cast<Real*>(&before), dl);
+    for (std::size_t k = 1; k < m; ++k)
+        row(dl, k) = row(second.rhs, k) - row(second.coefficient, k) * row(dl, k - 1);
+    for (std::size_t e = 0; e < m * L; ++e) lambda[e] += dl[e];
+    const Real* w = particle_[6].data();
+    for (int a = 0; a < 3; ++a) {
+        const Real* n = second.direction[a];
+        Real* out = particle_[3 + a].data();
+        for (std::size_t e = L; e < m * L; ++e)
+            out[e] = w[e] * (dl[e - L] * n[e - L] - dl[e] * n[e]);
+        for (std::size_t e = m * L; e < (m + 1) * L; ++e) out[e] = w[e] * (dl[e - L] * n[e - L]);
+    }
 }
 
 }  // namespace weft::xpbd

@@ -18,6 +18,54 @@ struct Chain {
     std::deque<std::size_t> springs;
 };
 
+// A cloth of fewer particles is one region: its sweep is too short for two threads to gain.
+constexpr std::size_t kSmallestSplitCloth = 2048;
+
+// The first particle of region 1: half the particles, on a multiple of 16 so that the two
+// regions share no cache line of the particles' arrays (16 positions are three lines).
+std::size_t boundaryOf(std::size_t n) {
+    return n < kSmallestSplitCloth ? n : (n / 2) & ~std::size_t(15);
+}
+
+// A chain as it goes into a batch: which way round, and where it is split.
+struct Placed {
+    const Chain* chain = nullptr;
+    bool reversed = false;  // taken from its back, so as to start in region 0
+    std::size_t split = 0;  // its particle where the halves meet; 0: solved whole
+    int region = 0;         // of a whole chain, or 0 for a split one
+
+    std::size_t springCount() const { return chain->springs.size(); }
+    Index particle(std::size_t q) const {
+        return chain->particles[reversed ? chain->particles.size() - 1 - q : q];
+    }
+    std::size_t spring(std::size_t q) const {
+        return chain->springs[reversed ? chain->springs.size() - 1 - q : q];
+    }
+};
+
+// Where a chain goes: split if it crosses from one region to the other exactly once with at
+// least one spring on either side of its last particle in region 0, else whole in the
+// region it starts in (or, when only its first particle is in region 0, region 1).
+Placed place(const Chain& chain, std::size_t boundary) {
+    Placed placed{&chain};
+    const auto regionOf = [&](Index p) { return std::size_t(p) >= boundary ? 1 : 0; };
+    std::size_t changes = 0;
+    for (std::size_t q = 1; q < chain.particles.size(); ++q)
+        changes += regionOf(chain.particles[q]) != regionOf(chain.particles[q - 1]);
+    placed.region = regionOf(chain.particles.front());
+    if (changes != 1) return placed;
+    placed.reversed = placed.region == 1;
+    std::size_t inFirst = 0;  // particles in region 0, from the start
+    while (regionOf(placed.particle(inFirst)) == 0) ++inFirst;
+    if (inFirst >= 2) {
+        placed.split = inFirst - 1;
+        placed.region = 0;
+    } else {
+        placed.region = 1;
+    }
+    return placed;
+}
+
 // Springs of one kind per particle, in increasing spring order.
 struct Adjacency {
     std::vector<std::size_t> offsets, entries;
@@ -136,11 +184,40 @@ std::vector<std::size_t> colourChains(const std::vector<Chain>& chains, std::siz
 
 void SpringChains::build(const Cloth& cloth) {
     groupBegin_.assign(1, 0);
+    splitBegin_.clear();
+    splitEnd_.clear();
     batches_.clear();
     particles_.clear();
     springs_.clear();
     chains_ = 0;
     const SpringArrays& springs = cloth.springs;
+    const std::size_t boundary = boundaryOf(cloth.particleCount());
+    boundary_ = boundary;
+    // Batches of kLanes chains from `placed`, in order; a split batch's lanes are padded at
+    // the front so that their splits fall on one row.
+    const auto addBatches = [&](const std::vector<Placed>& placed) {
+        for (std::size_t first = 0; first < placed.size(); first += kLanes) {
+            const std::size_t lanes = std::min(kLanes, placed.size() - first);
+            Batch batch{0, particles_.size(), springs_.size(), placed[first].split};
+            for (std::size_t l = 0; l < lanes; ++l) {
+                const Placed& chain = placed[first + l];
+                batch.length =
+                    std::max(batch.length, batch.split - chain.split + chain.springCount());
+            }
+            particles_.resize(particles_.size() + (batch.length + 1) * kLanes, kNone);
+            springs_.resize(springs_.size() + batch.length * kLanes, kNone);
+            for (std::size_t l = 0; l < lanes; ++l) {
+                const Placed& chain = placed[first + l];
+                const std::size_t offset = batch.split - chain.split;
+                for (std::size_t q = 0; q <= chain.springCount(); ++q)
+                    particles_[batch.particle + (offset + q) * kLanes + l] = chain.particle(q);
+                for (std::size_t q = 0; q < chain.springCount(); ++q)
+                    springs_[batch.slot + (offset + q) * kLanes + l] =
+                        std::int32_t(chain.spring(q));
+            }
+            batches_.push_back(batch);
+        }
+    };
     for (SpringKind kind : {SpringKind::Bend, SpringKind::Shear, SpringKind::Structural}) {
         std::vector<std::size_t> group;
         for (std::size_t s = 0; s < springs.size(); ++s)
@@ -151,27 +228,28 @@ void SpringChains::build(const Cloth& cloth) {
         const std::vector<std::size_t> colour =
             colourChains(chains, cloth.particleCount(), colours);
         for (std::size_t k = 0; k < colours; ++k) {
-            std::vector<const Chain*> members;
-            for (std::size_t c = 0; c < chains.size(); ++c)
-                if (colour[c] == k) members.push_back(&chains[c]);
-            // Longest first, so that the chains of a batch have about the same length.
-            std::stable_sort(members.begin(), members.end(), [](const Chain* a, const Chain* b) {
-                return a->springs.size() > b->springs.size();
-            });
-            for (std::size_t first = 0; first < members.size(); first += kLanes) {
-                const std::size_t lanes = std::min(kLanes, members.size() - first);
-                Batch batch{members[first]->springs.size(), particles_.size(), springs_.size()};
-                particles_.resize(particles_.size() + (batch.length + 1) * kLanes, kNone);
-                springs_.resize(springs_.size() + batch.length * kLanes, kNone);
-                for (std::size_t l = 0; l < lanes; ++l) {
-                    const Chain& chain = *members[first + l];
-                    for (std::size_t q = 0; q < chain.particles.size(); ++q)
-                        particles_[batch.particle + q * kLanes + l] = chain.particles[q];
-                    for (std::size_t q = 0; q < chain.springs.size(); ++q)
-                        springs_[batch.slot + q * kLanes + l] = std::int32_t(chain.springs[q]);
-                }
-                batches_.push_back(batch);
+            std::vector<Placed> whole[2], split;
+            for (std::size_t c = 0; c < chains.size(); ++c) {
+                if (colour[c] != k) continue;
+                const Placed placed = place(chains[c], boundary);
+                (placed.split > 0 ? split : whole[placed.region]).push_back(placed);
             }
+            // Longest first, so that the chains of a batch have about the same length; split
+            // chains by their split first, so that few lanes need padding to align it.
+            const auto longer = [](const Placed& a, const Placed& b) {
+                return a.springCount() > b.springCount();
+            };
+            std::stable_sort(whole[0].begin(), whole[0].end(), longer);
+            std::stable_sort(whole[1].begin(), whole[1].end(), longer);
+            std::stable_sort(split.begin(), split.end(), [](const Placed& a, const Placed& b) {
+                if (a.split != b.split) return a.split > b.split;
+                return a.springCount() > b.springCount();
+            });
+            addBatches(whole[0]);
+            splitBegin_.push_back(batches_.size());
+            addBatches(split);
+            splitEnd_.push_back(batches_.size());
+            addBatches(whole[1]);
             groupBegin_.push_back(batches_.size());
         }
     }

@@ -14,6 +14,16 @@
 // Gauss-Seidel sweep whose outcome does not depend on the thread count. A batch holds
 // kLanes chains of one group, longest first, so that their systems are solved together,
 // lane by lane: the solver's long chains of dependent divisions then overlap.
+//
+// The particles are cut into two regions, the lower and the upper half of their indices (on
+// a grid, the top and bottom halves of the rows), by a rule of the particle count alone. A
+// chain that goes from one region to the other once is oriented to start in region 0 and is
+// split where it leaves it: its two halves are eliminated from their outer ends towards the
+// particle where they meet (ChainSolver.h), so that each half reads and writes the particles
+// of one region only. Two threads that take a region each then keep their particles in their
+// own caches through the whole sweep, rows, columns and diagonals alike, instead of handing
+// half of the cloth's positions to each other at every change of group. A group's batches
+// come in that order: whole chains of region 0, split chains, whole chains of region 1.
 
 #include <weft/Cloth.h>
 
@@ -35,30 +45,40 @@ public:
     void build(const Cloth& cloth);
 
     std::size_t groupCount() const { return groupBegin_.size() - 1; }
-    // Group g is batches groupBegin(g) .. groupBegin(g + 1) - 1.
+    // Group g is batches groupBegin(g) .. groupBegin(g + 1) - 1, of which the split ones are
+    // splitBegin(g) .. splitEnd(g) - 1 (whole chains of region 0 before, of region 1 after).
     std::size_t groupBegin(std::size_t g) const { return groupBegin_[g]; }
+    std::size_t splitBegin(std::size_t g) const { return splitBegin_[g]; }
+    std::size_t splitEnd(std::size_t g) const { return splitEnd_[g]; }
     std::size_t batchCount() const { return batches_.size(); }
+    // The first particle of region 1 (the particle count when the cloth is one region).
+    std::size_t regionBoundary() const { return boundary_; }
     std::size_t chainCount() const { return chains_; }
 
     struct Batch {
-        std::size_t length;    // springs of its longest chain
+        std::size_t length;    // rows: springs of its longest lane
         std::size_t particle;  // its first entry in particles()
         std::size_t slot;      // its first entry in springs()
+        // For a split batch, the row of the particle where the halves meet, the same in every
+        // lane (lanes are padded at the front to align it): rows 0 .. split - 1 are the first
+        // half, split .. length - 1 the second. 0 for a batch solved whole.
+        std::size_t split = 0;
     };
     const Batch& batch(std::size_t b) const { return batches_[b]; }
     // Particle k of lane l of batch b is particles()[batch(b).particle + k * kLanes + l],
     // k = 0 .. length; spring k of the lane, between its particles k and k + 1, is
     // springs()[batch(b).slot + k * kLanes + l], k = 0 .. length - 1. Lanes of shorter chains
-    // are padded with kNone.
+    // are padded with kNone (at the end, and for split batches at the front too).
     const std::vector<std::int32_t>& particles() const { return particles_; }
     const std::vector<std::int32_t>& springs() const { return springs_; }
 
 private:
-    std::vector<std::size_t> groupBegin_{0};
+    std::vector<std::size_t> groupBegin_{0}, splitBegin_, splitEnd_;
     std::vector<Batch> batches_;
     std::vector<std::int32_t> particles_;
     std::vector<std::int32_t> springs_;
     std::size_t chains_ = 0;
+    std::size_t boundary_ = 0;
 };
 
 }  // namespace weft::xpbd

@@ -16,10 +16,19 @@ namespace weft::xpbd {
 namespace {
 
 constexpr std::size_t L = SpringChains::kLanes;
-// Chunks of particles, or of batches of chains, that the threads claim: a few microseconds
-// of work each, so that a thread that finishes early finds more to do.
-constexpr std::size_t kParticleChunk = 1024;
+// Chunks of batches of chains that the threads claim: one batch, a few microseconds of work,
+// so that a thread that finishes early finds more to do.
 constexpr std::size_t kBatchChunk = 1;
+// Chunks of particles: about this many, and a whole number of them in region 0
+// (SpringChains.h), so that the loops over particles split the cloth where the sweep does.
+constexpr std::size_t kParticleChunk = 1024;
+
+std::size_t particleChunk(std::size_t boundary, std::size_t n) {
+    if (boundary >= n) return kParticleChunk;
+    std::size_t parts = 1;
+    while (boundary % (2 * parts) == 0 && boundary / (2 * parts) >= kParticleChunk) parts *= 2;
+    return boundary / parts;
+}
 // Springs per chunk when comparing their constants with the constraints' sources.
 constexpr std::size_t kCompareChunk = 16384;
 
@@ -59,6 +68,8 @@ void Xpbd::prepare(const Cloth& cloth, double stiffnessScale, double dampingScal
     if (builtFor_ != springs.topologyRevision() || builtParticles_ != cloth.particleCount() ||
         builtSprings_ != springs.size()) {
         chains_.build(cloth);
+        sweep_.prepare(chains_);
+        particleChunk_ = particleChunk(chains_.regionBoundary(), cloth.particleCount());
         builtFor_ = springs.topologyRevision();
         builtParticles_ = cloth.particleCount();
         builtSprings_ = springs.size();
@@ -115,47 +126,6 @@ bool Xpbd::sameSources(const SpringArrays& springs, int threads) const {
     return same.load();
 }
 
-void Xpbd::solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to,
-                        bool firstIteration) {
-    // One solver per thread, kept: its arrays are sized once.
-    thread_local ChainSolver solver;
-    std::vector<Vec3>& x = cloth.x;
-    const std::vector<Real>& w = cloth.invMass;
-    const std::vector<std::int32_t>& particles = chains_.particles();
-    for (std::size_t b = from; b < to; ++b) {
-        const SpringChains::Batch& batch = chains_.batch(b);
-        const std::int32_t* p = &particles[batch.particle];
-        const std::size_t entries = (batch.length + 1) * L;
-        // The multipliers start each substep at zero, cleared by the thread that uses them.
-        if (firstIteration)
-            std::fill_n(lambda_.begin() + std::ptrdiff_t(batch.slot), batch.length * L, Real(0));
-        solver.begin(batch.length);
-        Real* position[3] = {solver.position(0), solver.position(1), solver.position(2)};
-        Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
-        Real* inverseMass = solver.inverseMass();
-        for (std::size_t e = 0; e < entries; ++e) {
-            const std::int32_t q = p[e];
-            if (q == SpringChains::kNone) {
-                for (int a = 0; a < 3; ++a) position[a][e] = motion[a][e] = 0;
-                inverseMass[e] = 0;
-                continue;
-            }
-            for (int a = 0; a < 3; ++a) {
-                position[a][e] = x[q][a];
-                motion[a][e] = x[q][a] - previous_[q][a];
-            }
-            inverseMass[e] = w[q];
-        }
-        solver.solve(&compliance_[batch.slot], &damping_[batch.slot], &rest_[batch.slot],
-                     &lambda_[batch.slot], h);
-        for (std::size_t e = 0; e < entries; ++e) {
-            const std::int32_t q = p[e];
-            if (q != SpringChains::kNone && inverseMass[e] != 0)
-                x[q] += Vec3(motion[0][e], motion[1][e], motion[2][e]);
-        }
-    }
-}
-
 void Xpbd::predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end) {
     const Vec3 g = cloth.acceleration;
     const std::vector<Real>& w = cloth.invMass;
@@ -179,21 +149,33 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
     if (tethers) tethers_.measureAxes(cloth);
     // Each stage reads what the one before wrote, anywhere in the cloth: each is a phase.
     phases_.clear();
-    if (predict) phases_.push_back({n, kParticleChunk});
-    if (tethers) phases_.push_back({n, kParticleChunk});
-    const std::size_t firstGroup = phases_.size();
-    for (std::size_t g = 0; g < chains_.groupCount(); ++g)
-        phases_.push_back({chains_.groupBegin(g + 1) - chains_.groupBegin(g), kBatchChunk});
+    stages_.clear();
+    const auto add = [&](Stage stage, Phase phase) {
+        if (phase.count == 0) return;
+        stages_.push_back(stage);
+        phases_.push_back(phase);
+    };
+    if (predict) add({Stage::Predict}, {n, particleChunk_});
+    if (tethers) add({Stage::Tethers}, {n, particleChunk_});
+    for (std::size_t g = 0; g < chains_.groupCount(); ++g) {
+        add({Stage::FirstPhase, g}, {ChainSweep::firstPhasePieces(chains_, g), kBatchChunk});
+        add({Stage::SecondPhase, g}, {ChainSweep::secondPhasePieces(chains_, g), kBatchChunk});
+    }
+    const ChainConstants constants{compliance_.data(), damping_.data(), rest_.data(),
+                                   lambda_.data()};
+    const ChainState state{cloth.x, previous_, cloth.invMass};
     parallelPhases(context.threads, phases_,
                    [&](std::size_t phase, std::size_t begin, std::size_t end) {
-                       if (phase >= firstGroup) {
-                           const std::size_t first = chains_.groupBegin(phase - firstGroup);
-                           solveBatches(h, cloth, first + begin, first + end, predict);
-                       } else if (predict && phase == 0) {
-                           predictRange(h, cloth, begin, end);
-                       } else {
-                           tethers_.projectRange(cloth, begin, end);
+                       const Stage stage = stages_[phase];
+                       for (std::size_t k = begin; k < end; ++k) {
+                           if (stage.kind == Stage::FirstPhase)
+                               sweep_.solveFirst(chains_, stage.group, k, constants, h, predict,
+                                                 state);
+                           else if (stage.kind == Stage::SecondPhase)
+                               sweep_.solveSecond(chains_, stage.group, k, constants, state);
                        }
+                       if (stage.kind == Stage::Predict) predictRange(h, cloth, begin, end);
+                       if (stage.kind == Stage::Tethers) tethers_.projectRange(cloth, begin, end);
                    });
 }
 
@@ -229,7 +211,7 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     const Real keep = static_cast<Real>(std::exp(-dampingRate_ * double(h)));
     const Real invH = Real(1) / h;
     const std::vector<Real>& w = cloth.invMass;
-    parallelChunks(context.threads, n, kParticleChunk, [&](std::size_t begin, std::size_t end) {
+    parallelChunks(context.threads, n, particleChunk_, [&](std::size_t begin, std::size_t end) {
         for (std::size_t p = begin; p < end; ++p)
             if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
     });

@@ -33,6 +33,7 @@
 // thread count.
 
 #include "ChainSolver.h"
+#include "ChainSweep.h"
 #include "SpringChains.h"
 #include "Tethers.h"
 
@@ -61,17 +62,18 @@ private:
     // Whether the springs' constants are those the constraints were made from.
     bool sameSources(const SpringArrays& springs, int threads) const;
     // One iteration over the cloth, as one parallel sweep (weft::parallelPhases): the
-    // prediction (first iteration only), the tethers, then the chains group after group.
+    // prediction (first iteration only), the tethers, then the chains group after group
+    // (ChainSweep.h).
     void sweep(const StepContext& context, Cloth& cloth, bool predict);
     void predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end);
-    // Solves batches [from, to); the first iteration of a substep clears their multipliers.
-    void solveBatches(Real h, Cloth& cloth, std::size_t from, std::size_t to, bool firstIteration);
 
     bool useTethers_ = true;
     int iterations_ = 1;
     double dampingRate_ = 0;
 
     SpringChains chains_;
+    ChainSweep sweep_;
+    std::size_t particleChunk_ = 1024;  // of the loops over particles
     Tethers tethers_;
     // The topology the chains were built for, to notice tearing or a new cloth.
     std::uint64_t builtFor_ = 0;
@@ -84,7 +86,13 @@ private:
     std::vector<Real> rest_, compliance_, damping_, lambda_;
     std::vector<Vec3> previous_;  // positions at the start of the substep
     std::vector<Force*> forces_;  // the forces applied as forces (all but spring sources)
-    std::vector<Phase> phases_;   // of the sweep
+    // The sweep's phases, and what each is.
+    struct Stage {
+        enum Kind { Predict, Tethers, FirstPhase, SecondPhase } kind;
+        std::size_t group = 0;
+    };
+    std::vector<Phase> phases_;
+    std::vector<Stage> stages_;
 };
 
 }  // namespace weft::xpbd

@@ -1,0 +1,145 @@
+#include "ChainSweep.h"
+
+#include <algorithm>
+
+namespace weft::xpbd {
+
+namespace {
+
+constexpr std::size_t L = SpringChains::kLanes;
+
+// One solver per thread, kept: its arrays are sized once.
+ChainSolver& threadSolver() {
+    thread_local ChainSolver solver;
+    return solver;
+}
+
+// Particle rows [first, first + rows] of the batch into the solver's rows 0 .. rows; with
+// `positions`, their positions and motions too, else their inverse masses only.
+void gather(ChainSolver& solver, const std::int32_t* p, std::size_t first, std::size_t rows,
+            const ChainState& state, bool positions) {
+    Real* inverseMass = solver.inverseMass();
+    Real* position[3] = {solver.position(0), solver.position(1), solver.position(2)};
+    Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
+    const std::size_t from = first * L;
+    for (std::size_t e = 0; e < (rows + 1) * L; ++e) {
+        const std::int32_t q = p[from + e];
+        if (q == SpringChains::kNone) {
+            inverseMass[e] = 0;
+            if (positions)
+                for (int a = 0; a < 3; ++a) position[a][e] = motion[a][e] = 0;
+            continue;
+        }
+        inverseMass[e] = state.invMass[q];
+        if (!positions) continue;
+        for (int a = 0; a < 3; ++a) {
+            position[a][e] = state.x[q][a];
+            motion[a][e] = state.x[q][a] - state.previous[q][a];
+        }
+    }
+}
+
+// Adds the displacements of the solver's rows [begin, end] to the particles of batch rows
+// first + begin .. first + end.
+void scatter(ChainSolver& solver, const std::int32_t* p, std::size_t first, std::size_t begin,
+             std::size_t end, const ChainState& state) {
+    const Real* inverseMass = solver.inverseMass();
+    const Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
+    const std::size_t from = first * L;
+    for (std::size_t e = begin * L; e < (end + 1) * L; ++e) {
+        const std::int32_t q = p[from + e];
+        if (q != SpringChains::kNone && inverseMass[e] != 0)
+            state.x[q] += Vec3(motion[0][e], motion[1][e], motion[2][e]);
+    }
+}
+
+ChainConstants offset(const ChainConstants& c, std::size_t by) {
+    return {c.compliance + by, c.damping + by, c.rest + by, c.lambda + by};
+}
+
+}  // namespace
+
+void ChainSweep::prepare(const SpringChains& chains) {
+    const std::size_t entries = chains.springs().size();
+    for (std::vector<Real>& a : direction_) a.resize(entries);
+    coefficient_.resize(entries);
+    rhs_.resize(entries);
+}
+
+ChainSolver::Reduction ChainSweep::reductionAt(std::size_t slot) {
+    return {{direction_[0].data() + slot, direction_[1].data() + slot, direction_[2].data() + slot},
+            coefficient_.data() + slot,
+            rhs_.data() + slot};
+}
+
+std::size_t ChainSweep::firstPhasePieces(const SpringChains& chains, std::size_t group) {
+    const std::size_t split = chains.splitEnd(group) - chains.splitBegin(group);
+    return chains.groupBegin(group + 1) - chains.groupBegin(group) + split;
+}
+
+std::size_t ChainSweep::secondPhasePieces(const SpringChains& chains, std::size_t group) {
+    return 2 * (chains.splitEnd(group) - chains.splitBegin(group));
+}
+
+void ChainSweep::solveFirst(const SpringChains& chains, std::size_t group, std::size_t piece,
+                            const ChainConstants& constants, Real h, bool firstIteration,
+                            const ChainState& state) {
+    const std::size_t before = chains.splitBegin(group) - chains.groupBegin(group);
+    const std::size_t split = chains.splitEnd(group) - chains.splitBegin(group);
+    // Whole batches of region 0, first halves, second halves, whole batches of region 1.
+    const bool whole = piece < before || piece >= before + 2 * split;
+    const bool second = !whole && piece >= before + split;
+    const std::size_t b = whole
+                              ? chains.groupBegin(group) + (piece < before ? piece : piece - split)
+                              : chains.splitBegin(group) + (piece - before) % split;
+    const SpringChains::Batch& batch = chains.batch(b);
+    const std::int32_t* p = &chains.particles()[batch.particle];
+    // The rows this piece solves.
+    const std::size_t first = second ? batch.split : 0;
+    const std::size_t rows = whole    ? batch.length
+                             : second ? batch.length - batch.split
+                                      : batch.split;
+    const ChainConstants at = offset(constants, batch.slot + first * L);
+    // The multipliers start each substep at zero, cleared by the thread that uses them.
+    if (firstIteration) std::fill_n(at.lambda, rows * L, Real(0));
+    ChainSolver& solver = threadSolver();
+    solver.begin(rows);
+    gather(solver, p, first, rows, state, true);
+    if (whole) {
+        solver.solve(at.compliance, at.damping, at.rest, at.lambda, h);
+        scatter(solver, p, 0, 0, rows, state);
+    } else if (!second) {
+        solver.eliminateFirst(at.compliance, at.damping, at.rest, at.lambda, h,
+                              reductionAt(batch.slot));
+    } else {
+        solver.eliminateSecond(at.compliance, at.damping, at.rest, at.lambda, h,
+                               reductionAt(batch.slot + batch.split * L));
+    }
+}
+
+void ChainSweep::solveSecond(const SpringChains& chains, std::size_t group, std::size_t piece,
+                             const ChainConstants& constants, const ChainState& state) {
+    const std::size_t split = chains.splitEnd(group) - chains.splitBegin(group);
+    const bool second = piece >= split;
+    const SpringChains::Batch& batch = chains.batch(chains.splitBegin(group) + piece % split);
+    const std::int32_t* p = &chains.particles()[batch.particle];
+    const std::size_t meeting = batch.split;
+    ChainSolver& solver = threadSolver();
+    const ChainSolver::Reduction after = reductionAt(batch.slot + meeting * L);
+    if (!second) {
+        solver.begin(meeting);
+        gather(solver, p, 0, meeting, state, false);
+        solver.substituteFirst(reductionAt(batch.slot), after, constants.lambda + batch.slot);
+        scatter(solver, p, 0, 0, meeting, state);
+    } else {
+        const std::size_t rows = batch.length - meeting;
+        solver.begin(rows);
+        gather(solver, p, meeting, rows, state, false);
+        solver.substituteSecond(reductionAt(batch.slot + (meeting - 1) * L), after,
+                                constants.lambda + batch.slot + meeting * L);
+        // Its row 0 is the meeting particle, which the first half moves.
+        scatter(solver, p, meeting, 1, rows, state);
+    }
+}
+
+}  // namespace weft::xpbd
