@@ -15,26 +15,31 @@ ChainSolver& threadSolver() {
 }
 
 // Particle rows [first, first + rows] of the batch into the solver's rows 0 .. rows; with
-// `positions`, their positions and motions too, else their inverse masses only.
+// `Positions`, their positions and motions too, else their inverse masses only.
+template <bool Positions>
 void gather(ChainSolver& solver, const std::int32_t* p, std::size_t first, std::size_t rows,
-            const ChainState& state, bool positions) {
+            const ChainState& state) {
     Real* inverseMass = solver.inverseMass();
     Real* position[3] = {solver.position(0), solver.position(1), solver.position(2)};
     Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
-    const std::size_t from = first * L;
+    const Vec3* x = state.x.data();
+    const Vec3* previous = state.previous.data();
+    const Real* w = state.invMass.data();
+    p += first * L;
     for (std::size_t e = 0; e < (rows + 1) * L; ++e) {
-        const std::int32_t q = p[from + e];
+        const std::int32_t q = p[e];
         if (q == SpringChains::kNone) {
             inverseMass[e] = 0;
-            if (positions)
+            if constexpr (Positions)
                 for (int a = 0; a < 3; ++a) position[a][e] = motion[a][e] = 0;
             continue;
         }
-        inverseMass[e] = state.invMass[q];
-        if (!positions) continue;
-        for (int a = 0; a < 3; ++a) {
-            position[a][e] = state.x[q][a];
-            motion[a][e] = state.x[q][a] - state.previous[q][a];
+        inverseMass[e] = w[q];
+        if constexpr (Positions) {
+            for (int a = 0; a < 3; ++a) {
+                position[a][e] = x[q][a];
+                motion[a][e] = x[q][a] - previous[q][a];
+            }
         }
     }
 }
@@ -45,11 +50,12 @@ void scatter(ChainSolver& solver, const std::int32_t* p, std::size_t first, std:
              std::size_t end, const ChainState& state) {
     const Real* inverseMass = solver.inverseMass();
     const Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
-    const std::size_t from = first * L;
+    Vec3* x = state.x.data();
+    p += first * L;
     for (std::size_t e = begin * L; e < (end + 1) * L; ++e) {
-        const std::int32_t q = p[from + e];
+        const std::int32_t q = p[e];
         if (q != SpringChains::kNone && inverseMass[e] != 0)
-            state.x[q] += Vec3(motion[0][e], motion[1][e], motion[2][e]);
+            x[q] += Vec3(motion[0][e], motion[1][e], motion[2][e]);
     }
 }
 
@@ -104,7 +110,7 @@ void ChainSweep::solveFirst(const SpringChains& chains, std::size_t group, std::
     if (firstIteration) std::fill_n(at.lambda, rows * L, Real(0));
     ChainSolver& solver = threadSolver();
     solver.begin(rows);
-    gather(solver, p, first, rows, state, true);
+    gather<true>(solver, p, first, rows, state);
     if (whole) {
         solver.solve(at.compliance, at.damping, at.rest, at.lambda, h);
         scatter(solver, p, 0, 0, rows, state);
@@ -128,13 +134,13 @@ void ChainSweep::solveSecond(const SpringChains& chains, std::size_t group, std:
     const ChainSolver::Reduction after = reductionAt(batch.slot + meeting * L);
     if (!second) {
         solver.begin(meeting);
-        gather(solver, p, 0, meeting, state, false);
+        gather<false>(solver, p, 0, meeting, state);
         solver.substituteFirst(reductionAt(batch.slot), after, constants.lambda + batch.slot);
         scatter(solver, p, 0, 0, meeting, state);
     } else {
         const std::size_t rows = batch.length - meeting;
         solver.begin(rows);
-        gather(solver, p, meeting, rows, state, false);
+        gather<false>(solver, p, meeting, rows, state);
         solver.substituteSecond(reductionAt(batch.slot + (meeting - 1) * L), after,
                                 constants.lambda + batch.slot + meeting * L);
         // Its row 0 is the meeting particle, which the first half moves.
