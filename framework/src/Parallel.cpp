@@ -15,11 +15,12 @@
 // pieces, so that a busy core costs its share of parallelism and nothing more. Who runs a
 // piece never changes what it computes.
 //
-// Between phases a thread publishes how many pieces it has finished in the job, and waits
-// until the counts of all slots add up to every piece of the phases so far. A range for a
-// later phase is set by whichever thread first reaches it after that wait (a compare and
-// swap on the range's word: every earlier range is used up by then, so no other thread can
-// still be claiming from it).
+// At the end of each phase a thread adds the pieces it finished in it to the job's count of
+// finished pieces, and waits until that count covers every piece of the phases so far; the
+// thread whose addition completes a phase wakes any that sleep. A range for a later phase is
+// set by whichever thread first reaches it after that wait (a compare and swap on the range's
+// word: every earlier range is used up by then, so no other thread can still be claiming
+// from it).
 //
 // A worker joins a job by a handshake on two words: it writes the job into its `busy` word and
 // then reads the job word again; the caller, once it has nothing left to claim, closes the job
@@ -28,12 +29,12 @@
 // job closed and does nothing. A worker therefore touches a job only while the caller waits
 // for it.
 //
-// Waiting threads spin for a short while, then sleep (C++20 atomic wait, a futex on Linux) or,
-// while waiting for a thread in the middle of a piece, yield the processor: a step makes
-// several parallel loops a few microseconds apart, which spinning catches without a system
-// call, while an idle pool never keeps a core busy for long. The spin has no PAUSE
-// instruction: in a virtual machine a loop of them can make the hypervisor deschedule the
-// virtual CPU (pause-loop exiting).
+// Waiting threads spin for a short while, then sleep (C++20 atomic wait, a futex on Linux): a
+// step makes several parallel loops a few microseconds apart, which spinning catches without
+// a system call, while an idle pool never keeps a core busy for long, and a thread waiting for
+// one that its core's scheduler has set aside lets the scheduler run that one in its place.
+// The spin has no PAUSE instruction: in a virtual machine a loop of them can make the
+// hypervisor deschedule the virtual CPU (pause-loop exiting).
 
 #include <weft/Parallel.h>
 
@@ -70,16 +71,10 @@ std::uint32_t awaitChange(const std::atomic<std::uint32_t>& value, std::uint32_t
     }
 }
 
-// Returns once ready() holds: spins for up to kSpinTime, then yields the processor between
-// looks, for waits on threads that are running a piece (and may need this core to finish it).
-template <class Ready>
-void awaitReady(const Ready& ready) {
-    const auto until = std::chrono::steady_clock::now() + kSpinTime;
-    bool spinning = true;
-    for (unsigned n = 1; !ready(); ++n) {
-        if (spinning && n % 64 == 0) spinning = std::chrono::steady_clock::now() < until;
-        if (!spinning) std::this_thread::yield();
-    }
+// Returns once `value` is at least `target` (it only grows while anyone waits).
+void awaitAtLeast(const std::atomic<std::uint32_t>& value, std::uint32_t target) {
+    for (std::uint32_t now = value.load(std::memory_order_acquire); now < target;)
+        now = awaitChange(value, now);
 }
 
 // Set while a thread runs a piece, so that a parallel loop inside a body runs inline rather
@@ -135,6 +130,7 @@ constexpr int kIndexBits = 28;
 constexpr std::uint64_t kIndexMask = (std::uint64_t(1) << kIndexBits) - 1;
 constexpr std::size_t kMostPiecesPerPhase = kIndexMask;
 constexpr std::size_t kMostPhasesPerJob = 255;
+constexpr std::uint64_t kMostPiecesPerJob = std::numeric_limits<std::uint32_t>::max();
 constexpr int kMostSlots = 256;
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
@@ -175,8 +171,8 @@ public:
             auto [front, back] = partRange(job.pieces[0], 1, slots, s);
             if (s == 0 && front < back) first = front++;
             slot.range.store(pack({0, front, back}), std::memory_order_relaxed);
-            slot.done.store(0, std::memory_order_relaxed);
         }
+        finished_.store(0, std::memory_order_relaxed);
         job_ = &job;
         sequence_ = (sequence_ + 1) & kSequenceMask;
         const std::uint32_t open = (sequence_ << 9) | kOpen | std::uint32_t(slots - 1);
@@ -202,7 +198,6 @@ private:
     // What a thread of a job shares with the others, on a line of its own.
     struct alignas(64) Slot {
         std::atomic<std::uint64_t> range{0};  // its unclaimed pieces
-        std::atomic<std::uint64_t> done{0};   // pieces it finished in the job, at a phase's end
         std::atomic<std::uint32_t> busy{0};   // a worker's: the job word it joined, or 0
         Failure failure;                      // a worker's: written while busy
     };
@@ -241,11 +236,10 @@ private:
     // Runs pieces of every phase of the job, as slot `me` of `slots`, until none is left,
     // starting with piece `first` of phase 0 when it is one already claimed.
     void work(const Job& job, int me, int slots, Failure& failure, std::size_t first) {
-        Slot& own = *slots_[std::size_t(me)];
-        std::uint64_t finished = 0;  // by this thread
-        std::uint64_t before = 0;    // pieces of the phases before this one
+        std::uint32_t before = 0;  // pieces of the phases before this one
         for (std::size_t p = 0; p < job.pieces.size(); ++p) {
-            if (p > 0) awaitReady([&] { return finishedBySlots(slots) >= before; });
+            if (p > 0) awaitAtLeast(finished_, before);
+            std::uint32_t finished = 0;  // by this thread in this phase
             std::size_t piece = first;
             first = kNone;
             while (piece != kNone || claim(job, p, me, slots, piece)) {
@@ -253,17 +247,12 @@ private:
                 ++finished;
                 piece = kNone;
             }
+            before += std::uint32_t(job.pieces[p]);
             // Release: the pieces' writes happen before anyone counts them finished.
-            own.done.store(finished, std::memory_order_release);
-            before += job.pieces[p];
+            if (finished > 0 &&
+                finished_.fetch_add(finished, std::memory_order_acq_rel) + finished == before)
+                finished_.notify_all();
         }
-    }
-
-    std::uint64_t finishedBySlots(int slots) const {
-        std::uint64_t total = 0;
-        for (int s = 0; s < slots; ++s)
-            total += slots_[std::size_t(s)]->done.load(std::memory_order_acquire);
-        return total;
     }
 
     // A piece of phase p: the front of slot me's range, or else the back of another's.
@@ -290,7 +279,8 @@ private:
                 continue;
             }
             if (r.front >= r.back) return false;
-            const Range rest = front ? Range{p, r.front + 1, r.back} : Range{p, r.front, r.back - 1};
+            const Range rest =
+                front ? Range{p, r.front + 1, r.back} : Range{p, r.front, r.back - 1};
             if (word.compare_exchange_weak(seen, pack(rest), std::memory_order_acq_rel,
                                            std::memory_order_acquire)) {
                 piece = front ? r.front : r.back - 1;
@@ -307,6 +297,8 @@ private:
     alignas(64) std::atomic<std::uint32_t> word_{0};
     std::atomic<bool> stop_{false};
     const Job* job_ = nullptr;
+    // Pieces of the job finished, as counted at the ends of phases.
+    alignas(64) std::atomic<std::uint32_t> finished_{0};
 };
 
 ThreadPool& pool() {
@@ -325,14 +317,19 @@ void runJob(const Job& job, int threads) {
         most = std::max(most, count);
     }
     if (most == 0) return;
-    if (job.pieces.size() > kMostPhasesPerJob) {
-        for (std::size_t first = 0; first < job.pieces.size(); first += kMostPhasesPerJob) {
-            Job part = job;
-            part.pieces = job.pieces.subspan(first, std::min(kMostPhasesPerJob,
-                                                             job.pieces.size() - first));
-            part.firstPhase = job.firstPhase + first;
-            runJob(part, threads);
-        }
+    // A job of more phases or pieces than its counters can name runs as several, in order.
+    std::uint64_t pieces = 0;
+    std::size_t fit = 0;
+    while (fit < job.pieces.size() && fit < kMostPhasesPerJob &&
+           pieces + job.pieces[fit] <= kMostPiecesPerJob)
+        pieces += job.pieces[fit++];
+    if (fit < job.pieces.size()) {
+        Job part = job;
+        part.pieces = job.pieces.first(fit);
+        runJob(part, threads);
+        part.pieces = job.pieces.subspan(fit);
+        part.firstPhase = job.firstPhase + fit;
+        runJob(part, threads);
         return;
     }
     const int slots = int(std::min<std::size_t>({std::size_t(std::max(threads, 1)), most,

@@ -29,8 +29,12 @@
 // groups) does not; turn them off there.
 //
 // Every loop writes each particle from one thread in a fixed order (chains of one group
-// share no particle, tethers move only their own particle): the result is the same for any
-// thread count.
+// share no particle, tethers move only their own particle, the halves of a split chain move
+// disjoint particles after both are eliminated): the result is the same for any thread count.
+// One iteration is one parallel job (weft::parallelPhases) whose phases are the prediction,
+// the tethers and the chains' groups; the loops over particles are cut where the chains'
+// regions are (SpringChains.h), so that two threads each keep one half of the cloth in their
+// caches through the whole substep.
 
 #include "ChainSolver.h"
 #include "ChainSweep.h"
