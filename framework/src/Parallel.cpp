@@ -33,6 +33,9 @@
 // step makes several parallel loops a few microseconds apart, which spinning catches without
 // a system call, while an idle pool never keeps a core busy for long, and a thread waiting for
 // one that its core's scheduler has set aside lets the scheduler run that one in its place.
+// The words they sleep on count their sleepers themselves (Signal): the standard library's
+// notify makes a system call whenever any thread waits on any word that shares its slot in a
+// small table of waiters, which made one at nearly every phase of a sweep.
 // The spin has no PAUSE instruction: in a virtual machine a loop of them can make the
 // hypervisor deschedule the virtual CPU (pause-loop exiting).
 
@@ -56,25 +59,46 @@ namespace {
 
 constexpr auto kSpinTime = std::chrono::microseconds(100);
 
-// Returns once `value` differs from `old`: spins for up to kSpinTime, then sleeps.
-std::uint32_t awaitChange(const std::atomic<std::uint32_t>& value, std::uint32_t old) {
+// A word that threads may sleep on until it changes, and the count of those that do, side by
+// side (in one cache line): whoever changes the word calls wake(), which costs a system call only
+// when a thread sleeps (and the line is already its own, having just written the word).
+struct Signal {
+    std::atomic<std::uint32_t> value{0};
+    mutable std::atomic<std::uint32_t> sleepers{0};
+
+    void wake() {
+        // Against sleep(): the change is seen before the count, or the count before the check.
+        std::atomic_thread_fence(std::memory_order_seq_cst);
+        if (sleepers.load(std::memory_order_relaxed) != 0) value.notify_all();
+    }
+    void sleep(std::uint32_t old) const {
+        sleepers.fetch_add(1, std::memory_order_relaxed);
+        std::atomic_thread_fence(std::memory_order_seq_cst);
+        if (value.load(std::memory_order_relaxed) == old)
+            value.wait(old, std::memory_order_relaxed);
+        sleepers.fetch_sub(1, std::memory_order_relaxed);
+    }
+};
+
+// Returns once the signal's value differs from `old`: spins for up to kSpinTime, then sleeps.
+std::uint32_t awaitChange(const Signal& signal, std::uint32_t old) {
     const auto until = std::chrono::steady_clock::now() + kSpinTime;
     for (unsigned n = 1;; ++n) {
-        const std::uint32_t now = value.load(std::memory_order_acquire);
+        const std::uint32_t now = signal.value.load(std::memory_order_acquire);
         if (now != old) return now;
         if (n % 64 == 0 && std::chrono::steady_clock::now() > until) break;
     }
     for (;;) {
-        value.wait(old, std::memory_order_acquire);
-        const std::uint32_t now = value.load(std::memory_order_acquire);
+        signal.sleep(old);
+        const std::uint32_t now = signal.value.load(std::memory_order_acquire);
         if (now != old) return now;
     }
 }
 
-// Returns once `value` is at least `target` (it only grows while anyone waits).
-void awaitAtLeast(const std::atomic<std::uint32_t>& value, std::uint32_t target) {
-    for (std::uint32_t now = value.load(std::memory_order_acquire); now < target;)
-        now = awaitChange(value, now);
+// Returns once the signal's value is at least `target` (it only grows while anyone waits).
+void awaitAtLeast(const Signal& signal, std::uint32_t target) {
+    for (std::uint32_t now = signal.value.load(std::memory_order_acquire); now < target;)
+        now = awaitChange(signal, now);
 }
 
 // Set while a thread runs a piece, so that a parallel loop inside a body runs inline rather
@@ -152,8 +176,8 @@ public:
 
     ~ThreadPool() {
         stop_.store(true, std::memory_order_release);
-        word_.fetch_add(1u << 9, std::memory_order_release);
-        word_.notify_all();
+        word_.value.fetch_add(1u << 9, std::memory_order_release);
+        word_.wake();
         for (auto& worker : workers_) worker->thread.join();
     }
 
@@ -172,20 +196,21 @@ public:
             if (s == 0 && front < back) first = front++;
             slot.range.store(pack({0, front, back}), std::memory_order_relaxed);
         }
-        finished_.store(0, std::memory_order_relaxed);
+        finished_.value.store(0, std::memory_order_relaxed);
         job_ = &job;
         sequence_ = (sequence_ + 1) & kSequenceMask;
         const std::uint32_t open = (sequence_ << 9) | kOpen | std::uint32_t(slots - 1);
-        word_.store(open, std::memory_order_release);
-        word_.notify_all();
+        word_.value.store(open, std::memory_order_release);
+        word_.wake();
 
         Failure failure;
         work(job, 0, slots, failure, first);
 
-        word_.store(open & ~kOpen, std::memory_order_seq_cst);
+        word_.value.store(open & ~kOpen, std::memory_order_seq_cst);
         for (int s = 1; s < slots; ++s) {
             Slot& slot = *slots_[std::size_t(s)];
-            for (std::uint32_t busy = slot.busy.load(std::memory_order_seq_cst); busy == open;)
+            for (std::uint32_t busy = slot.busy.value.load(std::memory_order_seq_cst);
+                 busy == open;)
                 busy = awaitChange(slot.busy, busy);
             failure.keep(slot.failure);
             slot.failure = {};
@@ -198,7 +223,7 @@ private:
     // What a thread of a job shares with the others, on a line of its own.
     struct alignas(64) Slot {
         std::atomic<std::uint64_t> range{0};  // its unclaimed pieces
-        std::atomic<std::uint32_t> busy{0};   // a worker's: the job word it joined, or 0
+        Signal busy;                          // a worker's: the job word it joined, or 0
         Failure failure;                      // a worker's: written while busy
     };
     struct Worker {
@@ -211,7 +236,7 @@ private:
         worker->slot = int(workers_.size()) + 1;
         slots_.push_back(std::make_unique<Slot>());
         // A new worker has seen every job so far.
-        const std::uint32_t seen = word_.load(std::memory_order_relaxed);
+        const std::uint32_t seen = word_.value.load(std::memory_order_relaxed);
         worker->thread = std::thread([this, slot = worker->slot, seen] { workerLoop(slot, seen); });
         workers_.push_back(std::move(worker));
     }
@@ -224,12 +249,12 @@ private:
             if (stop_.load(std::memory_order_acquire)) return;
             const int slots = int(word & kHelperMask) + 1;
             if (!(word & kOpen) || me >= slots) continue;
-            slot.busy.store(word, std::memory_order_seq_cst);
-            if (word_.load(std::memory_order_seq_cst) == word)
+            slot.busy.value.store(word, std::memory_order_seq_cst);
+            if (word_.value.load(std::memory_order_seq_cst) == word)
                 work(*job_, me, slots, slot.failure, kNone);
             // Release: the pieces' writes and the failure happen before the caller sees it out.
-            slot.busy.store(0, std::memory_order_release);
-            slot.busy.notify_one();
+            slot.busy.value.store(0, std::memory_order_release);
+            slot.busy.wake();
         }
     }
 
@@ -250,8 +275,8 @@ private:
             before += std::uint32_t(job.pieces[p]);
             // Release: the pieces' writes happen before anyone counts them finished.
             if (finished > 0 &&
-                finished_.fetch_add(finished, std::memory_order_acq_rel) + finished == before)
-                finished_.notify_all();
+                finished_.value.fetch_add(finished, std::memory_order_acq_rel) + finished == before)
+                finished_.wake();
         }
     }
 
@@ -294,11 +319,11 @@ private:
     std::vector<std::unique_ptr<Slot>> slots_;  // slot 0 is the caller's
     std::uint32_t sequence_ = 0;
     // One line for what starts a job: its word and its description.
-    alignas(64) std::atomic<std::uint32_t> word_{0};
+    alignas(64) Signal word_;
     std::atomic<bool> stop_{false};
     const Job* job_ = nullptr;
     // Pieces of the job finished, as counted at the ends of phases.
-    alignas(64) std::atomic<std::uint32_t> finished_{0};
+    alignas(64) Signal finished_;
 };
 
 ThreadPool& pool() {

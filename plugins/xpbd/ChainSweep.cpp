@@ -105,7 +105,7 @@ void ChainSweep::solveFirst(const SpringChains& chains, std::size_t group, std::
     const std::size_t rows = whole    ? batch.length
                              : second ? batch.length - batch.split
                                       : batch.split;
-    const ChainConstants at = offset(constants, batch.slot + first * L);
+    const ChainConstants at = offset(constants, batch.entry(first));
     // The multipliers start each substep at zero, cleared by the thread that uses them.
     if (firstIteration) std::fill_n(at.lambda, rows * L, Real(0));
     ChainSolver& solver = threadSolver();
@@ -119,7 +119,7 @@ void ChainSweep::solveFirst(const SpringChains& chains, std::size_t group, std::
                               reductionAt(batch.slot));
     } else {
         solver.eliminateSecond(at.compliance, at.damping, at.rest, at.lambda, h,
-                               reductionAt(batch.slot + batch.split * L));
+                               reductionAt(batch.entry(batch.split)));
     }
 }
 
@@ -131,7 +131,7 @@ void ChainSweep::solveSecond(const SpringChains& chains, std::size_t group, std:
     const std::int32_t* p = &chains.particles()[batch.particle];
     const std::size_t meeting = batch.split;
     ChainSolver& solver = threadSolver();
-    const ChainSolver::Reduction after = reductionAt(batch.slot + meeting * L);
+    const ChainSolver::Reduction after = reductionAt(batch.entry(meeting));
     if (!second) {
         solver.begin(meeting);
         gather<false>(solver, p, 0, meeting, state);
@@ -141,8 +141,8 @@ void ChainSweep::solveSecond(const SpringChains& chains, std::size_t group, std:
         const std::size_t rows = batch.length - meeting;
         solver.begin(rows);
         gather<false>(solver, p, meeting, rows, state);
-        solver.substituteSecond(reductionAt(batch.slot + (meeting - 1) * L), after,
-                                constants.lambda + batch.slot + meeting * L);
+        solver.substituteSecond(reductionAt(batch.entry(meeting - 1)), after,
+                                constants.lambda + batch.entry(meeting));
         // Its row 0 is the meeting particle, which the first half moves.
         scatter(solver, p, meeting, 1, rows, state);
     }

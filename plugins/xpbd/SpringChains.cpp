@@ -18,6 +18,9 @@ struct Chain {
     std::deque<std::size_t> springs;
 };
 
+// Spring entries per cache line of floats: where each region's part of a group's entries starts.
+constexpr std::size_t kLineEntries = 16;
+
 // A cloth of fewer particles is one region: its sweep is too short for two threads to gain.
 constexpr std::size_t kSmallestSplitCloth = 2048;
 
@@ -193,29 +196,49 @@ void SpringChains::build(const Cloth& cloth) {
     const SpringArrays& springs = cloth.springs;
     const std::size_t boundary = boundaryOf(cloth.particleCount());
     boundary_ = boundary;
+    std::vector<std::vector<Placed>> lanesOf;  // each batch's chains, lane by lane
     // Batches of kLanes chains from `placed`, in order; a split batch's lanes are padded at
     // the front so that their splits fall on one row.
     const auto addBatches = [&](const std::vector<Placed>& placed) {
         for (std::size_t first = 0; first < placed.size(); first += kLanes) {
             const std::size_t lanes = std::min(kLanes, placed.size() - first);
-            Batch batch{0, particles_.size(), springs_.size(), placed[first].split};
+            Batch batch{0, particles_.size(), placed[first].split};
             for (std::size_t l = 0; l < lanes; ++l) {
                 const Placed& chain = placed[first + l];
                 batch.length =
                     std::max(batch.length, batch.split - chain.split + chain.springCount());
             }
             particles_.resize(particles_.size() + (batch.length + 1) * kLanes, kNone);
-            springs_.resize(springs_.size() + batch.length * kLanes, kNone);
             for (std::size_t l = 0; l < lanes; ++l) {
                 const Placed& chain = placed[first + l];
                 const std::size_t offset = batch.split - chain.split;
                 for (std::size_t q = 0; q <= chain.springCount(); ++q)
                     particles_[batch.particle + (offset + q) * kLanes + l] = chain.particle(q);
-                for (std::size_t q = 0; q < chain.springCount(); ++q)
-                    springs_[batch.slot + (offset + q) * kLanes + l] =
-                        std::int32_t(chain.spring(q));
             }
             batches_.push_back(batch);
+            lanesOf.emplace_back(placed.begin() + std::ptrdiff_t(first),
+                                 placed.begin() + std::ptrdiff_t(first + lanes));
+        }
+    };
+    // The spring entries of batches [from, to): their first halves' rows, or their second
+    // halves' (a whole batch is all second half), from a cache line on.
+    const auto addRows = [&](std::size_t from, std::size_t to, bool firstHalves) {
+        springs_.resize((springs_.size() + kLineEntries - 1) / kLineEntries * kLineEntries, kNone);
+        for (std::size_t b = from; b < to; ++b) {
+            Batch& batch = batches_[b];
+            const std::size_t rows = firstHalves ? batch.split : batch.length - batch.split;
+            (firstHalves ? batch.slot : batch.secondSlot) = springs_.size();
+            springs_.resize(springs_.size() + rows * kLanes, kNone);
+            for (std::size_t l = 0; l < lanesOf[b].size(); ++l) {
+                const Placed& chain = lanesOf[b][l];
+                const std::size_t offset = batch.split - chain.split;
+                for (std::size_t q = 0; q < chain.springCount(); ++q) {
+                    const std::size_t row = offset + q;
+                    if ((row < batch.split) == firstHalves)
+                        springs_[batch.entry(row) + l] = std::int32_t(chain.spring(q));
+                }
+            }
+            if (!firstHalves && batch.split == 0) batch.slot = batch.secondSlot;
         }
     };
     for (SpringKind kind : {SpringKind::Bend, SpringKind::Shear, SpringKind::Structural}) {
@@ -245,12 +268,16 @@ void SpringChains::build(const Cloth& cloth) {
                 if (a.split != b.split) return a.split > b.split;
                 return a.springCount() > b.springCount();
             });
+            const std::size_t begin = batches_.size();
             addBatches(whole[0]);
             splitBegin_.push_back(batches_.size());
             addBatches(split);
             splitEnd_.push_back(batches_.size());
             addBatches(whole[1]);
             groupBegin_.push_back(batches_.size());
+            addRows(begin, splitBegin_.back(), false);
+            addRows(splitBegin_.back(), splitEnd_.back(), true);
+            addRows(splitBegin_.back(), batches_.size(), false);
         }
     }
 }

@@ -58,17 +58,27 @@ public:
     struct Batch {
         std::size_t length;    // rows: springs of its longest lane
         std::size_t particle;  // its first entry in particles()
-        std::size_t slot;      // its first entry in springs()
         // For a split batch, the row of the particle where the halves meet, the same in every
         // lane (lanes are padded at the front to align it): rows 0 .. split - 1 are the first
         // half, split .. length - 1 the second. 0 for a batch solved whole.
         std::size_t split = 0;
+        // The entries in springs() of rows 0 .. split - 1 from `slot` on, of the others from
+        // `secondSlot` on: the halves' rows lie apart (see springs()).
+        std::size_t slot = 0, secondSlot = 0;
+
+        std::size_t entry(std::size_t row) const {
+            return row < split ? slot + row * kLanes : secondSlot + (row - split) * kLanes;
+        }
     };
     const Batch& batch(std::size_t b) const { return batches_[b]; }
     // Particle k of lane l of batch b is particles()[batch(b).particle + k * kLanes + l],
     // k = 0 .. length; spring k of the lane, between its particles k and k + 1, is
-    // springs()[batch(b).slot + k * kLanes + l], k = 0 .. length - 1. Lanes of shorter chains
-    // are padded with kNone (at the end, and for split batches at the front too).
+    // springs()[batch(b).entry(k) + l], k = 0 .. length - 1. Lanes of shorter chains are
+    // padded with kNone (at the end, and for split batches at the front too). The spring
+    // entries of a group lie region by region, each part starting on a cache line: whole
+    // batches of region 0, first halves, second halves, whole batches of region 1, so that
+    // two threads solving a region each write no cache line of the other's (multipliers,
+    // the halves' shared values).
     const std::vector<std::int32_t>& particles() const { return particles_; }
     const std::vector<std::int32_t>& springs() const { return springs_; }
 
