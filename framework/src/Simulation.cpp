@@ -21,9 +21,6 @@ double Simulation::timeStep() const {
 
 namespace {
 
-// Particles per chunk when copying the start positions: some 100 kB.
-constexpr std::size_t kStartCopyChunk = 8192;
-
 // A ParameterError that left `component`'s attach() without naming a component is that
 // component's: the plugin author need not write its name. A plugin written before the error
 // had fields starts its message with `NAME.PARAM: ` or `NAME: ` instead; that prefix becomes
@@ -183,13 +180,19 @@ void Simulation::checkFinite(const char* /*phase: what ran, now named from `last
 }
 
 void Simulation::copyStartPositions() {
-    // On the step's threads: copying a large cloth takes as long as one of its parallel loops.
+    // On the step's threads, each the particles it works on through the step: a serial copy
+    // would read every thread's positions into one core's cache, and each thread would then
+    // have to take its lines back from there before writing them.
     const std::size_t n = cloth_.particleCount();
     substepStart_.resize(n);
-    parallelChunks(threads_, n, kStartCopyChunk, [&](std::size_t begin, std::size_t end) {
-        std::copy(cloth_.x.begin() + std::ptrdiff_t(begin), cloth_.x.begin() + std::ptrdiff_t(end),
-                  substepStart_.begin() + std::ptrdiff_t(begin));
-    });
+    parallelFor(
+        threads_, n,
+        [&](std::size_t begin, std::size_t end) {
+            std::copy(cloth_.x.begin() + std::ptrdiff_t(begin),
+                      cloth_.x.begin() + std::ptrdiff_t(end),
+                      substepStart_.begin() + std::ptrdiff_t(begin));
+        },
+        kParticleLoopGrain);
 }
 
 void Simulation::step() {

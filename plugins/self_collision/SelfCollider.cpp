@@ -3,6 +3,7 @@
 #include <weft/Parallel.h>
 
 #include <algorithm>
+#include <atomic>
 #include <limits>
 #include <string>
 
@@ -72,9 +73,27 @@ void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
         meanEdge_ = topology_.edges().empty() ? 0 : total / double(topology_.edges().size());
     }
     if (topology_.triangles().empty()) return;
-    // A non-finite position has no place in a spatial grid; the Simulation reports it.
-    for (Index p : topology_.vertices())
-        if (!cloth.x[p].allFinite()) return;
+    // The positions as the call found them, copied on the step's threads, each the particles it
+    // works on through the step (a serial pass would read every thread's positions into one
+    // core's cache, and each thread would have to take its lines back before writing them).
+    // A non-finite position of a vertex has no place in a spatial grid; the Simulation reports
+    // it. Particles outside the mesh do not count, which only the rare failing case looks at.
+    entry_.resize(n);
+    std::atomic<bool> finite{true};
+    parallelFor(
+        context.threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            bool all = true;
+            for (std::size_t p = begin; p < end; ++p) {
+                entry_[p] = cloth.x[p];
+                all = all && entry_[p].allFinite();
+            }
+            if (!all) finite.store(false, std::memory_order_relaxed);
+        },
+        kParticleLoopGrain);
+    if (!finite.load())
+        for (Index p : topology_.vertices())
+            if (!cloth.x[p].allFinite()) return;
 
     const bool paths = context.startPositions.size() == n;
     std::span<const Vec3> start = context.startPositions;
@@ -83,10 +102,9 @@ void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
         for (std::size_t p = 0; p < n; ++p) assumedStart_[p] = cloth.x[p] - context.dt * cloth.v[p];
         start = assumedStart_;
     }
-    entry_ = cloth.x;
     startMeasured_ = builtThisCall_ = false;
     // Sized before `in` looks at them.
-    startDeviation_.assign(n, Real(0));
+    startDeviation_.resize(n);
     endDeviation_.resize(n);
     deviation_.resize(n);
     const bool rebuilt = coverPaths(context, start, paths, cloth);
@@ -97,8 +115,13 @@ void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
 
     if (!(context.dt > 0)) return;
     const Real invDt = Real(1) / context.dt;
-    for (std::size_t p = 0; p < n; ++p)
-        if (cloth.x[p] != entry_[p]) cloth.v[p] += (cloth.x[p] - entry_[p]) * invDt;
+    parallelFor(
+        context.threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p)
+                if (cloth.x[p] != entry_[p]) cloth.v[p] += (cloth.x[p] - entry_[p]) * invDt;
+        },
+        kParticleLoopGrain);
 }
 
 bool SelfCollider::coverPaths(const StepContext& context, std::span<const Vec3> start, bool paths,
@@ -129,8 +152,15 @@ bool SelfCollider::coverPaths(const StepContext& context, std::span<const Vec3> 
         }
         candidates_.measureDeviations(topology_, cloth.x, endDeviation_, context.threads);
     }
-    for (std::size_t p = 0; p < n; ++p)
-        deviation_[p] = std::max(startDeviation_[p], endDeviation_[p]);
+    // Without paths only the end counts (the start deviations are not measured then).
+    parallelFor(
+        context.threads, n,
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p)
+                deviation_[p] =
+                    paths ? std::max(startDeviation_[p], endDeviation_[p]) : endDeviation_[p];
+        },
+        kParticleLoopGrain);
     return rebuilt;
 }
 

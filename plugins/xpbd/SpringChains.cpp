@@ -1,5 +1,7 @@
 #include "SpringChains.h"
 
+#include <weft/Parallel.h>
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -24,10 +26,12 @@ constexpr std::size_t kLineEntries = 16;
 // A cloth of fewer particles is one region: its sweep is too short for two threads to gain.
 constexpr std::size_t kSmallestSplitCloth = 2048;
 
-// The first particle of region 1: half the particles, on a multiple of 16 so that the two
-// regions share no cache line of the particles' arrays (16 positions are three lines).
+// The first particle of region 1: where the framework's loops over particles split the cloth
+// for two threads (parallelFor with kParticleLoopGrain), so that through a step each thread
+// writes the same particles, whatever loop it runs. Half the cloth when the count is a
+// multiple of 2048, a whole number of blocks of 1024 in each region in any case.
 std::size_t boundaryOf(std::size_t n) {
-    return n < kSmallestSplitCloth ? n : (n / 2) & ~std::size_t(15);
+    return n < kSmallestSplitCloth ? n : partRange(n, kParticleLoopGrain, 2, 0).second;
 }
 
 // A chain as it goes into a batch: which way round, and where it is split.

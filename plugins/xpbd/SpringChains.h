@@ -15,8 +15,9 @@
 // kLanes chains of one group, longest first, so that their systems are solved together,
 // lane by lane: the solver's long chains of dependent divisions then overlap.
 //
-// The particles are cut into two regions, the lower and the upper half of their indices (on
-// a grid, the top and bottom halves of the rows), by a rule of the particle count alone. A
+// The particles are cut into two regions, the lower and the upper part of their indices (on
+// a grid, the top and bottom halves of the rows), by a rule of the particle count alone:
+// where the framework's loops over particles split them for two threads. A
 // chain that goes from one region to the other once is oriented to start in region 0 and is
 // split where it leaves it: its two halves are eliminated from their outer ends towards the
 // particle where they meet (ChainSolver.h), so that each half reads and writes the particles

@@ -9,6 +9,7 @@
 #include "SpringChains.h"
 
 #include <weft/ClothBuilder.h>
+#include <weft/Parallel.h>
 
 #include <QtTest>
 #include <algorithm>
@@ -74,7 +75,6 @@ struct Batch {
     }
 };
 
-std::size_t regionBoundary(std::size_t n) { return (n / 2) & ~std::size_t(15); }
 
 }  // namespace
 
@@ -171,7 +171,8 @@ private slots:
         SpringChains chains;
         chains.build(cloth);
         const std::size_t boundary = chains.regionBoundary();
-        QCOMPARE(boundary, regionBoundary(cloth.particleCount()));
+        // Where the framework's loops over particles split them for two threads.
+        QCOMPARE(boundary, partRange(cloth.particleCount(), kParticleLoopGrain, 2, 0).second);
         std::vector<int> uses(cloth.springs.size(), 0);
         for (std::int32_t s : chains.springs())
             if (s != SpringChains::kNone) ++uses[std::size_t(s)];
