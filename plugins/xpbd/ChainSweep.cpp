@@ -70,6 +70,20 @@ void ChainSweep::prepare(const SpringChains& chains) {
     for (std::vector<Real>& a : direction_) a.resize(entries);
     coefficient_.resize(entries);
     rhs_.resize(entries);
+    before_.resize(chains.batchCount());
+    after_.resize(chains.batchCount());
+}
+
+ChainSolver::Reduction ChainSweep::reductionOf(MeetingRow& row) {
+    return {{row.direction[0], row.direction[1], row.direction[2]}, row.coefficient, row.rhs};
+}
+
+void ChainSweep::keep(std::size_t entry, MeetingRow& row) const {
+    for (std::size_t l = 0; l < L; ++l) {
+        for (int a = 0; a < 3; ++a) row.direction[a][l] = direction_[a][entry + l];
+        row.coefficient[l] = coefficient_[entry + l];
+        row.rhs[l] = rhs_[entry + l];
+    }
 }
 
 ChainSolver::Reduction ChainSweep::reductionAt(std::size_t slot) {
@@ -117,9 +131,11 @@ void ChainSweep::solveFirst(const SpringChains& chains, std::size_t group, std::
     } else if (!second) {
         solver.eliminateFirst(at.compliance, at.damping, at.rest, at.lambda, h,
                               reductionAt(batch.slot));
+        keep(batch.entry(batch.split - 1), before_[b]);
     } else {
         solver.eliminateSecond(at.compliance, at.damping, at.rest, at.lambda, h,
                                reductionAt(batch.entry(batch.split)));
+        keep(batch.entry(batch.split), after_[b]);
     }
 }
 
@@ -127,21 +143,24 @@ void ChainSweep::solveSecond(const SpringChains& chains, std::size_t group, std:
                              const ChainConstants& constants, const ChainState& state) {
     const std::size_t split = chains.splitEnd(group) - chains.splitBegin(group);
     const bool second = piece >= split;
-    const SpringChains::Batch& batch = chains.batch(chains.splitBegin(group) + piece % split);
+    const std::size_t b = chains.splitBegin(group) + piece % split;
+    const SpringChains::Batch& batch = chains.batch(b);
     const std::int32_t* p = &chains.particles()[batch.particle];
     const std::size_t meeting = batch.split;
     ChainSolver& solver = threadSolver();
-    const ChainSolver::Reduction after = reductionAt(batch.entry(meeting));
+    // Each half reads the other's row beside the meeting particle from its record, and its
+    // own rows where it wrote them: both meet on the same values.
     if (!second) {
         solver.begin(meeting);
         gather<false>(solver, p, 0, meeting, state);
-        solver.substituteFirst(reductionAt(batch.slot), after, constants.lambda + batch.slot);
+        solver.substituteFirst(reductionAt(batch.slot), reductionOf(after_[b]),
+                               constants.lambda + batch.slot);
         scatter(solver, p, 0, 0, meeting, state);
     } else {
         const std::size_t rows = batch.length - meeting;
         solver.begin(rows);
         gather<false>(solver, p, meeting, rows, state);
-        solver.substituteSecond(reductionAt(batch.entry(meeting - 1)), after,
+        solver.substituteSecond(reductionOf(before_[b]), reductionAt(batch.entry(meeting)),
                                 constants.lambda + batch.entry(meeting));
         // Its row 0 is the meeting particle, which the first half moves.
         scatter(solver, p, meeting, 1, rows, state);

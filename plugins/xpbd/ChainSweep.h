@@ -11,7 +11,11 @@
 //
 // Every piece writes only its own chains' particles and multipliers, and the halves' shared
 // values only into the batch's own Reduction, so that the pieces of a phase may run on any
-// threads in any order with the same result.
+// threads in any order with the same result. The two rows beside the meeting particle, which
+// each half reads of the other's, are copied besides into a record per batch and half, the
+// records of consecutive batches side by side: a half reads one record of the other's, from
+// a run of them that the other thread wrote in order, rather than a line of each of five
+// arrays.
 
 #include "ChainSolver.h"
 #include "SpringChains.h"
@@ -55,10 +59,22 @@ public:
                      const ChainConstants& constants, const ChainState& state);
 
 private:
+    // A half's row beside the meeting particle, its Reduction's values at that row.
+    struct MeetingRow {
+        alignas(16) Real direction[3][SpringChains::kLanes];
+        Real coefficient[SpringChains::kLanes];
+        Real rhs[SpringChains::kLanes];
+    };
+
     // The Reduction of a batch's spring entries from `slot` on.
     ChainSolver::Reduction reductionAt(std::size_t slot);
+    static ChainSolver::Reduction reductionOf(MeetingRow& row);
+    // Copies row `entry` of the Reductions into `row`.
+    void keep(std::size_t entry, MeetingRow& row) const;
 
     std::vector<Real> direction_[3], coefficient_, rhs_;
+    // Per batch: the first half's last row, the second half's first.
+    std::vector<MeetingRow> before_, after_;
 };
 
 }  // namespace weft::xpbd
