@@ -23,8 +23,9 @@ struct Chain {
 // Spring entries per cache line of floats: where each region's part of a group's entries starts.
 constexpr std::size_t kLineEntries = 16;
 
-// A cloth of fewer particles is one region: its sweep is too short for two threads to gain.
-constexpr std::size_t kSmallestSplitCloth = 2048;
+// A cloth of fewer particles is one region: splitting costs one thread about a tenth of the
+// sweep, which two threads do not win back on so short a sweep (the pile scene, drape-64).
+constexpr std::size_t kSmallestSplitCloth = 8192;
 
 // The first particle of region 1: where the framework's loops over particles split the cloth
 // for two threads (parallelFor with kParticleLoopGrain), so that through a step each thread

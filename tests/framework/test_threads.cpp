@@ -1,7 +1,8 @@
 // The same scene on 1, 2 and 3 threads gives bit-identical states, for every integrator the
 // standard plugins register: a 64 x 64 drape (4096 particles and 23938 springs, enough for
 // the particle and spring loops to be split in two) stepped 200 times, positions and
-// velocities compared byte for byte.
+// velocities compared byte for byte; and xpbd on a 96 x 96 drape, large enough for its
+// chains to be solved in two halves (plugins/xpbd/SpringChains.h).
 
 #include "TestSupport.h"
 
@@ -23,10 +24,10 @@ constexpr int kSteps = 200;
 // (see scenes/bench/README.md).
 constexpr double kDt = 2.5e-5;
 
-Scene drapeScene(const std::string& integrator) {
+Scene drapeScene(const std::string& integrator, int size = kSize) {
     Scene scene;
     GridSpec grid;
-    grid.rows = grid.cols = kSize;
+    grid.rows = grid.cols = size;
     grid.origin = Vec3d(0, 0, 0);
     grid.plane = GridSpec::Plane::XZ;
     scene.cloth.grid = grid;
@@ -44,7 +45,7 @@ Scene drapeScene(const std::string& integrator) {
     auto pins =
         std::dynamic_pointer_cast<Constraint>(test::plugins().create("pins",
                                                                      ComponentKind::Constraint));
-    pins->params().set("vertices", IntList{0, kSize - 1});
+    pins->params().set("vertices", IntList{0, size - 1});
     scene.constraints.push_back(pins);
     return scene;
 }
@@ -54,6 +55,17 @@ Cloth run(const std::string& integrator, int threads) {
     Simulation simulation(scene);
     simulation.setThreads(threads);
     for (int s = 0; s < kSteps; ++s) simulation.step();
+    return simulation.cloth();
+}
+
+// xpbd at its own step (1/60 s in 10 substeps), stiff springs, 30 steps.
+Cloth runXpbd(int size, int threads) {
+    Scene scene = drapeScene("xpbd", size);
+    scene.cloth.structural = {true, 1e6, 0.5};
+    scene.integrator->params().set("dt", 1.0 / 60.0);
+    Simulation simulation(scene);
+    simulation.setThreads(threads);
+    for (int s = 0; s < 30; ++s) simulation.step();
     return simulation.cloth();
 }
 
@@ -88,6 +100,21 @@ private slots:
         QVERIFY2(moved > 5e-5, qPrintable(QString("largest displacement %1 m").arg(moved)));
         for (int threads : {2, 3}) {
             const Cloth other = run(type, threads);
+            QVERIFY2(sameBytes(one.x, other.x),
+                     qPrintable(QString("positions, %1 threads").arg(threads)));
+            QVERIFY2(sameBytes(one.v, other.v),
+                     qPrintable(QString("velocities, %1 threads").arg(threads)));
+        }
+    }
+
+    void xpbdSplitChainsAreBitIdentical() {
+        const Cloth one = runXpbd(96, 1);
+        double moved = 0;
+        for (std::size_t p = 0; p < one.particleCount(); ++p)
+            moved = std::max(moved, double((one.x[p] - one.restX[p]).norm()));
+        QVERIFY2(moved > 0.1, qPrintable(QString("largest displacement %1 m").arg(moved)));
+        for (int threads : {2, 3}) {
+            const Cloth other = runXpbd(96, threads);
             QVERIFY2(sameBytes(one.x, other.x),
                      qPrintable(QString("positions, %1 threads").arg(threads)));
             QVERIFY2(sameBytes(one.v, other.v),

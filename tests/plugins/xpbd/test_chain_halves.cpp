@@ -1,7 +1,7 @@
 // The chains of xpbd split in two regions (SpringChains.h, ChainSolver.h), compiled into the
 // test: a batch solved in two halves meeting at a particle moves every particle and updates
 // every multiplier as the whole batch's solve does, to rounding, wherever the split falls and
-// with padded lanes; on a 48 x 48 grid every spring is in one chain, once, and each half of a
+// with padded lanes; on a 96 x 96 grid every spring is in one chain, once, and each half of a
 // split batch keeps to the particles of its region (the meeting particle being region 0's),
 // as do whole chains (but for the first particle of one that only starts in region 0).
 
@@ -74,7 +74,6 @@ struct Batch {
         }
     }
 };
-
 
 }  // namespace
 
@@ -161,7 +160,7 @@ private slots:
 
     void splitBatchesKeepToTheirRegions() {
         GridSpec grid;
-        grid.rows = grid.cols = 48;
+        grid.rows = grid.cols = 96;  // 9216 particles: large enough to be split in two regions
         ClothSpec spec;
         spec.grid = grid;
         Cloth cloth = buildGridGeometry(grid);
@@ -206,6 +205,15 @@ private slots:
         }
         // Every column and diagonal crosses between the two halves of the rows.
         QVERIFY(splitBatches > 0);
+        // A cloth of a few thousand particles is one region (its sweep is too short to gain).
+        GridSpec small = grid;
+        small.rows = small.cols = 48;
+        Cloth pile = buildGridGeometry(small);
+        addGridSprings(pile, small, spec);
+        chains.build(pile);
+        QCOMPARE(chains.regionBoundary(), pile.particleCount());
+        for (std::size_t g = 0; g < chains.groupCount(); ++g)
+            QCOMPARE(chains.splitBegin(g), chains.splitEnd(g));
     }
 };
 
