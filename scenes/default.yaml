@@ -19,6 +19,7 @@ forces:
 colliders:
   - {type: plane, point: [0, -10, 0], normal: [0, 1, 0], response: contact, mu: 0.5}
   - {type: sphere, center: [0, -4, 0.2], radius: 1.0, response: contact, mu: 0.3, thickness: 0.01}
+  - {type: self_collision}
 constraints:
   - {type: pins, select: top_corners}
 events:

@@ -19,3 +19,4 @@ forces:
   - {type: air_drag, coefficient: 0.002}
 colliders:
   - {type: plane, point: [0, 0, 0], normal: [0, 1, 0], response: contact, mu: 0.6, thickness: 0.005}
+  - {type: self_collision}

@@ -17,3 +17,4 @@ forces:
 colliders:
   - {type: sphere, center: [0, -0.6, 0], radius: 0.6, response: contact, mu: 0.4, thickness: 0.01}
   - {type: plane, point: [0, -1.2, 0], normal: [0, 1, 0], response: contact, mu: 0.6}
+  - {type: self_collision}

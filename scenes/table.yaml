@@ -18,6 +18,6 @@ forces:
 # The cloth's own layers first, then the solids: the last word on a particle is the table's,
 # so that a push between layers never leaves it inside the table.
 colliders:
-  - {type: self_collision}
   - {type: mesh, name: table, file: meshes/table.obj, mu: 0.5}
   - {type: plane, name: floor, point: [0, 0, 0], normal: [0, 1, 0], mu: 0.6}
+  - {type: self_collision}

@@ -18,3 +18,5 @@ forces:
   - {type: air_drag, coefficient: 0.001}
 constraints:
   - {type: pins, vertices: [0, 24, 48, 72, 96, 120, 144, 168, 192, 216, 240, 264, 288, 312, 336, 360]}
+colliders:
+  - {type: self_collision}

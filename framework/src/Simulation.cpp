@@ -5,6 +5,7 @@
 
 #include "StepGuard.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <new>
@@ -190,6 +191,9 @@ void Simulation::step() {
         if (f->enabled()) forces.push_back(f.get());
     for (const auto& c : scene_.colliders)
         if (c->enabled()) colliders.push_back(c.get());
+    std::stable_partition(colliders.begin(), colliders.end(), [](const Collider* c) {
+        return !c->keepsClothApartFromItself();
+    });
     for (const auto& c : scene_.constraints)
         if (c->enabled()) constraints.push_back(c.get());
 

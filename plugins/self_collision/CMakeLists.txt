@@ -5,5 +5,6 @@ weft_add_plugin(self_collision
   SpatialHash.cpp
   CandidatePairs.cpp
   CollisionPasses.cpp
+  SolidSupport.cpp
   SelfCollider.cpp
   Plugin.cpp)

@@ -5,23 +5,20 @@ namespace weft::self_collision {
 namespace {
 
 // sum_k weight[k]^2 invMass[k]: how far r moves per unit of lambda.
-double generalisedInverseMass(const PairContact& contact, const std::vector<Real>& invMass) {
+double generalisedInverseMass(const PairContact& contact) {
     double sum = 0;
-    for (int k = 0; k < 4; ++k)
-        sum += contact.weight[k] * contact.weight[k] * double(invMass[contact.particle[k]]);
+    for (int k = 0; k < 4; ++k) sum += contact.weight[k] * contact.weight[k] * contact.inverseMass[k];
     return sum;
 }
 
 // Changes r by `delta`, shared among the particles by weight and inverse mass.
-bool moveSeparation(const PairContact& contact, const Vec3d& delta, std::vector<Vec3>& x,
-                    const std::vector<Real>& invMass) {
-    const double inverseMass = generalisedInverseMass(contact, invMass);
+bool moveSeparation(const PairContact& contact, const Vec3d& delta, std::vector<Vec3>& x) {
+    const double inverseMass = generalisedInverseMass(contact);
     if (!(inverseMass > 0)) return false;
     const Vec3d lambda = delta / inverseMass;
     for (int k = 0; k < 4; ++k) {
-        const Index p = contact.particle[k];
-        const double share = contact.weight[k] * double(invMass[p]);
-        if (share != 0) x[p] += (share * lambda).cast<Real>();
+        const double share = contact.weight[k] * contact.inverseMass[k];
+        if (share != 0) x[contact.particle[k]] += (share * lambda).cast<Real>();
     }
     return true;
 }
@@ -34,13 +31,12 @@ double separation(const PairContact& contact, std::span<const Vec3> x) {
     return contact.normal.dot(r);
 }
 
-bool pushApart(const PairContact& contact, double depth, std::vector<Vec3>& x,
-               const std::vector<Real>& invMass) {
-    return moveSeparation(contact, depth * contact.normal, x, invMass);
+bool pushApart(const PairContact& contact, double depth, std::vector<Vec3>& x) {
+    return moveSeparation(contact, depth * contact.normal, x);
 }
 
 void applyFriction(const PairContact& contact, double depth, double mu, std::span<const Vec3> start,
-                   std::vector<Vec3>& x, const std::vector<Real>& invMass) {
+                   std::vector<Vec3>& x) {
     if (!(mu > 0) || !(depth > 0)) return;
     Vec3d motion = Vec3d::Zero();
     for (int k = 0; k < 4; ++k) {
@@ -52,7 +48,7 @@ void applyFriction(const PairContact& contact, double depth, double mu, std::spa
     if (!(length > 0)) return;
     const double limit = mu * depth;
     const Vec3d removed = length <= limit ? slip : Vec3d(slip * (limit / length));
-    moveSeparation(contact, -removed, x, invMass);
+    moveSeparation(contact, -removed, x);
 }
 
 }  // namespace weft::self_collision

@@ -84,6 +84,7 @@ void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
         start = assumedStart_;
     }
     entry_ = cloth.x;
+    support_.begin(context.colliders, cloth.invMass, thickness_);
     startMeasured_ = builtThisCall_ = false;
     // Sized before `in` looks at them.
     startDeviation_.assign(n, Real(0));
@@ -155,8 +156,9 @@ void SelfCollider::keepApart(const PassInput& in, Cloth& cloth) {
     for (const PairRef& ref : found_) {
         if (!proximityContact(in, ref, thickness_, contact, distance)) continue;
         const double depth = thickness_ - distance;
-        if (pushApart(contact, depth, cloth.x, cloth.invMass))
-            applyFriction(contact, depth, mu_, in.start, cloth.x, cloth.invMass);
+        support_.weigh(contact, ref.edges, cloth.x);
+        if (pushApart(contact, depth, cloth.x))
+            applyFriction(contact, depth, mu_, in.start, cloth.x);
     }
 }
 
@@ -179,7 +181,9 @@ void SelfCollider::separateImpact(const PassInput& in, PairRef ref, Cloth& cloth
         const double atTime = (1 - time) * atStart + time * atEnd;
         depth = std::max(depth, std::min((2 * gap - atTime) / time, thickness_));
     }
-    if (depth > 0 && pushApart(contact, depth, cloth.x, cloth.invMass)) markMoved(contact);
+    if (!(depth > 0)) return;
+    support_.weigh(contact, ref.edges, cloth.x);
+    if (pushApart(contact, depth, cloth.x)) markMoved(contact);
 }
 
 bool SelfCollider::revertToStart(const PassInput& in, Cloth& cloth) {
@@ -191,8 +195,22 @@ bool SelfCollider::revertToStart(const PassInput& in, Cloth& cloth) {
             if (cloth.invMass[p] == Real(0) || reverted_[p]) continue;
             cloth.x[p] = in.start[p];
             reverted_[p] = moved_[p] = 1;
+            support_.hold(p);
             any = true;
         }
+    }
+    return any;
+}
+
+bool SelfCollider::putBackFromSolids(const PassInput& in, Cloth& cloth) {
+    if (!support_.anySolid()) return false;
+    bool any = false;
+    for (Index p : topology_.vertices()) {
+        if (reverted_[p] || cloth.x[p] == entry_[p] || !support_.tooDeep(cloth.x[p])) continue;
+        cloth.x[p] = in.start[p];
+        reverted_[p] = moved_[p] = 1;
+        support_.hold(p);
+        any = true;
     }
     return any;
 }
@@ -208,12 +226,17 @@ void SelfCollider::resolveImpacts(const StepContext& context, const PassInput& i
         if (rebuilt) all = true;
         selectNear(in, rebuilt);
         narrow_.findImpacts(in, near_, gap, all ? nullptr : &moved_, found_);
-        if (found_.empty()) return;
         all = false;
         std::fill(moved_.begin(), moved_.end(), 0);
+        if (found_.empty()) {
+            // Free of impacts; what the responses carried into a solid goes back, and the
+            // pairs it touches are tested again.
+            if (!putBackFromSolids(in, cloth)) return;
+            continue;
+        }
         if (pass < kImpulsePasses) {
             for (const PairRef& ref : found_) separateImpact(in, ref, cloth);
-        } else if (!revertToStart(in, cloth)) {
+        } else if (!revertToStart(in, cloth) && !putBackFromSolids(in, cloth)) {
             return;  // what still collides involves only pinned or reverted particles
         }
     }

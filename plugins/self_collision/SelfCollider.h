@@ -24,6 +24,11 @@
 //    zones (Bridson 2002; Harmon et al. 2008) more crudely, but just as surely: no two
 //    triangles that share no vertex ever pass through each other.
 //
+// It runs after the solid colliders (Collider::keepsClothApartFromItself) and respects them
+// (SolidSupport.h): a particle resting on a solid does not move in the responses, and one
+// that they still carried into a solid is put back to its start like those of the
+// fail-safe, where the solids had left it.
+//
 // Without start positions (a caller driving one stage with no Simulation) only the
 // proximity stage runs, with the relative motion taken from the velocities. Every position
 // change adds change / dt to the particle's velocity, so that the integrator's velocities
@@ -36,6 +41,7 @@
 #include "CandidatePairs.h"
 #include "CollisionPasses.h"
 #include "MeshTopology.h"
+#include "SolidSupport.h"
 
 #include <weft/Cloth.h>
 #include <weft/Collider.h>
@@ -54,6 +60,8 @@ public:
     void resolve(const StepContext& context, Cloth& cloth) override;
     // The cloth is no solid: every point is outside.
     Real signedDistance(const Vec3& p) const override;
+    // Runs after the solids, so that it sees where they put the cloth.
+    bool keepsClothApartFromItself() const override { return true; }
 
 private:
     // Rebuilds the candidates unless they cover the paths from `start` to cloth.x, and
@@ -68,6 +76,9 @@ private:
     void resolveImpacts(const StepContext& context, const PassInput& in, Cloth& cloth);
     void separateImpact(const PassInput& in, PairRef ref, Cloth& cloth);
     bool revertToStart(const PassInput& in, Cloth& cloth);
+    // Puts back to their start the particles that the responses carried deeper into a solid
+    // than its thickness allows (SolidSupport.h); returns whether it put any back.
+    bool putBackFromSolids(const PassInput& in, Cloth& cloth);
     void markMoved(const PairContact& contact);
     double skin() const;
 
@@ -77,6 +88,7 @@ private:
     MeshTopology topology_;
     CandidatePairs candidates_;
     NarrowPhase narrow_;
+    SolidSupport support_;
     double meanEdge_ = 0;             // of the rest mesh, for the broad phase's skin
     std::vector<Vec3> entry_;         // cloth.x when the call began
     std::vector<Vec3> assumedStart_;  // x - dt v, without start positions

@@ -188,6 +188,36 @@ private Q_SLOTS:
         QCOMPARE(doc.undoStack().count(), 0);
     }
 
+    // A solid moved in the panel is put at its new place, not swept there through the cloth
+    // (the next substep would otherwise take the jump for the solid's motion and carry the
+    // cloth along its path).
+    void aSolidMovedInThePanelJumpsWithoutSweepingTheCloth() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("jump.yaml");
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("weft: 1\n"
+                   "cloth:\n"
+                   "  grid: {rows: 11, cols: 11, width: 1.0, height: 1.0, origin: [-0.5, 0, -0.5], "
+                   "plane: xz}\n"
+                   "integrator: {type: semi_implicit_euler, dt: 0.001}\n"
+                   "forces: [{type: springs}]\n"
+                   "colliders: [{type: sphere, center: [0, -1, 0], radius: 0.5}]\n");
+        file.close();
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(path, &error), qPrintable(error));
+        SimulationController& controller = doc.controller();
+        controller.stepOnce();
+        Component* sphere = findComponent(doc, "sphere");
+        // From below the cloth to above it: the path crosses the cloth, the new place does not.
+        QVERIFY2(doc.setParameter(*sphere, "center", Vec3d(0, 1, 0), &error), qPrintable(error));
+        controller.stepOnce();
+        controller.locked([&] {
+            for (const Vec3& x : controller.simulation().cloth().x) QVERIFY(std::abs(x.y()) < 1e-6);
+        });
+    }
+
     void componentsAddRemoveMoveEnableWithUndo() {
         EditorDocument doc(test::plugins());
         QString error;

@@ -1,12 +1,12 @@
-// Every scene of scenes/ (not scenes/bench) run for 10^5 steps (a costly one for at least
-// 10^4 and a minute): the state stays finite and
+// Every scene of scenes/ (not scenes/bench) run for 10^5 steps, or for at least 5000 steps
+// and half a minute: the state stays finite and
 // the cloth in one piece, and memory stays flat. At the scenes' step of 1/60 s that is
 // 1667 simulated seconds, far past the few seconds the other tests simulate, so that a slow
 // drift, a per-step allocation that is never given back or a cache that grows with time
 // shows up.
 //
-// WEFT_LONGRUN_STEPS overrides the number of steps: the asan test preset runs 3000, where
-// LeakSanitizer checks for leaks at exit (docs/reliability.md).
+// WEFT_LONGRUN_STEPS overrides the number of steps. The run is the suite's heaviest, so it
+// runs once, in the release build, not under the sanitizers (docs/reliability.md).
 
 #include "TestSupport.h"
 
@@ -51,11 +51,11 @@ constexpr long kWarmUpSteps = 1000;
 constexpr long kHeapSlackBytes = 64 * 1024;
 // Resident set growth allowed: 256 pages of 4 KiB.
 constexpr long kResidentSlackBytes = 1024 * 1024;
-// A scene whose steps are costly (self-collision, a mesh) stops early once it has run this
-// many steps and this long, so that the suite stays bounded: 10^4 steps still put any
-// allocation kept per step far past the heap slack.
-constexpr long kStepsBeforeWallLimit = 10000;
-constexpr qint64 kWallLimitMs = 60000;
+// A scene stops early once it has run this many steps and this long, so that the suite stays
+// bounded: the 4000 steps after the warm-up still put any allocation kept per step (glibc's
+// smallest block is 32 bytes) past the heap slack.
+constexpr long kStepsBeforeWallLimit = 5000;
+constexpr qint64 kWallLimitMs = 30000;
 
 long stepsToRun() {
     if (const char* text = std::getenv("WEFT_LONGRUN_STEPS")) {

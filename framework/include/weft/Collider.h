@@ -16,6 +16,12 @@ public:
 
     // Distance from the solid's surface, negative inside it.
     virtual Real signedDistance(const Vec3& p) const = 0;
+
+    // True for a collider that keeps the cloth apart from itself (self_collision) rather
+    // than out of a solid. Such colliders run after all the others in every substep,
+    // whatever the scene's order, so that the solids have placed the cloth before they
+    // check it, and what they leave stands at the end of the substep.
+    virtual bool keepsClothApartFromItself() const { return false; }
 };
 
 }  // namespace weft

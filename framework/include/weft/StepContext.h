@@ -27,7 +27,8 @@ struct StepContext {
     // stage without a Simulation (a test); a collider then has no path to look along.
     std::span<const Vec3> startPositions;
 
-    // The scene's enabled components, in scene order.
+    // The scene's enabled components, in scene order; the colliders that keep the cloth
+    // apart from itself (Collider::keepsClothApartFromItself) after the others.
     std::span<Force* const> forces;
     std::span<Collider* const> colliders;
     std::span<Constraint* const> constraints;

@@ -42,7 +42,9 @@ public:
     ~SurfaceCollider() override;
 
     // Checks the thickness and the shape (checkShape()), and starts the pose over: the next
-    // substep has no pose before it to move from.
+    // substep has no pose before it to move from. A front end that moves the solid between
+    // steps (the editor's panel) calls it after the edit, so that the solid is put at its
+    // new place rather than swept there through the cloth.
     void attach(Cloth& cloth) final;
     void resolve(const StepContext& context, Cloth& cloth) final;
     // At the end time of the last substep (time 0 before the first), with the placement as

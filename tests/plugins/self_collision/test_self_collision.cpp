@@ -306,10 +306,21 @@ private slots:
     }
 
     // Two 12 x 12 sheets, 0.5 m wide, 2 cm apart and turned 10 degrees from each other, fall
-    // onto the ground: at every step no triangle of one passes through the other, and at the
-    // end every vertex of the upper sheet lies at least about the thickness from every
-    // triangle of the lower one.
+    // onto the ground: at every step no triangle of one passes through the other and no
+    // particle is more than 1 mm inside the ground's thickness (the upper sheet landing on
+    // the lower one must not push it into the ground), and at the end every vertex of the
+    // upper sheet lies at least about the thickness from every triangle of the lower one.
+    // Listed before the ground, the self-collision still runs after it.
+    void stackedSheetsStayApart_data() {
+        QTest::addColumn<bool>("listedFirst");
+        QTest::newRow("self_collision last") << false;
+        QTest::newRow("self_collision first") << true;
+    }
     void stackedSheetsStayApart() {
+        QFETCH(bool, listedFirst);
+        const std::string ground =
+            "  - {type: plane, point: [0, 0, 0], normal: [0, 1, 0], response: contact, mu: 0.6}\n";
+        const std::string self = "  - {type: self_collision}\n";
         QTemporaryDir folder;
         QVERIFY(folder.isValid());
         const int n = 12;
@@ -319,18 +330,20 @@ private slots:
         }
         Scene scene = sceneFrom(std::string("weft: 1\ncloth:\n  mesh: two_sheets.obj\n"
                                             "  mass: 0.2\n") +
-                                    kSprings +
-                                    "colliders:\n"
-                                    "  - {type: plane, point: [0, 0, 0], normal: [0, 1, 0], "
-                                    "response: contact, mu: 0.6}\n"
-                                    "  - {type: self_collision}\n",
+                                    kSprings + "colliders:\n" +
+                                    (listedFirst ? self + ground : ground + self),
                                 folder.filePath("stack.yaml").toStdString());
         Simulation simulation(scene);
         const Cloth& cloth = simulation.cloth();
         QCOMPARE(int(cloth.particleCount()), 2 * n * n);
+        const Real groundThickness = 0.005f;  // the plane's default
         for (int s = 0; s < 60; ++s) {
             simulation.step();
             QCOMPARE(intersectingPairs(cloth), 0);
+            Real lowest = 1;
+            for (const Vec3& x : cloth.x) lowest = std::min(lowest, x.y());
+            QVERIFY2(lowest > groundThickness - 1e-3f,
+                     qPrintable(QString("step %1: a particle at %2 m").arg(s).arg(lowest)));
         }
         const auto lowerOf = [&](Index p) { return p < n * n; };
         double nearest = 1e9;

@@ -1,8 +1,9 @@
-// The collision scenes (pile, table, turning_ball), as a user runs them, on 1 and 2 threads:
-// after every step no two triangles of the cloth that share no vertex intersect (the
-// framework's exact triangle test, independent of the self-collision code), no particle is
-// more than 1 mm inside a solid's surface offset by its thickness, and both thread counts give
-// the same bits. A cloth resting on the table settles to less than 1e-6 J per particle.
+// Every scene of scenes/, as a user runs it, for 3 s past its last event, on 1 and 2 threads:
+// after every step (so in every frame `weft run --export` writes) no two triangles of the
+// cloth that share no vertex intersect (the framework's exact triangle test, independent of
+// the self-collision code), no particle is more than 1 mm inside a solid's surface offset by
+// its thickness (with the contact response), and both thread counts give the same bits. A
+// cloth resting on the table or on the ground settles to less than 1e-6 J per particle.
 //
 // WEFT_COLLISION_SCENE_SECONDS shortens the runs (the AddressSanitizer preset).
 
@@ -15,7 +16,9 @@
 #include <weft/SurfaceCollider.h>
 #include <weft/TriangleIntersections.h>
 
+#include <QDir>
 #include <QtTest>
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -36,7 +39,7 @@ double secondsToRun(double full) {
 // Runs the scene for `seconds` on `threads`, checking every step; returns the final cloth.
 Cloth runChecked(const std::string& name, int threads, double seconds, bool* ok) {
     *ok = false;
-    Scene scene = loadScene(test::scenePath(name + ".yaml"), test::plugins());
+    Scene scene = loadScene(test::scenePath(name), test::plugins());
     Simulation simulation(scene);
     simulation.setThreads(threads);
     std::vector<const SurfaceCollider*> solids;
@@ -53,6 +56,10 @@ Cloth runChecked(const std::string& name, int threads, double seconds, bool* ok)
             return cloth;
         }
         for (const SurfaceCollider* solid : solids) {
+            // The report's rule (`stop`) keeps the position at which a particle crossed the
+            // plane (DESIGN: "a particle with y <= -10 gets velocity 0"); it stays available
+            // under its name, and only the contact response promises a depth.
+            if (solid->response().kind == ContactResponse::Kind::Stop) continue;
             const Real floor = Real(solid->response().thickness) - Real(1e-3);
             for (std::size_t p = 0; p < cloth.particleCount(); ++p)
                 if (solid->signedDistance(cloth.x[p]) < floor) {
@@ -67,23 +74,35 @@ Cloth runChecked(const std::string& name, int threads, double seconds, bool* ok)
     return simulation.cloth();
 }
 
+// Three seconds past the scene's last event (the pins let go, a pin dragged away), so that
+// what the event starts is seen through.
+double scenarioSeconds(const std::string& name) {
+    const Scene scene = loadScene(test::scenePath(name), test::plugins());
+    double last = 0;
+    for (const SceneEvent& event : scene.events) last = std::max(last, event.at);
+    return last + 3.0;
+}
+
 bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
 }  // namespace
 
-class TestCollisionScenes : public QObject {
+class TestContactInvariants : public QObject {
     Q_OBJECT
 
 private slots:
     void neverIntersectsNorEntersASolid_data() {
         QTest::addColumn<QString>("scene");
-        for (const char* name : {"pile", "table", "turning_ball"}) QTest::newRow(name) << name;
+        const QDir dir(QString::fromStdString(test::scenePath("")));
+        const QStringList files = dir.entryList({"*.yaml"}, QDir::Files, QDir::Name);
+        QVERIFY(files.contains("pile.yaml"));
+        for (const QString& name : files) QTest::newRow(qPrintable(name)) << name;
     }
     void neverIntersectsNorEntersASolid() {
         QFETCH(QString, scene);
-        const double seconds = secondsToRun(3.0);
+        const double seconds = secondsToRun(scenarioSeconds(scene.toStdString()));
         bool one = false, two = false;
         const Cloth single = runChecked(scene.toStdString(), 1, seconds, &one);
         QVERIFY(one);
@@ -93,10 +112,16 @@ private slots:
         QVERIFY(sameBits(single.v, dual.v));
     }
 
-    // Friction holds the tablecloth still on the top: no jitter left once it has settled.
-    void theTableclothComesToRest() {
+    // Friction holds the cloth still: no jitter left once it has settled.
+    void aClothOnASolidComesToRest_data() {
+        QTest::addColumn<QString>("scene");
+        QTest::newRow("table") << "table.yaml";
+        QTest::newRow("ground") << "ground.yaml";
+    }
+    void aClothOnASolidComesToRest() {
+        QFETCH(QString, scene);
         bool ok = false;
-        const Cloth cloth = runChecked("table", 2, secondsToRun(6.0), &ok);
+        const Cloth cloth = runChecked(scene.toStdString(), 2, secondsToRun(6.0), &ok);
         QVERIFY(ok);
         const double perParticle = measure(cloth).kineticEnergy / double(cloth.particleCount());
         qInfo("kinetic energy %.3g J per particle", perParticle);
@@ -104,5 +129,5 @@ private slots:
     }
 };
 
-QTEST_GUILESS_MAIN(TestCollisionScenes)
-#include "test_collision_scenes.moc"
+QTEST_GUILESS_MAIN(TestContactInvariants)
+#include "test_contact_invariants.moc"
