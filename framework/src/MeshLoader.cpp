@@ -53,7 +53,8 @@ PositionKey keyOf(const Vec3& p) {
 
 class Welder {
 public:
-    Welder(Cloth& cloth, const std::filesystem::path& file) : cloth_(cloth), file_(file) {}
+    Welder(Cloth& cloth, const std::filesystem::path& file, RepeatedTriangles repeats)
+        : cloth_(cloth), file_(file), repeats_(repeats) {}
 
     void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform) {
         const aiVector3D* uvs = mesh.HasTextureCoords(0) ? mesh.mTextureCoords[0] : nullptr;
@@ -88,10 +89,16 @@ public:
             const std::array<PositionKey, 3> keys{keyOf(p[0]), keyOf(p[1]), keyOf(p[2])};
             std::array<Index, 3> corner;
             for (int k = 0; k < 3; ++k) corner[k] = particleFor(keys[k], p[k], t[k]);
-            // The same three corners again (either orientation) would double the area's mass.
-            std::array<Index, 3> sorted = corner;
-            std::sort(sorted.begin(), sorted.end());
-            if (!seen_.insert(sorted).second) {
+            // The same three corners again (either orientation) would double a cloth's mass;
+            // a solid keeps them wound the other way round (the face two parts share).
+            std::array<Index, 3> key = corner;
+            if (repeats_ == RepeatedTriangles::Drop) {
+                std::sort(key.begin(), key.end());
+            } else {
+                // The same cycle, from its smallest corner: only the winding tells them apart.
+                std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+            }
+            if (!seen_.insert(key).second) {
                 if (repeated++ == 0) firstRepeated = p;
                 continue;
             }
@@ -136,6 +143,7 @@ private:
 
     Cloth& cloth_;
     const std::filesystem::path& file_;
+    RepeatedTriangles repeats_;
     std::unordered_map<PositionKey, Index, PositionKeyHash> index_;
     std::unordered_set<std::array<Index, 3>, TriangleHash> seen_;
 };
@@ -228,6 +236,11 @@ Cloth loadMeshGeometry(const std::filesystem::path& file) {
 }
 
 Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
+    return loadMeshGeometry(file, notes, RepeatedTriangles::Drop);
+}
+
+Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
+                       RepeatedTriangles repeats) {
     const std::string name = file.string();
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error))
@@ -255,7 +268,7 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
                          "mesh file '" + name + "' is incomplete (assimp could not read it all)");
 
     Cloth cloth;
-    Welder welder(cloth, file);
+    Welder welder(cloth, file, repeats);
     std::vector<bool> used(scene->mNumMeshes, false);
     if (scene->mRootNode) addNode(welder, *scene, *scene->mRootNode, aiMatrix4x4(), used);
     // A mesh that no node places still belongs to the file.
@@ -282,8 +295,11 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes) {
                              cornersText(welder.firstFlat) + ")");
         if (welder.repeated > 0)
             notes->push_back(prefix + "dropped " + plural(welder.repeated, "triangle") +
-                             " that repeat the corners of an earlier one (the first has corners " +
-                             cornersText(welder.firstRepeated) + ")");
+                             " that repeat the corners of an earlier one" +
+                             std::string(repeats == RepeatedTriangles::Drop
+                                             ? ""
+                                             : ", wound the same way round") +
+                             " (the first has corners " + cornersText(welder.firstRepeated) + ")");
         if (const std::size_t edges = nonManifoldEdges(cloth))
             notes->push_back(prefix + plural(edges, "edge") +
                              " shared by more than two triangles (non-manifold): each keeps its "

@@ -55,6 +55,13 @@ Cloth buildGridGeometry(const GridSpec& grid);
 // triangle left is refused.
 Cloth loadMeshGeometry(const std::filesystem::path& file);
 Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes);
+// What a repeated triangle (the corners of an earlier one) is. For a cloth, the same area
+// again: dropped, either way round. For a solid, the same face again when wound the same way
+// round (dropped), but the face two touching parts share when wound the other way: kept, so
+// that both parts stay closed.
+enum class RepeatedTriangles { Drop, KeepReversed };
+Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
+                       RepeatedTriangles repeats);
 // Springs of the enabled classes: for a grid from its rows and columns, for a mesh from its
 // triangles. Rest lengths from the current positions.
 void addGridSprings(Cloth& cloth, const GridSpec& grid, const ClothSpec& spec);
