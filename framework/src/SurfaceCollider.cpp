@@ -1,3 +1,5 @@
+#include "FeatureContact.h"
+
 #include <weft/Cloth.h>
 #include <weft/Parallel.h>
 #include <weft/SurfaceCollider.h>
@@ -26,7 +28,8 @@ constexpr double kSameTime = 1e-9;
 
 }  // namespace
 
-SurfaceCollider::SurfaceCollider(const std::string& stopHelp) {
+SurfaceCollider::SurfaceCollider(const std::string& stopHelp)
+    : features_(std::make_unique<FeatureContact>()) {
     response_.declare(params(), stopHelp);
     motion_.declare(params());
 }
@@ -68,7 +71,7 @@ void SurfaceCollider::resolve(const StepContext& context, Cloth& cloth) {
 }
 
 void SurfaceCollider::contact(const StepContext& context, Cloth& cloth,
-                              const Eigen::Isometry3d& start, const Eigen::Isometry3d& end) const {
+                              const Eigen::Isometry3d& start, const Eigen::Isometry3d& end) {
     const Eigen::Isometry3d toStart = start.inverse();
     const Eigen::Isometry3d toEnd = end.inverse();
     const Real h = static_cast<Real>(response_.thickness);
@@ -98,6 +101,14 @@ void SurfaceCollider::contact(const StepContext& context, Cloth& cloth,
             }
         },
         kParticleLoopGrain);
+
+    const SharpFeatures* sharp = sharpFeatures();
+    if (!sharp || sharp->empty()) return;
+    const FeatureContact::Settings settings{h, mu, e, dt, context.threads};
+    features_->resolve(*sharp, cloth, start, end, settings, [this](const Vec3& p) {
+        const std::optional<SurfacePoint> surface = nearest(p, 0);
+        return surface && surface->distance < 0;
+    });
 }
 
 void SurfaceCollider::stop(Cloth& cloth, const Eigen::Isometry3d& start,

@@ -123,4 +123,12 @@ weft::RenderMesh BoxCollider::localRenderMesh() const {
     return weft::boxRenderMesh(Vec3::Zero(), halfExtents_.cast<Real>());
 }
 
+const weft::SharpFeatures* BoxCollider::sharpFeatures() const {
+    if (featuresFor_ != halfExtents_) {
+        features_ = weft::SharpFeatures::ofBox(halfExtents_.cast<Real>());
+        featuresFor_ = halfExtents_;
+    }
+    return &features_;
+}
+
 }  // namespace tutorial

@@ -15,6 +15,9 @@
 // through the nearest face, not swept along as they are by a centre that a track animates.
 //
 // It is drawn from its render mesh (SurfaceCollider takes the Drawable role).
+//
+// Its edges and corners are sharp features: SurfaceCollider keeps the cloth's edges and
+// triangles, not only its particles, `thickness` from them.
 
 #include <weft/SurfaceCollider.h>
 
@@ -38,10 +41,16 @@ protected:
     std::optional<weft::SurfacePoint> firstCrossing(const weft::Vec3& from,
                                                     const weft::Vec3& to) const override;
     weft::RenderMesh localRenderMesh() const override;
+    // Its 12 edges and 8 corners (SharpFeatures::ofBox), so that no edge of the box shows
+    // through a cloth triangle lying across it.
+    const weft::SharpFeatures* sharpFeatures() const override;
 
 private:
     weft::Vec3d center_;
     weft::Vec3d halfExtents_;
+    // The features of the box of featuresFor_, made again when the half extents change.
+    mutable weft::SharpFeatures features_;
+    mutable weft::Vec3d featuresFor_ = weft::Vec3d::Zero();
 };
 
 }  // namespace tutorial

@@ -13,6 +13,10 @@
 //   closer to the surface than `thickness` is put at that distance along the surface normal.
 //   Restitution and Coulomb friction act on the particle's velocity relative to the surface
 //   point's own velocity, so friction drags the cloth along with a moving or turning solid.
+//   Then, for a solid with sharp features (sharpFeatures(), SharpFeatures.h), each edge of
+//   the cloth is kept `thickness` from its sharp edges and each triangle of the cloth that far
+//   from its corners, with the same response shared between the vertices (so that a table's
+//   edge does not show through a cloth triangle spanning it).
 // - `stop`: the report's rule of the collider (stopAt()), at the pose of the substep's end.
 //
 // Both run after every substep; the pose is the one at the end of that substep.
@@ -21,12 +25,16 @@
 #include <weft/ContactResponse.h>
 #include <weft/Drawable.h>
 #include <weft/RigidMotion.h>
+#include <weft/SharpFeatures.h>
 
 #include <Eigen/Geometry>
+#include <memory>
 #include <optional>
 #include <string>
 
 namespace weft {
+
+class FeatureContact;
 
 // A point of the surface, in the solid's own frame.
 struct SurfacePoint {
@@ -77,12 +85,17 @@ protected:
     virtual std::optional<Vec3> stopAt(const Vec3& p) const;
     // The surface to draw, in the solid's own frame.
     virtual RenderMesh localRenderMesh() const = 0;
+    // The solid's sharp edges and corners, in its own frame, for contact with the cloth's
+    // edges and triangles; nothing (the default) for a smooth solid, whose contact per
+    // particle is enough. Called after checkShape(), before each substep's contact: a shape
+    // whose parameters changed returns its features as they now are.
+    virtual const SharpFeatures* sharpFeatures() const { return nullptr; }
 
 private:
     // The pose at the end of the last substep, or at time 0 before the first.
     Eigen::Isometry3d currentPose() const;
     void contact(const StepContext& context, Cloth& cloth, const Eigen::Isometry3d& start,
-                 const Eigen::Isometry3d& end) const;
+                 const Eigen::Isometry3d& end);
     void stop(Cloth& cloth, const Eigen::Isometry3d& start, const Eigen::Isometry3d& end,
               Real dt) const;
 
@@ -93,6 +106,7 @@ private:
     std::optional<Eigen::Isometry3d> pose_;
     double poseTime_ = 0;
     std::uint64_t poseChanges_ = 0;
+    std::unique_ptr<FeatureContact> features_;  // the contact with the sharp features
 };
 
 }  // namespace weft
