@@ -1,1 +1,2 @@
-weft_add_plugin(mesh MeshCollider.cpp TriangleBvh.cpp Plugin.cpp)
+weft_add_plugin(mesh MeshCollider.cpp MeshFeatures.cpp OverlappingParts.cpp PseudoNormals.cpp
+  TriangleBvh.cpp WindingNumber.cpp Plugin.cpp)

@@ -1,8 +1,13 @@
 #include "MeshCollider.h"
 
+#include "MeshFeatures.h"
+#include "OverlappingParts.h"
+
 #include <weft/ClothBuilder.h>
 
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <utility>
@@ -15,10 +20,11 @@ namespace {
 // the surface's own normal is used instead.
 constexpr Real kOnSurface = 1e-7f;
 
-Real angleAt(const Vec3& corner, const Vec3& a, const Vec3& b) {
-    const Vec3 u = (a - corner).normalized(), v = (b - corner).normalized();
-    return std::acos(std::clamp(u.dot(v), Real(-1), Real(1)));
-}
+// A step off the surface, as a fraction of the mesh's size: a point that far beyond a surface
+// point is on the side the surface faces.
+constexpr Real kOffSurface = 1e-5f;
+// Buried triangles passed over before the nearest surface point is taken as the way out.
+constexpr int kWaysOut = 16;
 
 }  // namespace
 
@@ -69,7 +75,7 @@ void MeshCollider::load() const {
     const std::filesystem::path path = resolvePath(file_);
     Cloth geometry;
     try {
-        geometry = loadMeshGeometry(path);
+        geometry = loadMeshGeometry(path, nullptr, RepeatedTriangles::KeepReversed);
     } catch (const BuildError& error) {
         throw ParameterError(name(), "file", error.what());
     }
@@ -80,17 +86,20 @@ void MeshCollider::load() const {
     if (scale_.x() * scale_.y() * scale_.z() < 0)
         for (auto& t : triangles) std::swap(t[1], t[2]);
 
-    // Closed: every edge is used once in each direction.
+    // Closed: every edge is used as often in one direction as in the other (parts that share
+    // a face use its edges twice each way); manifold: exactly once each way.
     std::map<std::pair<Index, Index>, int> uses;
     for (const auto& t : triangles)
         for (int k = 0; k < 3; ++k) ++uses[{t[k], t[(k + 1) % 3]}];
-    bool closed = true;
+    bool closed = !uses.empty(), manifold = true;
     for (const auto& [edge, count] : uses) {
         const auto back = uses.find({edge.second, edge.first});
-        if (count != 1 || back == uses.end() || back->second != 1) {
-            closed = false;
+        const int backCount = back == uses.end() ? 0 : back->second;
+        if (count != backCount) {
+            closed = manifold = false;
             break;
         }
+        if (count != 1) manifold = false;
     }
     if (closed) {
         // Wound inside out (a negative volume): the normals must point out of the solid.
@@ -102,59 +111,66 @@ void MeshCollider::load() const {
             for (auto& t : triangles) std::swap(t[1], t[2]);
     }
 
-    std::vector<Vec3> faces(triangles.size());
-    std::vector<Vec3> corners(vertices.size(), Vec3::Zero());
-    std::map<std::pair<Index, Index>, Vec3> edgeSums;
-    for (std::size_t f = 0; f < triangles.size(); ++f) {
-        const auto& t = triangles[f];
-        const Vec3 &a = vertices[t[0]], &b = vertices[t[1]], &c = vertices[t[2]];
-        faces[f] = (b - a).cross(c - a).normalized();
-        corners[t[0]] += angleAt(a, b, c) * faces[f];
-        corners[t[1]] += angleAt(b, c, a) * faces[f];
-        corners[t[2]] += angleAt(c, a, b) * faces[f];
-        for (int k = 0; k < 3; ++k) {
-            const Index i = t[k], j = t[(k + 1) % 3];
-            // Inserted as zero: an Eigen vector left to its default constructor is not.
-            edgeSums.try_emplace({std::min(i, j), std::max(i, j)}, Vec3::Zero())
-                .first->second += faces[f];
-        }
-    }
-    for (Vec3& n : corners) n.normalize();
-    std::vector<std::array<Vec3, 3>> edges(triangles.size());
-    for (std::size_t f = 0; f < triangles.size(); ++f)
-        for (int k = 0; k < 3; ++k) {
-            const Index i = triangles[f][k], j = triangles[f][(k + 1) % 3];
-            edges[f][k] = edgeSums[{std::min(i, j), std::max(i, j)}].normalized();
-        }
-
     bvh_ = TriangleBvh(std::move(vertices), std::move(triangles));
-    faceNormals_ = std::move(faces);
-    cornerNormals_ = std::move(corners);
-    edgeNormals_ = std::move(edges);
+    normals_ = PseudoNormals(bvh_.vertices(), bvh_.triangles());
+    winding_ = WindingNumber(bvh_);
     closed_ = closed;
+    windingDecides_ = closed && !pseudoNormalsTellInside(bvh_, normals_, winding_, manifold);
+    Vec3 low = Vec3::Zero(), high = Vec3::Zero();
+    if (!bvh_.vertices().empty()) low = high = bvh_.vertices()[0];
+    for (const Vec3& v : bvh_.vertices()) {
+        low = low.cwiseMin(v);
+        high = high.cwiseMax(v);
+    }
+    offSurface_ = kOffSurface * (high - low).norm();
+    std::function<bool(const Vec3&)> inside;
+    if (windingDecides_) inside = [this](const Vec3& p) { return windingInside(p); };
+    features_ = meshFeatures(bvh_, normals_, closed_, inside);
     loadedFile_ = file_;
     loadedScale_ = scale_;
 }
 
-Vec3 MeshCollider::pseudoNormal(const TriangleBvh::Nearest& at) const {
-    switch (at.feature) {
-    case TriangleBvh::Feature::Corner:
-        return cornerNormals_[bvh_.triangles()[at.triangle][at.index]];
-    case TriangleBvh::Feature::Edge: return edgeNormals_[at.triangle][at.index];
-    case TriangleBvh::Feature::Face: break;
+bool MeshCollider::windingInside(const Vec3& p, bool onSurface) const {
+    // Outside the box around the mesh, the surface winds round nothing.
+    if (!bvh_.contains(p)) return false;
+    // On a face the face itself counts 0 and the rest of its part 1/2: a point of the
+    // solid's surface has 1/2 on a face, 1/4 or 3/4 on an edge; one of a face buried in
+    // another part, or shared by two, has 1 or more.
+    return winding_.at(p) >= (onSurface ? 0.875 : 0.5);
+}
+
+std::optional<TriangleBvh::Nearest> MeshCollider::nearestWayOut(const Vec3& p) const {
+    constexpr Real kAnywhere = std::numeric_limits<Real>::infinity();
+    const std::optional<TriangleBvh::Nearest> first = bvh_.nearest(p, kAnywhere);
+    std::vector<std::size_t> buried;
+    std::optional<TriangleBvh::Nearest> at = first;
+    for (int round = 0; at && round < kWaysOut; ++round) {
+        const Vec3 beyond = at->point + offSurface_ * normals_.at(*at, bvh_.triangles());
+        if (!windingInside(beyond)) return at;
+        buried.push_back(at->triangle);
+        at = bvh_.nearest(p, kAnywhere, buried);
     }
-    return faceNormals_[at.triangle];
+    return first;
 }
 
 std::optional<SurfacePoint> MeshCollider::nearest(const Vec3& p, Real within) const {
     std::optional<TriangleBvh::Nearest> at = bvh_.nearest(p, within);
-    // A point deep inside a closed solid is inside however far the surface is.
-    if (!at && closed_ && bvh_.contains(p))
+    bool inside = false;
+    if (windingDecides_) {
+        // The winding number says; inside, the way out is not through a face buried in
+        // another part.
+        if (windingInside(p, at && !(at->distance > kOnSurface))) {
+            inside = true;
+            at = nearestWayOut(p);
+        }
+    } else if (!at && closed_ && bvh_.contains(p)) {
+        // A point deep inside a closed solid is inside however far the surface is.
         at = bvh_.nearest(p, std::numeric_limits<Real>::infinity());
+    }
     if (!at) return std::nullopt;
     const Vec3 towards = p - at->point;
-    const Vec3 surfaceNormal = pseudoNormal(*at);
-    const bool inside = closed_ && towards.dot(surfaceNormal) < 0;
+    const Vec3 surfaceNormal = normals_.at(*at, bvh_.triangles());
+    if (!windingDecides_) inside = closed_ && towards.dot(surfaceNormal) < 0;
     Vec3 n;
     if (at->distance > kOnSurface)
         n = inside ? Vec3(-towards / at->distance) : Vec3(towards / at->distance);
@@ -166,10 +182,12 @@ std::optional<SurfacePoint> MeshCollider::nearest(const Vec3& p, Real within) co
 std::optional<SurfacePoint> MeshCollider::firstCrossing(const Vec3& from, const Vec3& to) const {
     const std::optional<TriangleBvh::Crossing> hit = bvh_.firstCrossing(from, to);
     if (!hit) return std::nullopt;
-    const Vec3 face = faceNormals_[hit->triangle];
+    const Vec3 face = normals_.face(hit->triangle);
     if (closed_) {
-        // Leaving a solid is no contact: the path started inside it.
+        // Leaving a solid is no contact: the path started inside it. So is crossing a face
+        // buried inside another part, which only a path from inside the solid meets first.
         if ((to - from).dot(face) >= 0) return std::nullopt;
+        if (windingDecides_ && windingInside(from)) return std::nullopt;
         return SurfacePoint{hit->point, face, 0};
     }
     return SurfacePoint{hit->point, (from - hit->point).dot(face) >= 0 ? face : Vec3(-face), 0};
@@ -187,7 +205,7 @@ RenderMesh MeshCollider::localRenderMesh() const {
     for (std::size_t f = 0; f < triangles.size(); ++f) {
         std::array<std::uint32_t, 3> corners{};
         for (int k = 0; k < 3; ++k)
-            corners[k] = mesh.addVertex(vertices[triangles[f][k]], faceNormals_[f]);
+            corners[k] = mesh.addVertex(vertices[triangles[f][k]], normals_.face(f));
         mesh.triangles.push_back(corners);
     }
     return mesh;

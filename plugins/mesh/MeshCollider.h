@@ -3,13 +3,19 @@
 // `file` (relative to the scene file), placed by `scale` (applied in the file's frame), then
 // `rotate` (degrees, about X, then Y, then Z: Blender's XYZ Euler), then `translate` (m).
 //
-// A closed mesh (every edge shared by two triangles, consistently wound) is a solid: its
-// inside is where the angle-weighted pseudo-normals (Bærentzen and Aanæs 2005) say, and a
-// particle that gets inside is pushed out. An open mesh (a table top, a single triangle) is a
-// two-sided sheet: the particle stays on the side it came from, `thickness` away. Contact,
-// friction and motion are the surface colliders' (SurfaceCollider.h).
+// A closed mesh (every edge used as often in one direction as in the other: one closed part or
+// several, which may overlap or share faces) is a solid, and a particle that gets inside is
+// pushed out. Its inside is where the angle-weighted pseudo-normals (Bærentzen and Aanæs 2005)
+// say when its parts neither meet nor nest, and where the generalized winding number is at
+// least 1/2 otherwise (OverlappingParts.h, WindingNumber.h). An open mesh (a table top, a
+// single triangle) is a two-sided sheet: the particle stays on the side it came from,
+// `thickness` away. Contact, friction and motion are the surface colliders'
+// (SurfaceCollider.h), with the mesh's sharp edges and corners (MeshFeatures.h) kept that far
+// from the cloth's edges and triangles too.
 
+#include "PseudoNormals.h"
 #include "TriangleBvh.h"
+#include "WindingNumber.h"
 
 #include <weft/SurfaceCollider.h>
 
@@ -32,12 +38,17 @@ protected:
     std::optional<SurfacePoint> firstCrossing(const Vec3& from, const Vec3& to) const override;
     // An open sheet and a solid alike: inside a closed mesh, a particle goes out the nearest way.
     RenderMesh localRenderMesh() const override;
+    const SharpFeatures* sharpFeatures() const override { return &features_; }
 
 private:
     void load() const;
-    // The outward normal at a nearest point: the face's, or the pseudo-normal of the edge or
-    // the corner it lies on.
-    Vec3 pseudoNormal(const TriangleBvh::Nearest& at) const;
+    // Whether p is inside the closed mesh, by the winding number; `onSurface` for a point on
+    // a face, which is inside only on a face buried in another part.
+    bool windingInside(const Vec3& p, bool onSurface = false) const;
+    // For p inside a closed mesh whose inside the winding number tells: the nearest surface
+    // point that has the outside just beyond it, leaving out triangles buried inside another
+    // part of the mesh; the nearest surface point if none is found.
+    std::optional<TriangleBvh::Nearest> nearestWayOut(const Vec3& p) const;
 
     std::string file_;
     Vec3d translate_ = Vec3d::Zero();
@@ -47,9 +58,12 @@ private:
     // The shape as loaded, in the collider's frame (scaled), and what it was loaded from.
     // Loading is part of checking the parameters, which const callers ask for.
     mutable TriangleBvh bvh_;
-    mutable std::vector<Vec3> faceNormals_, cornerNormals_;
-    mutable std::vector<std::array<Vec3, 3>> edgeNormals_;  // per triangle, edge k = corners k, k+1
+    mutable PseudoNormals normals_;
+    mutable WindingNumber winding_;  // of bvh_
+    mutable SharpFeatures features_;
     mutable bool closed_ = false;
+    mutable bool windingDecides_ = false;  // closed, and parts that meet or nest
+    mutable Real offSurface_ = 0;          // a step off the surface, small for the mesh
     mutable std::string loadedFile_;
     mutable Vec3d loadedScale_ = Vec3d::Zero();
 };

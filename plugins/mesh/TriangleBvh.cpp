@@ -139,7 +139,8 @@ std::uint32_t TriangleBvh::build(std::uint32_t begin, std::uint32_t end,
     return index;
 }
 
-std::optional<TriangleBvh::Nearest> TriangleBvh::nearest(const Vec3& p, Real within) const {
+std::optional<TriangleBvh::Nearest> TriangleBvh::nearest(const Vec3& p, Real within,
+                                                         std::span<const std::size_t> skip) const {
     if (nodes_.empty()) return std::nullopt;
     std::optional<Nearest> best;
     Real bestSquared = within * within;
@@ -152,6 +153,8 @@ std::optional<TriangleBvh::Nearest> TriangleBvh::nearest(const Vec3& p, Real wit
         if (node.box.squaredDistance(p) >= bestSquared) continue;
         if (node.count > 0) {
             for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+                if (std::find(skip.begin(), skip.end(), std::size_t(order_[k])) != skip.end())
+                    continue;
                 const Triangle& tri = triangles_[order_[k]];
                 Nearest candidate =
                     nearestOnTriangle(p, vertices_[tri[0]], vertices_[tri[1]], vertices_[tri[2]]);
@@ -204,6 +207,29 @@ std::optional<TriangleBvh::Crossing> TriangleBvh::firstCrossing(const Vec3& from
         stack[top++] = index + 1;
     }
     return first;
+}
+
+void TriangleBvh::trianglesNear(const Vec3& low, const Vec3& high,
+                                std::vector<std::uint32_t>& out) const {
+    if (nodes_.empty()) return;
+    std::uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t index = stack[--top];
+        const Node& node = nodes_[index];
+        if ((node.box.low.array() > high.array()).any() ||
+            (low.array() > node.box.high.array()).any())
+            continue;
+        if (node.count > 0) {
+            out.insert(out.end(), order_.begin() + node.first,
+                       order_.begin() + node.first + node.count);
+            continue;
+        }
+        if (top + 2 > 64) continue;
+        stack[top++] = node.first;
+        stack[top++] = index + 1;
+    }
 }
 
 }  // namespace weft::mesh

@@ -4,10 +4,15 @@
 // colliders; semi-implicit Euler without viscosity at `dt`, gravity or none, and the
 // `colliders` given (YAML list items). `file` is where the scene says it came from: relative
 // file parameters (a mesh collider's) resolve against its folder.
+//
+// The grid's two triangles join particle 0 to the far vertices by edges 100 m long, which
+// pass near a solid the particle touches; a collider with sharp features (a mesh) keeps such
+// edges off its own. A test of the particle alone drops them (dropTriangles).
 
 #include "TestSupport.h"
 
 #include <weft/SceneIO.h>
+#include <weft/Simulation.h>
 
 #include <string>
 
@@ -28,5 +33,8 @@ inline Scene particleScene(const std::string& origin, double dt, const std::stri
                           colliders,
                       file, plugins());
 }
+
+// Particle 0 alone: the simulation's cloth without triangles, so without edges.
+inline void dropTriangles(Simulation& simulation) { simulation.cloth().triangles.clear(); }
 
 }  // namespace weft::test
