@@ -1,7 +1,7 @@
 # A tablecloth draped over a table: a 1.6 m square cloth dropped from just above a table whose
-# top is 1 m square (meshes/table.obj, five closed boxes), on a floor. The cloth settles on
-# the top, 5 mm above it, and its overhang falls into folds at the corners. Stiff cloth on
-# xpbd at 60 Hz.
+# top is 1 m square (meshes/table.obj, five closed boxes, the legs going into the top), on a
+# floor. The cloth settles on the top, 5 mm above it and 5 mm off the top's edges and corners,
+# and its overhang falls into folds at the corners. Stiff cloth on xpbd at 60 Hz.
 weft: 1
 name: Tablecloth on a table
 cloth:

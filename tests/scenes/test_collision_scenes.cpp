@@ -2,12 +2,17 @@
 // after every step no two triangles of the cloth that share no vertex intersect (the
 // framework's exact triangle test, independent of the self-collision code), no particle is
 // more than 1 mm inside a solid's surface offset by its thickness, and both thread counts give
-// the same bits. A cloth resting on the table settles to less than 1e-6 J per particle.
+// the same bits. On the table, no point of the table (its edges and corners above all) comes
+// nearer to a triangle of the cloth than the thickness less 1 mm either, by the exact gap
+// between each of its boxes and each triangle (BoxGap.h). A cloth resting on the table
+// settles to less than 1e-6 J per particle.
 //
 // WEFT_COLLISION_SCENE_SECONDS shortens the runs (the AddressSanitizer preset).
 
+#include "BoxGap.h"
 #include "TestSupport.h"
 
+#include <weft/ClothBuilder.h>
 #include <weft/Registry.h>
 #include <weft/SceneIO.h>
 #include <weft/Simulation.h>
@@ -16,6 +21,7 @@
 #include <weft/TriangleIntersections.h>
 
 #include <QtTest>
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -41,7 +47,8 @@ Cloth runChecked(const std::string& name, int threads, double seconds, bool* ok)
     simulation.setThreads(threads);
     std::vector<const SurfaceCollider*> solids;
     for (const auto& c : scene.colliders)
-        if (const auto* solid = dynamic_cast<const SurfaceCollider*>(c.get())) solids.push_back(solid);
+        if (const auto* solid = dynamic_cast<const SurfaceCollider*>(c.get()))
+            solids.push_back(solid);
     const long steps = long(seconds / simulation.timeStep() + 0.5);
     for (long s = 0; s < steps; ++s) {
         simulation.step();
@@ -51,6 +58,20 @@ Cloth runChecked(const std::string& name, int threads, double seconds, bool* ok)
             qWarning("%s, %d threads, step %ld: %zu intersecting triangle pairs", name.c_str(),
                      threads, s, pairs);
             return cloth;
+        }
+        if (name == "table") {
+            // The table's five boxes, as its mesh file lists them (the scene does not move it).
+            static const std::vector<test::AlignedBox> boxes =
+                test::boxesOfMesh(loadMeshGeometry(test::scenePath("meshes/table.obj")));
+            const auto table = std::find_if(solids.begin(), solids.end(), [](const auto* solid) {
+                return solid->name() == "table";
+            });
+            const double gap = test::clothGap(cloth, boxes);
+            if (table == solids.end() || gap < (*table)->response().thickness - 1e-3) {
+                qWarning("%s, %d threads, step %ld: the cloth is %g m from the table", name.c_str(),
+                         threads, s, gap);
+                return cloth;
+            }
         }
         for (const SurfaceCollider* solid : solids) {
             const Real floor = Real(solid->response().thickness) - Real(1e-3);

@@ -90,13 +90,19 @@ inline double boxTriangleGap(const AlignedBox& box, const Vec3d& a, const Vec3d&
     return gap;
 }
 
-// The least gap between any of the boxes and any triangle of the cloth.
+// The least gap between any of the boxes and any triangle of the cloth. A pair whose bounding
+// boxes are further apart than the least gap so far cannot be nearer: it is passed over.
 inline double clothGap(const Cloth& cloth, const std::vector<AlignedBox>& boxes) {
     double gap = std::numeric_limits<double>::infinity();
     for (const auto& t : cloth.triangles.v) {
         const Vec3d a = cloth.x[t[0]].cast<double>(), b = cloth.x[t[1]].cast<double>(),
                     c = cloth.x[t[2]].cast<double>();
-        for (const AlignedBox& box : boxes) gap = std::min(gap, boxTriangleGap(box, a, b, c));
+        const Vec3d low = a.cwiseMin(b).cwiseMin(c), high = a.cwiseMax(b).cwiseMax(c);
+        for (const AlignedBox& box : boxes) {
+            const Vec3d apart = (box.low - high).cwiseMax(low - box.high).cwiseMax(0.0);
+            if (apart.norm() >= gap) continue;
+            gap = std::min(gap, boxTriangleGap(box, a, b, c));
+        }
     }
     return gap;
 }

@@ -108,7 +108,9 @@ private slots:
         write(dir_.filePath("quad.obj"), "v -2 0 -2\nv 2 0 -2\nv 2 0 2\nv -2 0 2\nf 1 4 3 2\n");
     }
 
-    // The shipped table: five closed boxes; the top's upper face is at 0.76 m.
+    // The shipped table: five closed boxes, the legs going 1 cm up into the top, whose upper
+    // face is at 0.76 m and lower face at 0.72 m. Where a leg goes into the top, both are
+    // inside: above the top's lower face, below the leg's upper face, or both.
     void theTableIsASolidWithADistance() {
         auto table = test::create<Collider>(test::plugins(), "mesh");
         table->params().set("file", test::scenePath("meshes/table.obj"));
@@ -117,15 +119,20 @@ private slots:
         QCOMPARE(table->signedDistance(Vec3(0, 1, 0)), Real(0.24));
         QVERIFY(std::abs(table->signedDistance(Vec3(0, 0.74f, 0)) + Real(0.02)) < 1e-6f);
         QVERIFY(std::abs(table->signedDistance(Vec3(0.6f, 0.76f, 0)) - Real(0.1)) < 1e-6f);
+        for (const Real y : {0.715f, 0.725f, 0.735f, 0.75f})  // in the leg at x = z = -0.42
+            QVERIFY(table->signedDistance(Vec3(-0.42f, y, -0.42f)) < 0);
+        // 1 mm beside a leg, 5 mm below the top.
+        QVERIFY(std::abs(table->signedDistance(Vec3(-0.446f, 0.715f, -0.42f)) - Real(0.001)) <
+                1e-5f);
         // Drawn as it is: the area of five boxes, every vertex on the surface.
         const Drawable* drawable = roleOf<Drawable>(*table);
         QVERIFY(drawable);
         const RenderMesh mesh = drawable->renderMesh();
         const double top = 2 * 1.0 * 1.0 + 4 * 1.0 * 0.04;
-        const double legs = 4 * (2 * 0.05 * 0.05 + 4 * 0.05 * 0.719);
+        const double legs = 4 * (2 * 0.05 * 0.05 + 4 * 0.05 * 0.73);
         QVERIFY(std::abs(test::renderMeshArea(mesh) - (top + legs)) < 1e-4);
         // Every vertex drawn where the surface is, normals outward: a single thin box (the
-        // check's probe, 1 cm along the normal, would reach across the table's 1 mm gaps).
+        // table draws its legs' ends inside its top, off the surface).
         auto plate = test::create<Collider>(test::plugins(), "mesh");
         plate->params().set("file", dir_.filePath("plate.obj").toStdString());
         plate->attach(cloth);
