@@ -148,7 +148,9 @@ void FeatureContact::resolve(const SharpFeatures& features, Cloth& cloth,
             if (touch.distance > kMeet) {
                 const Vec3d away = (touch.cloth - touch.solid) / touch.distance;
                 // A cloth point inside the solid goes out through the feature, to its far side.
-                if (inside(touch.cloth.cast<Real>())) {
+                // A convex feature's solid lies behind its normal, so only a point there may be
+                // inside; the collider tells.
+                if (away.dot(normal) <= 0 && inside(touch.cloth.cast<Real>())) {
                     normal = -away;
                     deficit = h + touch.distance;
                 } else {

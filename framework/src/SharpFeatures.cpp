@@ -1,6 +1,7 @@
 #include <weft/SharpFeatures.h>
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace weft {
@@ -8,6 +9,8 @@ namespace weft {
 namespace {
 
 constexpr std::uint32_t kLeafSize = 4;
+// The edges' tree holds pieces no longer than this fraction of the size of all the edges.
+constexpr Real kPiece = Real(1) / 32;
 
 bool boxesMeet(const Vec3& lowA, const Vec3& highA, const Vec3& lowB, const Vec3& highB) {
     return (lowA.array() <= highB.array()).all() && (lowB.array() <= highA.array()).all();
@@ -83,11 +86,26 @@ void SharpFeatures::Tree::query(const Vec3& low, const Vec3& high,
 SharpFeatures::SharpFeatures(std::vector<Edge> edges, std::vector<Corner> corners)
     : edges_(std::move(edges)), corners_(std::move(corners)) {
     std::vector<Vec3> lows, highs;
-    lows.reserve(edges_.size());
-    highs.reserve(edges_.size());
-    for (const Edge& e : edges_) {
-        lows.push_back(e.a.cwiseMin(e.b));
-        highs.push_back(e.a.cwiseMax(e.b));
+    if (!edges_.empty()) {
+        Vec3 low = edges_[0].a, high = low;
+        for (const Edge& e : edges_) {
+            low = low.cwiseMin(e.a).cwiseMin(e.b);
+            high = high.cwiseMax(e.a).cwiseMax(e.b);
+        }
+        const Real piece = kPiece * (high - low).norm();
+        for (std::uint32_t k = 0; k < edges_.size(); ++k) {
+            const Edge& e = edges_[k];
+            const Real length = (e.b - e.a).norm();
+            const int pieces = piece > 0 ? std::max(1, int(std::ceil(length / piece))) : 1;
+            for (int i = 0; i < pieces; ++i) {
+                const Vec3 from = e.a + (e.b - e.a) * (Real(i) / Real(pieces));
+                const Vec3 to =
+                    i + 1 == pieces ? e.b : Vec3(e.a + (e.b - e.a) * (Real(i + 1) / Real(pieces)));
+                lows.push_back(from.cwiseMin(to));
+                highs.push_back(from.cwiseMax(to));
+                pieceEdge_.push_back(k);
+            }
+        }
     }
     edgeTree_.build(lows, highs);
     lows.clear();
@@ -97,7 +115,12 @@ SharpFeatures::SharpFeatures(std::vector<Edge> edges, std::vector<Corner> corner
 
 void SharpFeatures::edgesNear(const Vec3& low, const Vec3& high,
                               std::vector<std::uint32_t>& out) const {
+    const std::size_t first = out.size();
     edgeTree_.query(low, high, out);
+    for (std::size_t k = first; k < out.size(); ++k) out[k] = pieceEdge_[out[k]];
+    // The pieces of one edge near the box, as that edge once.
+    std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+    out.erase(std::unique(out.begin() + std::ptrdiff_t(first), out.end()), out.end());
 }
 
 void SharpFeatures::cornersNear(const Vec3& low, const Vec3& high,

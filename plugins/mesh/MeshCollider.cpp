@@ -134,9 +134,10 @@ bool MeshCollider::windingInside(const Vec3& p, bool onSurface) const {
     // Outside the box around the mesh, the surface winds round nothing.
     if (!bvh_.contains(p)) return false;
     // On a face the face itself counts 0 and the rest of its part 1/2: a point of the
-    // solid's surface has 1/2 on a face, 1/4 or 3/4 on an edge; one of a face buried in
-    // another part, or shared by two, has 1 or more.
-    return winding_.at(p) >= (onSurface ? 0.875 : 0.5);
+    // solid's surface has a generalized winding number of 1/2 on a face, 1/4 or 3/4 on an
+    // edge; one of a face buried in another part, or shared by two, has 1 or more.
+    if (onSurface) return winding_.generalized(p) >= 0.875;
+    return winding_.inside(p);
 }
 
 std::optional<TriangleBvh::Nearest> MeshCollider::nearestWayOut(const Vec3& p) const {

@@ -233,6 +233,32 @@ private slots:
         QCOMPARE(particleAt(cloth, Vec3(5, 5, 0)), Index(-1));
     }
 
+    // A triangle, the same corners again the same way round, then the other way round, then
+    // rotated (the same way round as the first): a cloth keeps one triangle, a solid keeps
+    // the first and the reversed one (the face two touching parts share).
+    void repeatedTrianglesAreDroppedOrKeptReversed() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("repeated.obj");
+        writeText(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 3\nf 1 3 2\nf 2 3 1\n");
+        BuildNotes notes;
+        const Cloth cloth = loadMeshGeometry(file.toStdString(), &notes);
+        QCOMPARE(cloth.triangles.size(), std::size_t(1));
+        QCOMPARE(notes.size(), std::size_t(1));
+        QVERIFY(QString::fromStdString(notes[0]).contains("dropped 3 triangles"));
+        notes.clear();
+        const Cloth solid =
+            loadMeshGeometry(file.toStdString(), &notes, RepeatedTriangles::KeepReversed);
+        QCOMPARE(solid.triangles.size(), std::size_t(2));
+        const auto& first = solid.triangles.v[0];
+        const auto& second = solid.triangles.v[1];
+        QCOMPARE(first[0], second[0]);
+        QCOMPARE(first[1], second[2]);
+        QCOMPARE(first[2], second[1]);
+        QCOMPARE(notes.size(), std::size_t(1));
+        QVERIFY(QString::fromStdString(notes[0]).contains("dropped 2 triangles"));
+        QVERIFY(QString::fromStdString(notes[0]).contains("wound the same way round"));
+    }
+
     void otherFormatsThroughAssimp() {
         // ASCII STL repeats every corner per facet; a unit square of two facets welds to
         // 4 particles with 5 edges (4 sides + diagonal) and one shear spring.

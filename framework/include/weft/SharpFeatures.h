@@ -7,7 +7,8 @@
 // from these edges, and its triangles that far from these corners (SurfaceCollider.h).
 //
 // A shape lists its features once (SurfaceCollider::sharpFeatures()); the set keeps them in a
-// bounding-volume hierarchy for the search of those near a cloth edge or triangle.
+// bounding-volume hierarchy for the search of those near a cloth edge or triangle, long edges
+// cut into pieces there so that the boxes stay tight (a table's edge is as long as the table).
 
 #include <weft/Types.h>
 
@@ -20,13 +21,13 @@ class SharpFeatures {
 public:
     struct Edge {
         Vec3 a = Vec3::Zero(), b = Vec3::Zero();
-        // Unit, out of the solid (the mean of the two faces' normals): the direction a cloth
-        // edge touching the solid's edge exactly is pushed.
+        // Unit, out of the solid, which lies behind it near the edge (the mean of the two
+        // faces' normals): the direction a cloth edge touching the edge exactly is pushed.
         Vec3 normal = Vec3::UnitY();
     };
     struct Corner {
         Vec3 point = Vec3::Zero();
-        Vec3 normal = Vec3::UnitY();  // unit, out of the solid
+        Vec3 normal = Vec3::UnitY();  // unit, out of the solid, which lies behind it
     };
 
     SharpFeatures() = default;
@@ -36,8 +37,8 @@ public:
     const std::vector<Corner>& corners() const { return corners_; }
     bool empty() const { return edges_.empty() && corners_.empty(); }
 
-    // Appends to `out` the indices of the edges (corners) whose bounding box meets the box
-    // [low, high], in a fixed order.
+    // Appends to `out` the indices of the edges (corners) near the box [low, high]: every one
+    // with a point in it (and maybe a few more), each once, in a fixed order.
     void edgesNear(const Vec3& low, const Vec3& high, std::vector<std::uint32_t>& out) const;
     void cornersNear(const Vec3& low, const Vec3& high, std::vector<std::uint32_t>& out) const;
 
@@ -61,6 +62,7 @@ private:
 
     std::vector<Edge> edges_;
     std::vector<Corner> corners_;
+    std::vector<std::uint32_t> pieceEdge_;  // the edge each piece of the edges' tree is of
     Tree edgeTree_, cornerTree_;
 };
 

@@ -93,12 +93,17 @@ Scene sceneOverBox(const std::shared_ptr<Collider>& box, int rows, double size, 
     return scene;
 }
 
+// Particle 0 alone: the simulation's cloth without triangles, so without edges.
+void dropTriangles(Simulation& sim) { sim.cloth().triangles.clear(); }
+
 // A number as YAML, to the last digit.
 std::string number(double value) { return QString::number(value, 'g', 17).toStdString(); }
 
 // Particle 0 of 1 kg at `origin`, at rest, with no force on it: a 2 x 2 grid without springs
 // whose other three vertices are 100 m away along x and z, clear of the box; semi-implicit
-// Euler without viscosity at dt.
+// Euler without viscosity at dt. The grid's triangles join particle 0 to them by edges that
+// pass over the box's edges, which the box keeps off those (SharpFeatures.h): a test of the
+// particle alone drops them from its simulation (dropTriangles).
 Scene particleScene(const std::string& origin, double dt, const std::string& box) {
     const std::string text =
         "weft: 1\n"
@@ -303,6 +308,7 @@ private slots:
             particleScene("[-0.2, 0, 0]", 1.0 / 60,
                           "{type: box, center: [0, 0, 0], half_extents: [0.05, 0.5, 0.5]}");
         Simulation sim(scene);
+        dropTriangles(sim);
         sim.cloth().v[0] = Vec3(20, 0, 0);
         sim.step();
         const Vec3 x = sim.cloth().x[0];
@@ -333,6 +339,7 @@ private slots:
                                     "0.05, 0.5], velocity: [0, " +
                                         number(speed) + ", 0]}");
         Simulation sim(scene);
+        dropTriangles(sim);
         for (int s = 0; s < steps; ++s) sim.step();
         const Vec3 x = sim.cloth().x[0];
         qInfo("particle at y = %.5f m (expected %.5f), %.4f m/s", double(x.y()), y,
