@@ -5,6 +5,7 @@
 #include <weft/ContactResponse.h>
 #include <weft/Parallel.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace weft {
@@ -16,6 +17,9 @@ constexpr std::size_t kSearchGrain = 2048;
 // Nearer than this, the direction between the two nearest points is mostly rounding; the
 // feature's normal is used instead.
 constexpr double kMeet = 1e-7;
+// More than the rounding of a distance in float: the particles the search passes over for
+// being far are further than this beyond what their edges and triangles reach.
+constexpr Real kSlack = 1e-5f;
 
 // A point of the cloth, by up to three vertices and their weights, near a point of the solid.
 struct Touch {
@@ -62,6 +66,14 @@ Touch cornerTouch(const std::vector<Vec3>& local, const ClothEdges::Triangle& tr
     return touch;
 }
 
+// Whether the cloth's point of the pair is inside the solid, however deep: the cloth cuts
+// through the feature. A convex feature's solid lies behind its normal, so only a point there
+// may be inside; the collider tells.
+bool cuts(const Touch& touch, const Vec3& normal, const FeatureContact::InsideTest& inside) {
+    return touch.distance > kMeet && (touch.cloth - touch.solid).dot(normal.cast<double>()) <= 0 &&
+           inside(touch.cloth.cast<Real>());
+}
+
 bool allPinned(const Cloth& cloth, const Index* vertices, int count) {
     for (int k = 0; k < count; ++k)
         if (cloth.invMass[vertices[k]] != Real(0)) return false;
@@ -71,10 +83,28 @@ bool allPinned(const Cloth& cloth, const Index* vertices, int count) {
 }  // namespace
 
 void FeatureContact::search(const SharpFeatures& features, const Cloth& cloth, Real thickness,
-                            int threads) {
+                            int threads, const InsideTest& inside) {
     const auto& edges = cloth_.edges();
     const auto& triangles = cloth_.triangles();
     const std::size_t count = edges.size() + triangles.size();
+
+    // Which particles are near a feature, as near as a cloth edge or triangle could reach from
+    // them: any point of one is within 1/sqrt(3) of its longest edge of one of its vertices
+    // (the circumradius of an equilateral triangle, the most there is). Most of the cloth lies
+    // far from the features, and its edges and triangles need no search of their own.
+    Real longestSquared = 0;
+    for (const ClothEdges::Edge& e : edges)
+        longestSquared = std::max(longestSquared, (local_[e[0]] - local_[e[1]]).squaredNorm());
+    const Vec3 box = Vec3::Constant(thickness + std::sqrt(longestSquared / 3) + kSlack);
+    near_.resize(local_.size());
+    parallelFor(
+        threads, local_.size(),
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t p = begin; p < end; ++p)
+                near_[p] = features.anyNear(local_[p] - box, local_[p] + box);
+        },
+        kParticleLoopGrain);
+
     const int parts = partCount(threads, count, kSearchGrain);
     found_.resize(std::size_t(parts));
     for (auto& list : found_) list.clear();
@@ -91,21 +121,29 @@ void FeatureContact::search(const SharpFeatures& features, const Cloth& cloth, R
                     near.clear();
                     if (k < edges.size()) {
                         const ClothEdges::Edge& e = edges[k];
+                        if (!near_[e[0]] && !near_[e[1]]) continue;
                         if (allPinned(cloth, e.data(), 2)) continue;
                         const Vec3 &a = local_[e[0]], &b = local_[e[1]];
                         features.edgesNear(a.cwiseMin(b) - margin, a.cwiseMax(b) + margin, near);
-                        for (std::uint32_t f : near)
-                            if (edgeTouch(local_, e, features.edges()[f]).distance < h)
+                        for (std::uint32_t f : near) {
+                            const SharpFeatures::Edge& edge = features.edges()[f];
+                            const Touch touch = edgeTouch(local_, e, edge);
+                            if (touch.distance < h || cuts(touch, edge.normal, inside))
                                 out.push_back({std::uint32_t(k), f});
+                        }
                     } else {
                         const ClothEdges::Triangle& t = triangles[k - edges.size()];
+                        if (!near_[t[0]] && !near_[t[1]] && !near_[t[2]]) continue;
                         if (allPinned(cloth, t.data(), 3)) continue;
                         const Vec3 &a = local_[t[0]], &b = local_[t[1]], &c = local_[t[2]];
                         features.cornersNear(a.cwiseMin(b).cwiseMin(c) - margin,
                                              a.cwiseMax(b).cwiseMax(c) + margin, near);
-                        for (std::uint32_t f : near)
-                            if (cornerTouch(local_, t, features.corners()[f]).distance < h)
+                        for (std::uint32_t f : near) {
+                            const SharpFeatures::Corner& corner = features.corners()[f];
+                            const Touch touch = cornerTouch(local_, t, corner);
+                            if (touch.distance < h || cuts(touch, corner.normal, inside))
                                 out.push_back({std::uint32_t(k), f});
+                        }
                     }
                 }
             }
@@ -123,7 +161,7 @@ void FeatureContact::resolve(const SharpFeatures& features, Cloth& cloth,
     local_.resize(n);
     for (std::size_t p = 0; p < n; ++p)
         local_[p] = (toEnd * cloth.x[p].cast<double>()).cast<Real>();
-    search(features, cloth, settings.thickness, settings.threads);
+    search(features, cloth, settings.thickness, settings.threads, inside);
 
     const double h = settings.thickness;
     const Eigen::Matrix3d turn = end.linear();
@@ -133,30 +171,25 @@ void FeatureContact::resolve(const SharpFeatures& features, Cloth& cloth,
         for (const Candidate& candidate : list) {
             // Again, on the positions the responses before this one left.
             Touch touch;
-            Vec3d normal;
+            Vec3 featureNormal;
             if (candidate.primitive < edges.size()) {
                 const SharpFeatures::Edge& edge = features.edges()[candidate.feature];
                 touch = edgeTouch(local_, edges[candidate.primitive], edge);
-                normal = edge.normal.cast<double>();
+                featureNormal = edge.normal;
             } else {
                 const SharpFeatures::Corner& corner = features.corners()[candidate.feature];
                 touch = cornerTouch(local_, triangles[candidate.primitive - edges.size()], corner);
-                normal = corner.normal.cast<double>();
+                featureNormal = corner.normal;
             }
-            if (!(touch.distance < h)) continue;
+            // A cloth point inside the solid goes out through the feature, to its far side.
+            const bool through = cuts(touch, featureNormal, inside);
+            if (!through && !(touch.distance < h)) continue;
+            Vec3d normal = featureNormal.cast<double>();
             double deficit = h;
             if (touch.distance > kMeet) {
                 const Vec3d away = (touch.cloth - touch.solid) / touch.distance;
-                // A cloth point inside the solid goes out through the feature, to its far side.
-                // A convex feature's solid lies behind its normal, so only a point there may be
-                // inside; the collider tells.
-                if (away.dot(normal) <= 0 && inside(touch.cloth.cast<Real>())) {
-                    normal = -away;
-                    deficit = h + touch.distance;
-                } else {
-                    normal = away;
-                    deficit = h - touch.distance;
-                }
+                normal = through ? Vec3d(-away) : away;
+                deficit = through ? h + touch.distance : h - touch.distance;
             }
             double share = 0;  // the sum of w_j^2 / m_j
             for (int k = 0; k < touch.count; ++k)

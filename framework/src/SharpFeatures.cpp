@@ -83,6 +83,27 @@ void SharpFeatures::Tree::query(const Vec3& low, const Vec3& high,
     }
 }
 
+bool SharpFeatures::Tree::meets(const Vec3& low, const Vec3& high) const {
+    if (nodes.empty()) return false;
+    std::uint32_t stack[64];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t index = stack[--top];
+        const Node& node = nodes[index];
+        if (!boxesMeet(node.low, node.high, low, high)) continue;
+        if (node.count > 0) return true;
+        if (top + 2 > 64) continue;
+        stack[top++] = node.first;
+        stack[top++] = index + 1;
+    }
+    return false;
+}
+
+bool SharpFeatures::anyNear(const Vec3& low, const Vec3& high) const {
+    return edgeTree_.meets(low, high) || cornerTree_.meets(low, high);
+}
+
 SharpFeatures::SharpFeatures(std::vector<Edge> edges, std::vector<Corner> corners)
     : edges_(std::move(edges)), corners_(std::move(corners)) {
     std::vector<Vec3> lows, highs;

@@ -41,6 +41,9 @@ public:
     // with a point in it (and maybe a few more), each once, in a fixed order.
     void edgesNear(const Vec3& low, const Vec3& high, std::vector<std::uint32_t>& out) const;
     void cornersNear(const Vec3& low, const Vec3& high, std::vector<std::uint32_t>& out) const;
+    // Whether an edge or a corner may have a point in the box [low, high]: false when none
+    // has; much cheaper than listing them.
+    bool anyNear(const Vec3& low, const Vec3& high) const;
 
     // A box's: its 12 edges and 8 corners, centred at the origin with these half extents.
     static SharpFeatures ofBox(const Vec3& halfExtents);
@@ -58,6 +61,7 @@ private:
         std::vector<std::uint32_t> order;  // feature indices, leaves' ranges contiguous
         void build(const std::vector<Vec3>& lows, const std::vector<Vec3>& highs);
         void query(const Vec3& low, const Vec3& high, std::vector<std::uint32_t>& out) const;
+        bool meets(const Vec3& low, const Vec3& high) const;
     };
 
     std::vector<Edge> edges_;

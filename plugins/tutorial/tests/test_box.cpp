@@ -1,6 +1,7 @@
 // The tutorial's box collider, a SurfaceCollider: the signed distance, the push back to the
 // nearest face and the first crossing of a path worked out by hand, both responses (the
-// report's stop; contact at the 5 mm thickness with restitution and friction), its action
+// report's stop; contact at the 5 mm thickness with restitution and friction), a cloth edge
+// across the box's edge and a cloth triangle over its corner put 5 mm off them, its action
 // and refusals; then with the standard plugins in a Simulation: a particle too fast to be
 // seen inside a thin wall is stopped on its near side, a moving box pushes a particle ahead
 // of it, a cloth dropped on the box ends on its top face, one dropped beside it falls past in
@@ -262,6 +263,62 @@ private slots:
         edge.x[0] = Vec3(2.066f, 0.588f, 0);
         resolveOnce(*box, edge, 0.01f);
         QCOMPARE(edge.x[0], Vec3(2.066f, 0.588f, 0));
+    }
+
+    // A cloth edge across the edge (2, 0.5, z), from 6 mm above the top to 6 mm beside the +x
+    // face, each end 2 cm from the edge (the third corner of its triangle pinned far away):
+    // it cuts the corner, its middle (1.993, 0.493, 0) 9.9 mm inside. Contact per particle
+    // leaves both ends alone (they are beyond the thickness); the edge's contact puts the
+    // middle 5 mm outside the edge along (1, 1, 0) / sqrt(2), moving both ends by
+    // (9.9 + 5) mm / sqrt(2) = 10.536 mm along x and along y, and takes away their approach
+    // at (-1, -1, 0) m/s.
+    void aClothEdgeAcrossTheBoxEdgeIsPutOffIt() {
+        auto box = handBox();
+        Cloth cloth;
+        cloth.addParticle(Vec3(1.98f, 0.506f, 0), 1);
+        cloth.addParticle(Vec3(2.006f, 0.48f, 0), 1);
+        cloth.addParticle(Vec3(3, 1.5f, 0), 1);
+        cloth.triangles.add(0, 1, 2);
+        cloth.pin(2);
+        cloth.v[0] = cloth.v[1] = Vec3(-1, -1, 0);
+        resolveOnce(*box, cloth, 0.01f);
+        const Real move = (0.005f + 0.014f / std::sqrt(2.0f)) / std::sqrt(2.0f);
+        QVERIFY2(near(cloth.x[0], Vec3(1.98f + move, 0.506f + move, 0), 1e-6f), text(cloth.x[0]));
+        QVERIFY2(near(cloth.x[1], Vec3(2.006f + move, 0.48f + move, 0), 1e-6f), text(cloth.x[1]));
+        QCOMPARE(cloth.x[2], Vec3(3, 1.5f, 0));
+        QVERIFY2(near(cloth.v[0], Vec3::Zero(), 1e-5f), text(cloth.v[0]));
+        QVERIFY2(near(cloth.v[1], Vec3::Zero(), 1e-5f), text(cloth.v[1]));
+        // Once off it, the edge stays where it is.
+        const Cloth after = cloth;
+        resolveOnce(*box, cloth, 0.01f);
+        QVERIFY2(near(cloth.x[0], after.x[0], 1e-6f), text(cloth.x[0]));
+        QVERIFY2(near(cloth.x[1], after.x[1], 1e-6f), text(cloth.x[1]));
+    }
+
+    // A cloth triangle 20 cm across over the corner (2, 0.5, 2), its plane square to the
+    // corner's diagonal n = (1, 1, 1) / sqrt(3) and 3 mm from it, its corners and edges
+    // centimetres away from the box: only the corner comes near, to the middle of the
+    // triangle. The corner's contact moves the three vertices alike by 2 mm along n, so that
+    // the plane passes 5 mm from the corner, and takes away their approach at -n.
+    void aClothTriangleOverTheBoxCornerIsPutOffIt() {
+        auto box = handBox();
+        const Vec3 corner(2, 0.5f, 2), n = Vec3(1, 1, 1).normalized();
+        const Vec3 u = Vec3(1, -1, 0).normalized(), w = n.cross(u);
+        Cloth cloth;
+        for (int k = 0; k < 3; ++k) {
+            const Real angle = Real(2.0943951) * Real(k);
+            cloth.addParticle(corner + 0.003f * n +
+                                  0.1f * (std::cos(angle) * u + std::sin(angle) * w),
+                              1);
+            cloth.v[std::size_t(k)] = -n;
+        }
+        cloth.triangles.add(0, 1, 2);
+        const Cloth before = cloth;
+        resolveOnce(*box, cloth, 0.01f);
+        for (std::size_t k = 0; k < 3; ++k) {
+            QVERIFY2(near(cloth.x[k], before.x[k] + 0.002f * n, 1e-6f), text(cloth.x[k]));
+            QVERIFY2(near(cloth.v[k], Vec3::Zero(), 1e-5f), text(cloth.v[k]));
+        }
     }
 
     // Paths over one substep of 0.01 s (mu 0, so that friction leaves the figures alone).
