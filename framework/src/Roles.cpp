@@ -1,6 +1,7 @@
 // The roles' destructors are their key functions: defined here, the roles' type information
 // lives in libweft alone, so dynamic_cast finds a role in a component made by any plugin.
 
+#include <weft/AirFlow.h>
 #include <weft/Drawable.h>
 #include <weft/Overlay.h>
 #include <weft/Pinning.h>
@@ -14,6 +15,7 @@ Pinning::~Pinning() = default;
 SpringSource::~SpringSource() = default;
 Drawable::~Drawable() = default;
 Overlay::~Overlay() = default;
+AirFlow::~AirFlow() = default;
 
 bool Pinning::holds(Index vertex) const {
     const std::vector<Index> pinned = pinnedVertices();

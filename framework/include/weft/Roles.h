@@ -1,6 +1,6 @@
 #pragma once
 // Roles: small interfaces a component implements besides its kind (Pinning, SpringSource,
-// Drawable, Overlay). A front end or a solver asks a component for a role by its type,
+// Drawable, Overlay, AirFlow). A front end or a solver asks a component for a role by its type,
 // never by the component's type name, so that a third-party plugin taking the role is
 // treated exactly like a standard one.
 

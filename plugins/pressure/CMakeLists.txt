@@ -1,0 +1,1 @@
+weft_add_plugin(pressure Pressure.cpp ClosedSurface.cpp Plugin.cpp)
