@@ -117,7 +117,8 @@ Aerodynamics::TriangleState Aerodynamics::triangleState(const Cloth& cloth, std:
 
 void Aerodynamics::addForces(const StepContext& context, Cloth& cloth) {
     time_ = context.time;
-    const WindField::Instant field = WindField(windSettings()).at(context.time);
+    if (!(field_.settings() == windSettings())) field_ = WindField(windSettings());
+    const WindField::Instant field = field_.at(context.time);
     const AirCoefficients air = coefficients();
     const std::size_t triangles = cloth.triangles.size();
     triangleForce_.resize(triangles);

@@ -65,6 +65,9 @@ private:
     int seed_ = 1;
 
     double time_ = 0;  // of the last evaluation, for the overlay
+    // The field of the parameters as they were at the last evaluation: its modes are drawn
+    // again only when a parameter of the air changes.
+    WindField field_{WindSettings{}};
     std::vector<Vec3d> triangleForce_;
 };
 

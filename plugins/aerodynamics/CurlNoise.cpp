@@ -83,9 +83,10 @@ CurlNoise::Frozen CurlNoise::at(double t, const Vec3d& drift) const {
 }
 
 Vec3d CurlNoise::Frozen::velocity(const Vec3d& x) const {
-    double c[kModes];
+    double arguments[kModes], c[kModes];
     for (int m = 0; m < kModes; ++m)
-        c[m] = cosine(kx_[m] * x.x() + ky_[m] * x.y() + kz_[m] * x.z() + phase_[m]);
+        arguments[m] = kx_[m] * x.x() + ky_[m] * x.y() + kz_[m] * x.z() + phase_[m];
+    cosines(arguments, c, kModes);
     double u = 0, v = 0, w = 0;
     for (int m = 0; m < kModes; ++m) {
         u += c[m] * ax_[m];

@@ -26,6 +26,8 @@ struct WindSettings {
     double turbulenceLength = 1;  // m
     double turbulenceTime = 2;    // s
     std::uint64_t seed = 1;
+
+    bool operator==(const WindSettings&) const = default;
 };
 
 class WindField {
@@ -50,6 +52,7 @@ public:
     // and three standard deviations of turbulence in one direction.
     double typicalMaxSpeed() const;
     bool still() const { return settings_.wind.isZero(0); }
+    const WindSettings& settings() const { return settings_; }
 
 private:
     WindSettings settings_;
