@@ -34,17 +34,25 @@ inline void cosines(const double* x, double* out, int count) {
     // pi = p1 + p2 + p3, p1 and p2 with 33 significant bits: n p1 and n p2 are exact.
     constexpr double p1 = 3.14159265346825122833e+00, p2 = 1.21542010130123844986e-10,
                      p3 = 4.04453249759190126308e-21;
-    // 1 / (2k)! for k = 1 .. 11, signs alternating.
-    constexpr double c1 = -1.0 / 2, c2 = 1.0 / 24, c3 = -1.0 / 720, c4 = 1.0 / 40320,
-                     c5 = -1.0 / 3628800, c6 = 1.0 / 479001600, c7 = -1.0 / 87178291200.0,
-                     c8 = 1.0 / 20922789888000.0, c9 = -1.0 / 6402373705728000.0,
-                     c10 = 1.0 / 2432902008176640000.0, c11 = -1.0 / 1.1240007277776077e21;
+    // (-1)^k / (2k)! for k = 11 down to 1, for Horner's rule in z = r^2.
+    constexpr double series[] = {-1.0 / 1.1240007277776077e21,
+                                 1.0 / 2432902008176640000.0,
+                                 -1.0 / 6402373705728000.0,
+                                 1.0 / 20922789888000.0,
+                                 -1.0 / 87178291200.0,
+                                 1.0 / 479001600,
+                                 -1.0 / 3628800,
+                                 1.0 / 40320,
+                                 -1.0 / 720,
+                                 1.0 / 24,
+                                 -1.0 / 2};
     for (int i = 0; i < count; ++i) {
         const double n = (x[i] * invPi + shifter) - shifter;
         const double r = ((x[i] - n * p1) - n * p2) - n * p3;
         const double z = r * r;
-        const double cosR =
-            1 + z * (c1 + z * (c2 + z * (c3 + z * (c4 + z * (c5 + z * (c6 + z * (c7 + z * (c8 + z * (c9 + z * (c10 + z * c11))))))))));
+        double sum = series[0];
+        for (int k = 1; k < 11; ++k) sum = sum * z + series[k];
+        const double cosR = 1 + z * sum;
         // floor(n / 2): n / 2 - 1/4 rounded to the nearest integer, never a tie.
         const double half = (n * 0.5 - 0.25 + shifter) - shifter;
         const double odd = n - 2 * half;  // 0 or 1

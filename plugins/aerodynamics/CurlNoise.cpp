@@ -73,8 +73,8 @@ CurlNoise::Frozen CurlNoise::at(double t, const Vec3d& drift) const {
         frozen.kz_[m] = mode.k.z();
         // k . (x - drift t) + w t + phi = k . x + (w - k . drift) t + phi, the constant part
         // brought into [-pi, pi] so that the per-point phases stay small.
-        frozen.phase_[m] = std::remainder((mode.omega - mode.k.dot(drift)) * t + mode.phase,
-                                          2 * std::numbers::pi);
+        frozen.phase_[m] =
+            std::remainder((mode.omega - mode.k.dot(drift)) * t + mode.phase, 2 * std::numbers::pi);
         frozen.ax_[m] = mode.amplitude.x();
         frozen.ay_[m] = mode.amplitude.y();
         frozen.az_[m] = mode.amplitude.z();

@@ -8,11 +8,11 @@ namespace weft::aerodynamics {
 namespace {
 
 struct Incidence {
-    double area = 0;           // m^2
-    Vec3d normal;              // unit
-    double speed = 0;          // |v_rel|, m/s
-    Vec3d along;               // v_rel / |v_rel|
-    double cosine = 0;         // n . along
+    double area = 0;    // m^2
+    Vec3d normal;       // unit
+    double speed = 0;   // |v_rel|, m/s
+    Vec3d along;        // v_rel / |v_rel|
+    double cosine = 0;  // n . along
     bool valid() const { return area > 0 && speed > 0; }
 };
 

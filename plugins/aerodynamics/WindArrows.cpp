@@ -42,8 +42,8 @@ void addWindArrows(const WindField& field, double time, const Cloth& cloth, Over
                 if (!(speed > 0)) continue;
                 const Vec3d half = 0.5 * scale * u;
                 const Real mix = Real(std::clamp(speed / top, 0.0, 1.0));
-                shapes.arrows.push_back(
-                    {(at - half).cast<Real>(), (at + half).cast<Real>(), slow + mix * (fast - slow)});
+                shapes.arrows.push_back({(at - half).cast<Real>(), (at + half).cast<Real>(),
+                                         slow + mix * (fast - slow)});
             }
 }
 

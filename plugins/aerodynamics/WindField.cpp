@@ -17,7 +17,8 @@ WindField::Instant WindField::at(double t) const {
     instant.uniform_ = settings_.wind;
     if (settings_.gustAmplitude != 0)
         instant.uniform_ += settings_.gustAmplitude *
-                            std::sin(2 * std::numbers::pi * settings_.gustFrequency * t) * direction_;
+                            std::sin(2 * std::numbers::pi * settings_.gustFrequency * t) *
+                            direction_;
     if (noise_) {
         instant.turbulenceSpeed_ = settings_.turbulence * settings_.wind.norm();
         instant.noise_ = noise_->at(t, settings_.wind);

@@ -12,7 +12,8 @@ struct DirectedEdge {
     Index from, to;
     // The undirected edge it lies on, for sorting both directions next to each other.
     std::uint64_t key() const {
-        const auto low = std::uint32_t(std::min(from, to)), high = std::uint32_t(std::max(from, to));
+        const auto low = std::uint32_t(std::min(from, to)),
+                   high = std::uint32_t(std::max(from, to));
         return (std::uint64_t(low) << 32) | high;
     }
 };
@@ -63,9 +64,10 @@ std::string closedSurfaceProblem(const TriangleArrays& triangles) {
                " are shared by more than two triangles (the first joins " +
                edgeText(*firstCrowded) + ")";
     if (misturned > 0)
-        return "the cloth's triangles are not oriented consistently: " +
-               plural(misturned, "edge") + " are run along the same way by both of their "
-               "triangles (the first joins " + edgeText(*firstMisturned) +
+        return "the cloth's triangles are not oriented consistently: " + plural(misturned, "edge") +
+               " are run along the same way by both of their "
+               "triangles (the first joins " +
+               edgeText(*firstMisturned) +
                "); turn the faces of the mesh so that they all face out";
     return {};
 }
@@ -75,7 +77,8 @@ double signedVolume(const Cloth& cloth) {
     const Vec3d origin = cloth.x[0].cast<double>();
     double sixTimes = 0;
     for (const auto& [a, b, c] : cloth.triangles.v) {
-        const Vec3d xa = cloth.x[a].cast<double>() - origin, xb = cloth.x[b].cast<double>() - origin,
+        const Vec3d xa = cloth.x[a].cast<double>() - origin,
+                    xb = cloth.x[b].cast<double>() - origin,
                     xc = cloth.x[c].cast<double>() - origin;
         sixTimes += xa.dot(xb.cross(xc));
     }

@@ -92,7 +92,8 @@ void Pressure::addForces(const StepContext&, Cloth& cloth) {
     std::vector<Vec3>& force = cloth.force;
     for (const auto& [a, b, c] : cloth.triangles.v) {
         const Vec3d xa = cloth.x[a].cast<double>();
-        const Vec3d areaNormal = (cloth.x[b].cast<double>() - xa).cross(cloth.x[c].cast<double>() - xa);
+        const Vec3d areaNormal =
+            (cloth.x[b].cast<double>() - xa).cross(cloth.x[c].cast<double>() - xa);
         const Vec3 share = (perCorner * areaNormal).cast<Real>();
         for (Index p : {a, b, c})
             if (invMass[p] > 0) force[p] += share;

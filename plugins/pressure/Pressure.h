@@ -2,14 +2,14 @@
 // The pressure of a gas inside a closed cloth (a pillow, a balloon). Each triangle of area A
 // and outward unit normal n is pushed by
 //     f = (p_inside - p_outside) A n,
-// a third on each of its corners, none on a pinned one. The enclosed volume V is worked out
-// at every evaluation (ClosedSurface.h) and the overpressure is either
+// a third on each of its corners, none on a pinned one. The overpressure is either
 //  - `overpressure`: fixed, the `pressure` parameter (a fan keeps a bouncy castle up), or
 //  - `ideal_gas`: a fixed amount of gas, p_inside = n R T / V (Boyle's law at a constant
-//    temperature), against `outside_pressure`. `nrt` gives n R T; 0 takes it from the volume
-//    when the cloth is attached, n R T = (outside_pressure + pressure) V_0, so that `pressure`
-//    is the starting overpressure. Slack cloth settles where p_inside = outside_pressure, at
-//    V = n R T / outside_pressure.
+//    temperature), against `outside_pressure`, with the enclosed volume V worked out from
+//    the triangles at every evaluation (ClosedSurface.h). `nrt` gives n R T; 0 takes it from the
+//    volume when the cloth is attached, n R T = (outside_pressure + pressure) V_0, so that
+//    `pressure` is the starting overpressure. Slack cloth settles where p_inside =
+//    outside_pressure, at V = n R T / outside_pressure.
 //
 // A cloth that is not closed and consistently oriented is refused when the component attaches,
 // with the first edge at fault; one that tearing opens stops the run, naming the component.

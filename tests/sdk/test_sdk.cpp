@@ -298,8 +298,9 @@ private slots:
         }
         const auto kinds = componentKinds(listing);
         for (const char* type :
-             {"gravity", "springs", "wind", "air_drag", "semi_implicit_euler", "xpbd",
-              "implicit_euler", "plane", "sphere", "pins", "tearing", "stretch_limit"})
+             {"gravity", "springs", "wind", "air_drag", "aerodynamics", "pressure",
+              "semi_implicit_euler", "xpbd", "implicit_euler", "plane", "sphere", "pins", "tearing",
+              "stretch_limit"})
             QVERIFY2(kinds.contains(type), type);
         QVERIFY(!kinds.contains("vortex") && !kinds.contains("box"));
     }

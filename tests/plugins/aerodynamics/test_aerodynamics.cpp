@@ -138,10 +138,10 @@ Vec3d meanVelocity(const Cloth& cloth) {
 // axis through its centroid and lifted to `height`. xpbd derives velocities from differences
 // of float positions, which lose bits as the sheet falls away from the origin (at 16 m a
 // velocity below about 1.7 % of the terminal one no longer changes a position), so a test
-// starts the sheet as high above the origin as it will end below it. The masses are lumped as the drag is, a third of each
-// triangle's on each of its corners (the mesh builder's rule; the grid's, a quarter of each
-// cell on each corner, would load its corners unevenly and twist it), so that every particle
-// has the same drag per kilogram and a flat sheet falls without bending.
+// starts the sheet as high above the origin as it will end below it. The masses are lumped as the
+// drag is, a third of each triangle's on each of its corners (the mesh builder's rule; the grid's,
+// a quarter of each cell on each corner, would load its corners unevenly and twist it), so that
+// every particle has the same drag per kilogram and a flat sheet falls without bending.
 Vec3d fallAndMeasure(Sheet sheet, double degrees, const std::string& integrator, double seconds,
                      double height) {
     Scene scene = fallingSheet(sheet, integrator);
@@ -150,8 +150,11 @@ Vec3d fallAndMeasure(Sheet sheet, double degrees, const std::string& integrator,
     std::vector<double> share(cloth.particleCount(), 0.0);
     double area = 0;
     for (const auto& [a, b, c] : cloth.triangles.v) {
-        const double third =
-            (cloth.x[b] - cloth.x[a]).cast<double>().cross((cloth.x[c] - cloth.x[a]).cast<double>()).norm() / 6;
+        const double third = (cloth.x[b] - cloth.x[a])
+                                 .cast<double>()
+                                 .cross((cloth.x[c] - cloth.x[a]).cast<double>())
+                                 .norm() /
+                             6;
         for (Index p : {a, b, c}) share[std::size_t(p)] += third;
         area += 3 * third;
     }
@@ -490,7 +493,8 @@ private slots:
         try {
             for (int s = 0; s < 300; ++s) {  // 5 s
                 simulation.step();
-                for (const Vec3& v : simulation.cloth().v) fastest = std::max(fastest, double(v.norm()));
+                for (const Vec3& v : simulation.cloth().v)
+                    fastest = std::max(fastest, double(v.norm()));
                 mostEnergy = std::max(mostEnergy, measure(simulation.cloth()).kineticEnergy);
             }
         } catch (const SimulationError& e) {
@@ -524,8 +528,8 @@ private slots:
             grid.plane = GridSpec::Plane::XY;
             scene.cloth.grid = grid;
             scene.cloth.mass.value = 0.01;
-            scene.cloth.structural.enabled = scene.cloth.shear.enabled =
-                scene.cloth.bend.enabled = false;
+            scene.cloth.structural.enabled = scene.cloth.shear.enabled = scene.cloth.bend.enabled =
+                false;
             scene.integrator = create<Integrator>(integrator);
             scene.integrator->params().set("dt", 1.0 / 60);
             if (integrator == "semi_implicit_euler")
@@ -544,7 +548,8 @@ private slots:
         };
         double implicitLag = 0, explicitLag = 0;
         QVERIFY(run("implicit_euler", &implicitLag));
-        qInfo("implicit_euler: 1 s after the gust the sheet lags the wind by %.4f m/s", implicitLag);
+        qInfo("implicit_euler: 1 s after the gust the sheet lags the wind by %.4f m/s",
+              implicitLag);
         // The exact sheet, dv/dt = rho A (30 - v)^2 / (2 m), lags by 2 m / (rho A t) = 0.0163
         // m/s after 1 s; backward Euler damps more, never less.
         QVERIFY(implicitLag < 0.5);

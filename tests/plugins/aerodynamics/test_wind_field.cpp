@@ -58,7 +58,8 @@ std::vector<Vec3d> randomPoints(int count, double side, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<double> coordinate(-side / 2, side / 2);
     std::vector<Vec3d> points;
-    for (int p = 0; p < count; ++p) points.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
+    for (int p = 0; p < count; ++p)
+        points.emplace_back(coordinate(rng), coordinate(rng), coordinate(rng));
     return points;
 }
 
@@ -114,12 +115,14 @@ private slots:
         int differ = 0, points = 0;
         for (double t : {0.0, 0.37, 12.5, 600.0})
             for (const Vec3d& x : lattice(Vec3d(-3, -1, -2), 6, 0.9)) {
-                const Vec3d a = flowOf(*first).airVelocity(x, t), b = flowOf(*second).airVelocity(x, t);
+                const Vec3d a = flowOf(*first).airVelocity(x, t),
+                            b = flowOf(*second).airVelocity(x, t);
                 QVERIFY(std::memcmp(a.data(), b.data(), sizeof(double) * 3) == 0);
                 if ((flowOf(*other).airVelocity(x, t) - a).norm() > 0.05 * kWind.norm()) ++differ;
                 ++points;
             }
-        qInfo("another seed differs by more than 5 %% of the wind at %d of %d points", differ, points);
+        qInfo("another seed differs by more than 5 %% of the wind at %d of %d points", differ,
+              points);
         QVERIFY(differ > points * 8 / 10);
     }
 
@@ -153,9 +156,9 @@ private slots:
         QCOMPARE(results[0][0], Vec3(Vec3::Zero()));  // pinned
     }
 
-    // Over a box of 48 length scales (10^4 random points, at three times) the mean velocity is the mean wind within 2 % of its speed, and the root mean
-    // square of each component of u - wind is the intensity times the speed, 0.3 * 8.246 =
-    // 2.474 m/s, within 10 %.
+    // Over a box of 48 length scales (10^4 random points, at three times) the mean velocity is the
+    // mean wind within 2 % of its speed, and the root mean square of each component of u - wind is
+    // the intensity times the speed, 0.3 * 8.246 = 2.474 m/s, within 10 %.
     void meanIsTheWindAndSpreadIsTheIntensity() {
         auto air = turbulentAir(0.3, 11);
         const AirFlow& flow = flowOf(*air);
@@ -249,7 +252,8 @@ private slots:
         for (const Vec3d& c : {Vec3d(0.3, 1.2, -0.4), Vec3d(-2, 0.5, 3)}) {
             Cloth cloth;
             const double s = 0.01;
-            const Vec3d a = c + Vec3d(-s, -s, 0), b = c + Vec3d(2 * s, -s, 0), d = c + Vec3d(-s, 2 * s, 0);
+            const Vec3d a = c + Vec3d(-s, -s, 0), b = c + Vec3d(2 * s, -s, 0),
+                        d = c + Vec3d(-s, 2 * s, 0);
             cloth.addParticle(a.cast<Real>(), 0.01f);
             cloth.addParticle(b.cast<Real>(), 0.01f);
             cloth.addParticle(d.cast<Real>(), 0.01f);
@@ -264,9 +268,10 @@ private slots:
             const double area = 0.5 * 9 * s * s;
             const Vec3d expected = 0.5 * 1.225 * area * std::abs(u.z()) * u;
             const Vec3d got = 3 * cloth.force[0].cast<double>();
-            qInfo("u = (%.3f, %.3f, %.3f) m/s: F = (%.4g, %.4g, %.4g) N, expected (%.4g, %.4g, %.4g)",
-                  u.x(), u.y(), u.z(), got.x(), got.y(), got.z(), expected.x(), expected.y(),
-                  expected.z());
+            qInfo(
+                "u = (%.3f, %.3f, %.3f) m/s: F = (%.4g, %.4g, %.4g) N, expected (%.4g, %.4g, %.4g)",
+                u.x(), u.y(), u.z(), got.x(), got.y(), got.z(), expected.x(), expected.y(),
+                expected.z());
             QVERIFY((got - expected).norm() < 1e-4 * expected.norm());
         }
     }

@@ -36,13 +36,14 @@ namespace {
 // outside. Level 4: 2562 vertices, 5120 triangles. Mass `mass` spread by lumped area.
 Cloth icosphere(double r, int levels, double mass = 1.0) {
     const double g = (1 + std::sqrt(5.0)) / 2;
-    std::vector<Vec3d> points = {{-1, g, 0}, {1, g, 0},   {-1, -g, 0}, {1, -g, 0},
-                                 {0, -1, g}, {0, 1, g},   {0, -1, -g}, {0, 1, -g},
-                                 {g, 0, -1}, {g, 0, 1},   {-g, 0, -1}, {-g, 0, 1}};
-    std::vector<std::array<Index, 3>> faces = {
-        {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-        {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-        {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    std::vector<Vec3d> points = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0},
+                                 {0, -1, g}, {0, 1, g}, {0, -1, -g}, {0, 1, -g},
+                                 {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+    std::vector<std::array<Index, 3>> faces = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10},
+                                               {0, 10, 11}, {1, 5, 9},  {5, 11, 4}, {11, 10, 2},
+                                               {10, 7, 6},  {7, 1, 8},  {3, 9, 4},  {3, 4, 2},
+                                               {3, 2, 6},   {3, 6, 8},  {3, 8, 9},  {4, 9, 5},
+                                               {2, 4, 11},  {6, 2, 10}, {8, 6, 7},  {9, 8, 1}};
     for (Vec3d& p : points) p.normalize();
     for (int level = 0; level < levels; ++level) {
         std::map<std::pair<Index, Index>, Index> middles;
@@ -86,13 +87,17 @@ void evaluate(Force& force, Cloth& cloth) {
 double volumeOf(const Cloth& cloth) {
     double sixTimes = 0;
     for (const auto& [a, b, c] : cloth.triangles.v)
-        sixTimes += cloth.x[a].cast<double>().dot(cloth.x[b].cast<double>().cross(cloth.x[c].cast<double>()));
+        sixTimes += cloth.x[a].cast<double>().dot(
+            cloth.x[b].cast<double>().cross(cloth.x[c].cast<double>()));
     return sixTimes / 6;
 }
 double areaOf(const Cloth& cloth) {
     double area = 0;
     for (const auto& [a, b, c] : cloth.triangles.v)
-        area += 0.5 * (cloth.x[b] - cloth.x[a]).cast<double>().cross((cloth.x[c] - cloth.x[a]).cast<double>()).norm();
+        area += 0.5 * (cloth.x[b] - cloth.x[a])
+                          .cast<double>()
+                          .cross((cloth.x[c] - cloth.x[a]).cast<double>())
+                          .norm();
     return area;
 }
 
@@ -140,7 +145,8 @@ private slots:
         QVERIFY_THROWS_EXCEPTION(ParameterError, pressure->params().set("nrt", -1.0));
         QVERIFY_THROWS_EXCEPTION(ParameterError, pressure->params().set("outside_pressure", -1.0));
         QVERIFY_THROWS_EXCEPTION(ParameterError,
-                                 pressure->params().set("pressure", std::numeric_limits<double>::infinity()));
+                                 pressure->params().set("pressure",
+                                                        std::numeric_limits<double>::infinity()));
     }
 
     // r = 0.5 m, p = 1000 Pa: p 4 pi r^2 = 3141.59 N outward in all. The inscribed polyhedron
@@ -268,8 +274,10 @@ private slots:
         } catch (const ParameterError& e) {
             qInfo("%s", e.what());
             QCOMPARE(e.component(), std::string("pressure"));
-            QVERIFY(std::string(e.what()).starts_with("pressure: the cloth is not a closed surface"));
-            QVERIFY(std::string(e.what()).find("124 edges border a single triangle") != std::string::npos);
+            QVERIFY(
+                std::string(e.what()).starts_with("pressure: the cloth is not a closed surface"));
+            QVERIFY(std::string(e.what()).find("124 edges border a single triangle") !=
+                    std::string::npos);
         }
         auto pressure = create<Force>("pressure");
         Cloth misturned = icosphere(0.5, 1);
