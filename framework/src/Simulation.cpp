@@ -207,6 +207,9 @@ void Simulation::step() {
         if (f->enabled()) forces.push_back(f.get());
     for (const auto& c : scene_.colliders)
         if (c->enabled()) colliders.push_back(c.get());
+    std::stable_partition(colliders.begin(), colliders.end(), [](const Collider* c) {
+        return !c->keepsClothApartFromItself();
+    });
     for (const auto& c : scene_.constraints)
         if (c->enabled()) constraints.push_back(c.get());
 
