@@ -42,6 +42,7 @@
 #include <weft/Parallel.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -172,7 +173,7 @@ constexpr std::uint32_t kSequenceMask = (1u << 23) - 1;
 
 class ThreadPool {
 public:
-    ThreadPool() { slots_.push_back(std::make_unique<Slot>()); }
+    ThreadPool() { slots_[0] = std::make_unique<Slot>(); }
 
     ~ThreadPool() {
         stop_.store(true, std::memory_order_release);
@@ -234,7 +235,7 @@ private:
     void addWorker() {
         auto worker = std::make_unique<Worker>();
         worker->slot = int(workers_.size()) + 1;
-        slots_.push_back(std::make_unique<Slot>());
+        slots_[std::size_t(worker->slot)] = std::make_unique<Slot>();
         // A new worker has seen every job so far.
         const std::uint32_t seen = word_.value.load(std::memory_order_relaxed);
         worker->thread = std::thread([this, slot = worker->slot, seen] { workerLoop(slot, seen); });
@@ -316,7 +317,9 @@ private:
 
     std::mutex submit_;
     std::vector<std::unique_ptr<Worker>> workers_;
-    std::vector<std::unique_ptr<Slot>> slots_;  // slot 0 is the caller's
+    // Slot 0 is the caller's. A fixed array, not a vector: a worker reads its own slot's
+    // pointer as it starts, while the caller may be adding the next worker and its slot.
+    std::array<std::unique_ptr<Slot>, kMostSlots> slots_;
     std::uint32_t sequence_ = 0;
     // One line for what starts a job: its word and its description.
     alignas(64) Signal word_;
