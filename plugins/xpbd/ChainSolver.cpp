@@ -1,5 +1,6 @@
 #include "ChainSolver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -113,9 +114,6 @@ void ChainSolver::solve(const Real* compliance, const Real* damping, const Real*
                         Real h) {
     const std::size_t m = length_;
     const std::size_t springs = m * L;
-    Real* px = particle_[0].data();
-    Real* py = particle_[1].data();
-    Real* pz = particle_[2].data();
     Real* mx = particle_[3].data();
     Real* my = particle_[4].data();
     Real* mz = particle_[5].data();
@@ -128,9 +126,6 @@ void ChainSolver::solve(const Real* compliance, const Real* damping, const Real*
     Real* upper = spring_[5].data();
     Real* rhs = spring_[6].data();
 
-    (void)px;
-    (void)py;
-    (void)pz;
     assembleRows(compliance, damping, rest, lambda, h);
     for (std::size_t e = 0; e < L; ++e) lower[e] = 0;
     for (std::size_t e = L; e < springs; ++e)
@@ -157,56 +152,58 @@ Row product(const Real* const n[3], std::size_t k, const Real* const m[3], std::
 
 }  // namespace
 
+ChainSolver::Rows ChainSolver::rows() const {
+    return {{spring_[0].data(), spring_[1].data(), spring_[2].data()},
+            spring_[3].data(),
+            spring_[4].data(),
+            spring_[5].data(),
+            spring_[6].data()};
+}
+
+void ChainSolver::copyDirections(const Reduction& out) const {
+    for (int a = 0; a < 3; ++a) std::copy_n(spring_[a].data(), length_ * L, out.direction[a]);
+}
+
 void ChainSolver::eliminateFirst(const Real* compliance, const Real* damping, const Real* rest,
                                  const Real* lambda, Real h, const Reduction& out) {
     const std::size_t m = length_;
     assembleRows(compliance, damping, rest, lambda, h);
-    const Real* n[3] = {spring_[0].data(), spring_[1].data(), spring_[2].data()};
-    const Real* lower = spring_[3].data();
-    const Real* diagonal = spring_[4].data();
-    const Real* upper = spring_[5].data();
-    const Real* rhs = spring_[6].data();
+    copyDirections(out);
+    const Rows r = rows();
     const Row one = {1, 1, 1, 1};
     // Thomas forwards, as solve() does, up to the row before the meeting particle, whose
     // coupling to the second half keeps its factor.
     Row c = {0, 0, 0, 0}, d = {0, 0, 0, 0};
     for (std::size_t k = 0; k < m; ++k) {
-        const Row l = k == 0 ? Row{0, 0, 0, 0} : row(lower, k) * product(n, k, n, k - 1);
-        const Row inverse = one / (row(diagonal, k) - l * c);
-        const Row u = k + 1 < m ? row(upper, k) * product(n, k, n, k + 1) : row(upper, k);
+        const Row l = k == 0 ? Row{0, 0, 0, 0} : row(r.lower, k) * product(r.n, k, r.n, k - 1);
+        const Row inverse = one / (row(r.diagonal, k) - l * c);
+        const Row u = k + 1 < m ? row(r.upper, k) * product(r.n, k, r.n, k + 1) : row(r.upper, k);
         c = u * inverse;
-        d = (row(rhs, k) - l * d) * inverse;
+        d = (row(r.rhs, k) - l * d) * inverse;
         row(out.coefficient, k) = c;
         row(out.rhs, k) = d;
     }
-    for (int a = 0; a < 3; ++a)
-        for (std::size_t k = 0; k < m; ++k) row(out.direction[a], k) = row(n[a], k);
 }
 
 void ChainSolver::eliminateSecond(const Real* compliance, const Real* damping, const Real* rest,
                                   const Real* lambda, Real h, const Reduction& out) {
     const std::size_t m = length_;
     assembleRows(compliance, damping, rest, lambda, h);
-    const Real* n[3] = {spring_[0].data(), spring_[1].data(), spring_[2].data()};
-    const Real* lower = spring_[3].data();
-    const Real* diagonal = spring_[4].data();
-    const Real* upper = spring_[5].data();
-    const Real* rhs = spring_[6].data();
+    copyDirections(out);
+    const Rows r = rows();
     const Row one = {1, 1, 1, 1};
     // Thomas backwards, from the outer end to the row after the meeting particle, whose
     // coupling to the first half keeps its factor.
     Row e = {0, 0, 0, 0}, f = {0, 0, 0, 0};
     for (std::size_t k = m; k-- > 0;) {
-        const Row u = k + 1 < m ? row(upper, k) * product(n, k, n, k + 1) : Row{0, 0, 0, 0};
-        const Row inverse = one / (row(diagonal, k) - u * e);
-        const Row l = k > 0 ? row(lower, k) * product(n, k, n, k - 1) : row(lower, k);
+        const Row u = k + 1 < m ? row(r.upper, k) * product(r.n, k, r.n, k + 1) : Row{0, 0, 0, 0};
+        const Row inverse = one / (row(r.diagonal, k) - u * e);
+        const Row l = k > 0 ? row(r.lower, k) * product(r.n, k, r.n, k - 1) : row(r.lower, k);
         e = l * inverse;
-        f = (row(rhs, k) - u * f) * inverse;
+        f = (row(r.rhs, k) - u * f) * inverse;
         row(out.coefficient, k) = e;
         row(out.rhs, k) = f;
     }
-    for (int a = 0; a < 3; ++a)
-        for (std::size_t k = 0; k < m; ++k) row(out.direction[a], k) = row(n[a], k);
 }
 
 void ChainSolver::meet(const Reduction& lastOfFirst, const Reduction& second, Real* before,

@@ -81,6 +81,18 @@ private:
                      Real* after);
     void assembleRows(const Real* compliance, const Real* damping, const Real* rest,
                       const Real* lambda, Real h);
+    // The assembled spring rows, as the eliminations read them.
+    struct Rows {
+        const Real* n[3];  // directions
+        const Real* lower;
+        const Real* diagonal;
+        const Real* upper;
+        const Real* rhs;
+    };
+    Rows rows() const;
+    // The assembled rows' directions into the half's Reduction, where the other half and the
+    // substitution read them.
+    void copyDirections(const Reduction& out) const;
 
     std::size_t length_ = 0;
     // Rows of L entries are 16-byte vectors in the elimination: the allocator's alignment
