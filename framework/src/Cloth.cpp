@@ -72,7 +72,10 @@ void SpringArrays::remove(std::size_t s) {
     touchTopology();
 }
 
-void TriangleArrays::remove(std::size_t t) { swapRemove(v, t); }
+void TriangleArrays::remove(std::size_t t) {
+    swapRemove(v, t);
+    if (!cornerUV.empty()) swapRemove(cornerUV, t);
+}
 
 void Cloth::resize(std::size_t n) {
     x.resize(n, Vec3::Zero());
@@ -116,6 +119,17 @@ std::string Cloth::checkConsistency() const {
     if (v.size() != n || force.size() != n || restX.size() != n || uv.size() != n ||
         mass.size() != n || invMass.size() != n)
         out << "per-particle arrays differ in size; ";
+    if (!color.empty() && color.size() != n)
+        out << "vertex colours differ in number from particles; ";
+    if (!triangles.cornerUV.empty() && triangles.cornerUV.size() != triangles.size())
+        out << "corner texture coordinates differ in number from triangles; ";
+    for (const VertexGroup& group : groups)
+        for (Index p : group.vertices)
+            if (p < 0 || std::size_t(p) >= n) {
+                out << "group '" << group.name << "' names vertex " << p << " (" << n
+                    << " particles); ";
+                break;
+            }
     const std::size_t m = springs.size();
     if (springs.j.size() != m || springs.restLength.size() != m || springs.stiffness.size() != m ||
         springs.damping.size() != m || springs.kind.size() != m)

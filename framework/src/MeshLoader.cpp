@@ -4,12 +4,18 @@
 // Assimp's JoinIdenticalVertices only merges vertices whose every attribute matches, so a
 // texture seam (one position, two uvs) or a file split into several meshes still leaves
 // copies of a position. A cloth torn along its seams is never what the author meant, so
-// vertices are welded again here by position alone, across all meshes of the file; the
-// first uv seen for a position wins. Particles are numbered in the order triangles first
-// use them (for OBJ: the order of the face corners), which is deterministic for a file.
+// vertices are welded again here by position alone, across all meshes of the file.
+//
+// Particles are numbered as the file numbers its vertices (OBJ `v` lines, PLY and STL vertex
+// order, glTF accessor order), so that a scene's `pins: {vertices: [0, 1]}` and an exported
+// point cache mean the file's vertices 0 and 1: a point cache applies to the original mesh in
+// Blender, Maya or Houdini. Where several vertices share a position, the first in the file
+// numbers the particle and gives it its uv and colour; the corners on the other side of a
+// texture seam keep their own uv (TriangleArrays::cornerUV) for drawing and export.
 
 #include <weft/ClothBuilder.h>
 
+#include "ObjFileVertices.h"
 #include "PlyLayout.h"
 
 #include <assimp/Importer.hpp>
@@ -21,10 +27,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <deque>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace weft {
@@ -51,19 +60,63 @@ PositionKey keyOf(const Vec3& p) {
     return key;
 }
 
+// Where each vertex of each mesh of the imported scene stands in the file's own numbering:
+// what orders the particles. Equal ranks (one mesh placed by two nodes) keep the order in
+// which the node tree is walked.
+using VertexRanks = std::vector<std::vector<std::uint64_t>>;
+
+// Assimp keeps a PLY's, glTF's or STL's vertices in file order, mesh after mesh: the rank is
+// the running count.
+VertexRanks ranksInMeshOrder(const aiScene& scene) {
+    VertexRanks ranks(scene.mNumMeshes);
+    std::uint64_t next = 0;
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        ranks[m].resize(scene.mMeshes[m]->mNumVertices);
+        for (std::uint64_t& rank : ranks[m]) rank = next++;
+    }
+    return ranks;
+}
+
+// An OBJ's vertices reach assimp's meshes one per face corner; each takes the number of the
+// first `v` line at its position. Empty when a position matches no `v` line (a file that
+// assimp reads otherwise than objFileVertices): the caller falls back on the meshes' order.
+std::optional<VertexRanks> ranksInObjOrder(const aiScene& scene, const std::vector<Vec3>& lines) {
+    std::unordered_map<PositionKey, std::uint64_t, PositionKeyHash> lineOf;
+    lineOf.reserve(lines.size());
+    for (std::size_t k = 0; k < lines.size(); ++k) lineOf.emplace(keyOf(lines[k]), k);
+    VertexRanks ranks(scene.mNumMeshes);
+    for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+        const aiMesh& mesh = *scene.mMeshes[m];
+        ranks[m].resize(mesh.mNumVertices);
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+            const aiVector3D& q = mesh.mVertices[v];
+            const auto found = lineOf.find(keyOf(Vec3(q.x, q.y, q.z)));
+            if (found == lineOf.end()) return std::nullopt;
+            ranks[m][v] = found->second;
+        }
+    }
+    return ranks;
+}
+
+// Gathers the triangles of every placed mesh, then numbers the particles: one per distinct
+// position, in the order of the file's first vertex there.
 class Welder {
 public:
-    Welder(Cloth& cloth, const std::filesystem::path& file, RepeatedTriangles repeats)
-        : cloth_(cloth), file_(file), repeats_(repeats) {}
+    Welder(const std::filesystem::path& file, RepeatedTriangles repeats, VertexRanks ranks)
+        : file_(file), repeats_(repeats), ranks_(std::move(ranks)) {}
 
-    void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform) {
+    // `groups`: the named nodes above this placement of the mesh.
+    void addMesh(const aiScene& scene, unsigned meshIndex, const aiMatrix4x4& transform,
+                 const std::vector<std::size_t>& groups) {
+        const aiMesh& mesh = *scene.mMeshes[meshIndex];
         const aiVector3D* uvs = mesh.HasTextureCoords(0) ? mesh.mTextureCoords[0] : nullptr;
+        const aiColor4D* colors = mesh.HasVertexColors(0) ? mesh.mColors[0] : nullptr;
+        if (colors) hasColors_ = true;
         for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
             const aiFace& face = mesh.mFaces[f];
             // Points and lines left by Triangulate are not cloth.
             if (face.mNumIndices != 3) continue;
-            std::array<Vec3, 3> p;
-            std::array<Vec2, 3> t;
+            std::array<Corner, 3> c;
             ++faces;
             for (int k = 0; k < 3; ++k) {
                 const unsigned vi = face.mIndices[k];
@@ -73,22 +126,56 @@ public:
                                                        "' uses vertex " + std::to_string(vi) +
                                                        " of " + std::to_string(mesh.mNumVertices));
                 const aiVector3D q = transform * mesh.mVertices[vi];
-                p[k] = Vec3(q.x, q.y, q.z);
-                if (!p[k].allFinite())
+                c[k].position = Vec3(q.x, q.y, q.z);
+                if (!c[k].position.allFinite())
                     throw BuildError("cloth.mesh", "mesh file '" + file_.string() + "': vertex " +
                                                        std::to_string(vi) + " of mesh '" +
                                                        mesh.mName.C_Str() + "' is not finite");
-                t[k] = uvs ? Vec2(uvs[vi].x, uvs[vi].y) : Vec2::Zero();
+                c[k].uv = uvs ? Vec2(uvs[vi].x, uvs[vi].y) : Vec2::Zero();
+                c[k].color = colors ? Vec3(colors[vi].r, colors[vi].g, colors[vi].b) : Vec3::Ones();
+                c[k].rank = ranks_[meshIndex][vi];
             }
             // A triangle without area (a repeated corner, or three corners in a line) has no
             // normal and no mass to lump; dropped before its corners become particles.
+            const std::array<Vec3, 3> p{c[0].position, c[1].position, c[2].position};
             if (isFlat(p)) {
                 if (flat++ == 0) firstFlat = p;
                 continue;
             }
-            const std::array<PositionKey, 3> keys{keyOf(p[0]), keyOf(p[1]), keyOf(p[2])};
+            Triangle triangle;
+            for (int k = 0; k < 3; ++k) {
+                triangle.site[k] = siteFor(c[k]);
+                triangle.uv[k] = c[k].uv;
+                usedRanks_.insert(c[k].rank);
+                const aiVector3D& q = mesh.mVertices[face.mIndices[k]];
+                usedFileKeys_.insert(keyOf(Vec3(q.x, q.y, q.z)));
+            }
+            triangle.groups = &groups;
+            triangles_.push_back(triangle);
+        }
+    }
+
+    // Fills the cloth: particles in file order, then the triangles in the order met.
+    void finish(Cloth& cloth, std::size_t groupCount, std::vector<std::string> groupNames) {
+        std::vector<std::size_t> order(sites_.size());
+        for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+            return sites_[a].rank < sites_[b].rank;
+        });
+        if (sites_.size() >= std::size_t(std::numeric_limits<Index>::max()))
+            throw BuildError("cloth.mesh",
+                             "mesh file '" + file_.string() + "' has too many vertices");
+        std::vector<Index> particleOf(sites_.size());
+        for (std::size_t k = 0; k < order.size(); ++k) {
+            const Site& site = sites_[order[k]];
+            particleOf[order[k]] = cloth.addParticle(site.position, Real(1), site.uv);
+            if (hasColors_) cloth.color.push_back(site.color);
+        }
+        std::vector<std::vector<Index>> members(groupCount);
+        bool seam = false;
+        for (const Triangle& triangle : triangles_) {
             std::array<Index, 3> corner;
-            for (int k = 0; k < 3; ++k) corner[k] = particleFor(keys[k], p[k], t[k]);
+            for (int k = 0; k < 3; ++k) corner[k] = particleOf[triangle.site[k]];
             // The same three corners again (either orientation) would double a cloth's mass;
             // a solid keeps them wound the other way round (the face two parts share).
             std::array<Index, 3> key = corner;
@@ -99,11 +186,45 @@ public:
                 std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
             }
             if (!seen_.insert(key).second) {
-                if (repeated++ == 0) firstRepeated = p;
+                if (repeated++ == 0)
+                    for (int k = 0; k < 3; ++k) firstRepeated[k] = cloth.x[corner[k]];
                 continue;
             }
-            cloth_.triangles.add(corner[0], corner[1], corner[2]);
+            cloth.triangles.add(corner[0], corner[1], corner[2], triangle.uv);
+            for (int k = 0; k < 3; ++k) seam = seam || triangle.uv[k] != cloth.uv[corner[k]];
+            for (std::size_t g : *triangle.groups)
+                members[g].insert(members[g].end(), corner.begin(), corner.end());
         }
+        // Without a seam every corner's uv is its particle's: nothing to keep per corner.
+        if (!seam) cloth.triangles.cornerUV.clear();
+        for (std::size_t g = 0; g < groupCount; ++g) {
+            std::vector<Index>& vertices = members[g];
+            std::sort(vertices.begin(), vertices.end());
+            vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+            if (!vertices.empty())
+                cloth.groups.push_back({std::move(groupNames[g]), std::move(vertices)});
+        }
+    }
+
+    // The file's vertices that no particle shows: neither used by a kept triangle nor at the
+    // position of one that is (a vertex of dropped triangles only, or of none). `first` is
+    // the smallest rank among them that comes before a particle's: from there on, particle
+    // numbers are smaller than the file's.
+    struct Skipped {
+        std::size_t count = 0;
+        std::optional<std::uint64_t> first;
+    };
+    // `fileVertices`: the rank and position of every vertex of the file.
+    Skipped skippedVertices(const std::vector<std::pair<std::uint64_t, Vec3>>& fileVertices) const {
+        std::uint64_t last = 0;
+        for (const Site& site : sites_) last = std::max(last, site.rank);
+        Skipped skipped;
+        for (const auto& [rank, position] : fileVertices) {
+            if (usedRanks_.count(rank) || usedFileKeys_.count(keyOf(position))) continue;
+            ++skipped.count;
+            if (rank < last && (!skipped.first || rank < *skipped.first)) skipped.first = rank;
+        }
+        return skipped;
     }
 
     // Counts, for the notes.
@@ -113,6 +234,25 @@ public:
     std::array<Vec3, 3> firstFlat{}, firstRepeated{};
 
 private:
+    struct Corner {
+        Vec3 position;
+        Vec2 uv;
+        Vec3 color;
+        std::uint64_t rank = 0;
+    };
+    // A distinct position: the particle-to-be, with the attributes of its first file vertex.
+    struct Site {
+        Vec3 position;
+        Vec2 uv;
+        Vec3 color;
+        std::uint64_t rank = 0;
+    };
+    struct Triangle {
+        std::array<std::size_t, 3> site{};
+        std::array<Vec2, 3> uv;
+        const std::vector<std::size_t>* groups = nullptr;
+    };
+
     // Twice the area against the longest edge squared: the height over the base. Below
     // float's resolution the triangle is a line or a point.
     static bool isFlat(const std::array<Vec3, 3>& p) {
@@ -130,22 +270,30 @@ private:
         }
     };
 
-    Index particleFor(const PositionKey& key, const Vec3& p, const Vec2& t) {
+    std::size_t siteFor(const Corner& corner) {
+        const PositionKey key = keyOf(corner.position);
         const auto found = index_.find(key);
-        if (found != index_.end()) return found->second;
-        if (cloth_.x.size() >= std::size_t(std::numeric_limits<Index>::max()))
-            throw BuildError("cloth.mesh",
-                             "mesh file '" + file_.string() + "' has too many vertices");
-        const Index created = cloth_.addParticle(p, Real(1), t);
-        index_.emplace(key, created);
-        return created;
+        if (found == index_.end()) {
+            index_.emplace(key, sites_.size());
+            sites_.push_back({corner.position, corner.uv, corner.color, corner.rank});
+            return sites_.size() - 1;
+        }
+        // The file's earlier vertex at this position gives the particle its uv and colour.
+        Site& site = sites_[found->second];
+        if (corner.rank < site.rank) site = {site.position, corner.uv, corner.color, corner.rank};
+        return found->second;
     }
 
-    Cloth& cloth_;
     const std::filesystem::path& file_;
     RepeatedTriangles repeats_;
-    std::unordered_map<PositionKey, Index, PositionKeyHash> index_;
+    VertexRanks ranks_;
+    bool hasColors_ = false;
+    std::vector<Site> sites_;
+    std::vector<Triangle> triangles_;
+    std::unordered_map<PositionKey, std::size_t, PositionKeyHash> index_;
     std::unordered_set<std::array<Index, 3>, TriangleHash> seen_;
+    std::unordered_set<std::uint64_t> usedRanks_;
+    std::unordered_set<PositionKey, PositionKeyHash> usedFileKeys_;
 };
 
 std::string cornersText(const std::array<Vec3, 3>& p) {
@@ -214,19 +362,59 @@ void checkImportedMeshes(const aiScene& scene, const std::string& name) {
     }
 }
 
+// The named nodes of the file as groups of vertices: an OBJ's `g` groups and `o` objects
+// (assimp makes a node of each), a glTF's or FBX's nodes. A mesh belongs to every named node
+// above it; nodes of one name make one group.
+class NodeGroups {
+public:
+    // The groups of a node under `parent` (the root node, named after the file, is none).
+    const std::vector<std::size_t>& under(const std::vector<std::size_t>& parent,
+                                          const aiNode& node, bool root) {
+        std::vector<std::size_t> groups = parent;
+        const std::string name = node.mName.C_Str();
+        if (!root && !name.empty()) {
+            const auto found = ids_.try_emplace(name, names_.size());
+            if (found.second) names_.push_back(name);
+            if (std::find(groups.begin(), groups.end(), found.first->second) == groups.end())
+                groups.push_back(found.first->second);
+        }
+        lists_.push_back(std::move(groups));
+        return lists_.back();
+    }
+    const std::vector<std::size_t>& none() {
+        if (lists_.empty()) lists_.emplace_back();
+        return lists_.front();
+    }
+    const std::vector<std::string>& names() const { return names_; }
+
+private:
+    std::vector<std::string> names_;
+    std::unordered_map<std::string, std::size_t> ids_;
+    std::deque<std::vector<std::size_t>> lists_;  // stable: triangles point at them
+};
+
 // Walks the node tree so that meshes placed by a node transform (glTF, FBX, Collada) land
 // where the file puts them.
-void addNode(Welder& welder, const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-             std::vector<bool>& used) {
+void addNode(Welder& welder, NodeGroups& groups, const std::vector<std::size_t>& parentGroups,
+             const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+             std::vector<bool>& used, bool root) {
     const aiMatrix4x4 transform = parent * node.mTransformation;
+    const std::vector<std::size_t>& nodeGroups = groups.under(parentGroups, node, root);
     for (unsigned m = 0; m < node.mNumMeshes; ++m) {
         const unsigned mesh = node.mMeshes[m];
         if (mesh >= scene.mNumMeshes) continue;
-        welder.addMesh(*scene.mMeshes[mesh], transform);
+        welder.addMesh(scene, mesh, transform, nodeGroups);
         used[mesh] = true;
     }
     for (unsigned c = 0; c < node.mNumChildren; ++c)
-        addNode(welder, scene, *node.mChildren[c], transform, used);
+        addNode(welder, groups, nodeGroups, scene, *node.mChildren[c], transform, used, false);
+}
+
+bool hasObjExtension(const std::filesystem::path& file) {
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return extension == ".obj";
 }
 
 }  // namespace
@@ -257,9 +445,9 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(name, 0);
     if (scene) checkImportedMeshes(*scene, name);
-    if (scene)
-        scene =
-            importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+    // No step that joins or sorts vertices: their order in the meshes is the file's (PLY, STL,
+    // glTF), or what recovers it (OBJ).
+    if (scene) scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
     if (!scene)
         throw BuildError("cloth.mesh",
                          "cannot read mesh file '" + name + "': " + importer.GetErrorString());
@@ -267,13 +455,37 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
         throw BuildError("cloth.mesh",
                          "mesh file '" + name + "' is incomplete (assimp could not read it all)");
 
+    // Every vertex of the file with its rank: an OBJ's `v` lines (assimp drops those that no
+    // face uses), or the meshes' vertices.
+    std::vector<std::pair<std::uint64_t, Vec3>> fileVertices;
+    std::optional<VertexRanks> ranks;
+    if (hasObjExtension(file)) {
+        const std::vector<Vec3> lines = objFileVertices(file);
+        ranks = ranksInObjOrder(*scene, lines);
+        if (ranks)
+            for (std::size_t k = 0; k < lines.size(); ++k) fileVertices.emplace_back(k, lines[k]);
+    }
+    const bool objOrderLost = hasObjExtension(file) && !ranks;
+    if (!ranks) {
+        ranks = ranksInMeshOrder(*scene);
+        for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+            for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
+                const aiVector3D& q = scene->mMeshes[m]->mVertices[v];
+                fileVertices.emplace_back((*ranks)[m][v], Vec3(q.x, q.y, q.z));
+            }
+    }
+
     Cloth cloth;
-    Welder welder(cloth, file, repeats);
+    Welder welder(file, repeats, std::move(*ranks));
+    NodeGroups groups;
     std::vector<bool> used(scene->mNumMeshes, false);
-    if (scene->mRootNode) addNode(welder, *scene, *scene->mRootNode, aiMatrix4x4(), used);
+    if (scene->mRootNode)
+        addNode(welder, groups, groups.none(), *scene, *scene->mRootNode, aiMatrix4x4(), used,
+                true);
     // A mesh that no node places still belongs to the file.
     for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-        if (!used[m]) welder.addMesh(*scene->mMeshes[m], aiMatrix4x4());
+        if (!used[m]) welder.addMesh(*scene, m, aiMatrix4x4(), groups.none());
+    welder.finish(cloth, groups.names().size(), groups.names());
 
     if (welder.faces == 0)
         throw BuildError("cloth.mesh",
@@ -300,6 +512,20 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
                                              ? ""
                                              : ", wound the same way round") +
                              " (the first has corners " + cornersText(welder.firstRepeated) + ")");
+        const auto skipped = welder.skippedVertices(fileVertices);
+        if (skipped.first)
+            notes->push_back(prefix +
+                             (skipped.count == 1 ? std::string("1 vertex of the file belongs")
+                                                 : std::to_string(skipped.count) +
+                                                       " vertices of the file belong") +
+                             " to no triangle with an area and are no particles: from the "
+                             "file's vertex " +
+                             std::to_string(*skipped.first) +
+                             " on, particles are numbered without them");
+        if (objOrderLost)
+            notes->push_back(prefix + "the positions assimp read do not match the file's `v` "
+                                      "lines: particles are numbered in the order of the face "
+                                      "corners, not of the file's vertices");
         if (const std::size_t edges = nonManifoldEdges(cloth))
             notes->push_back(prefix + plural(edges, "edge") +
                              " shared by more than two triangles (non-manifold): each keeps its "

@@ -24,6 +24,7 @@ struct Property {
     std::size_t size = 0;       // bytes of the value, or of each list entry
     std::size_t countSize = 0;  // bytes of a list's count; 0 for a scalar
     bool corners = false;       // a face's vertex list, which assimp triangulates
+    std::string name;
 };
 
 struct Element {
@@ -103,6 +104,7 @@ private:
         std::size_t at = 0;
         int lineNumber = 0;
         bool formatSeen = false;
+        bool propertiesOpen = false;  // `property` lines still belong to the last element
         while (true) {
             if (at >= bytes_.size())
                 fail("the PLY header has no `end_header` line (a PLY file's header ends there)");
@@ -124,8 +126,12 @@ private:
                 if (w.size() != 1 || w[0] != "ply") fail("the first line is not `ply`");
                 continue;
             }
+            // Assimp reads an element's `property` lines up to the first other line (a line
+            // of spaces, a comment, anything but an empty line) and skips the `property`
+            // lines after it until the next element: its layout of the data, walked here.
+            const bool property = !w.empty() && w[0] == "property";
+            if (!property && !(line.empty() || line == "\r")) propertiesOpen = false;
             if (w.empty()) continue;
-            if (w[0] == "comment" || w[0] == "obj_info") continue;
             if (w[0] == "end_header") {
                 if (!formatSeen) fail("the PLY header has no `format` line");
                 // Assimp creates every instance, reading nothing for each: billions of them
@@ -181,8 +187,9 @@ private:
                     if (e.name == w[1])
                         fail(where + ": element '" + e.name + "' is declared a second time");
                 elements_.push_back({std::string(w[1]), count, {}});
-            } else if (w[0] == "property") {
-                if (elements_.empty()) fail(where + ": a property before any element");
+                propertiesOpen = true;
+            } else if (property) {
+                if (!propertiesOpen) continue;
                 Property p;
                 if (w.size() == 5 && w[1] == "list") {
                     p.corners = elements_.back().name == "face" &&
@@ -202,10 +209,11 @@ private:
                     fail(where + ": expected `property TYPE NAME` or `property list COUNT_TYPE "
                                  "TYPE NAME`");
                 }
+                p.name = std::string(w.back());
                 elements_.back().properties.push_back(p);
-            } else {
-                fail(where + ": unknown keyword '" + std::string(w[0]) + "'");
             }
+            // Any other line (a comment, `obj_info`, an old exporter's `Created by Blender3D
+            // 247 ...`) assimp skips, and so does this check.
         }
     }
 
@@ -296,8 +304,16 @@ private:
                     }
                     // Assimp reserves room for the count it reads, whatever the line holds:
                     // a count past what the line holds could ask for gigabytes.
+                    // A count missing from its line is not read as 0 by assimp in every case:
+                    // the fuzzer found a file (a list in the vertex element, a line ending in a
+                    // space before its count) that makes assimp ask for 32 GiB.
+                    if (t >= tokens.size())
+                        fail(e.name + " " + std::to_string(n) +
+                             ": the line ends before the count "
+                             "of its list '" +
+                             p.name + "'");
                     std::uint64_t entries = 0;
-                    if (t < tokens.size()) {
+                    {
                         const std::string_view token = tokens[t];
                         // Assimp reads the leading digits ("12x" is 12, "x" is 0).
                         const auto read =

@@ -1,6 +1,9 @@
 #include "Pins.h"
 
+#include <weft/VertexGroups.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 namespace weft::pins {
@@ -42,6 +45,16 @@ Pins::Pins() {
         .group("Pins")
         .help("Grid vertices pinned besides the list: the top corners, the top row or all four "
               "corners.");
+    params()
+        .string("group", group_, "")
+        .group("Pins")
+        .help("A group of the mesh file whose vertices are pinned besides the list: an OBJ `g` "
+              "group or `o` object, a glTF node (empty: none).");
+    params()
+        .vec3("color", color_, kNoColor)
+        .group("Pins")
+        .help("Vertices of the mesh file with this colour (r, g, b from 0 to 1, within half a "
+              "step of 8 bits) are pinned besides the list; (-1, -1, -1): none.");
 
     addAction(Action{"release",
                      "Gives every pin of this constraint its mass back: the cloth falls.",
@@ -105,6 +118,8 @@ std::vector<Index> Pins::resolveVertices(const Cloth& cloth) const {
         }
     };
     for (std::int64_t vertex : vertices_) add(checkedVertex(cloth, vertex, "vertices"));
+    for (Index p : groupVertices(cloth)) add(p);
+    for (Index p : colorVertices(cloth)) add(p);
     if (select_ == Select::None) return result;
 
     const int rows = cloth.gridRows, cols = cloth.gridCols;
@@ -135,6 +150,30 @@ std::vector<Index> Pins::resolveVertices(const Cloth& cloth) const {
         break;
     }
     return result;
+}
+
+std::vector<Index> Pins::groupVertices(const Cloth& cloth) const {
+    if (group_.empty()) return {};
+    const VertexGroup* group = findGroup(cloth, group_);
+    if (!group)
+        throw ParameterError(name(), "group",
+                             "the cloth has no group '" + group_ +
+                                 "' (its mesh file's groups: " + groupNames(cloth) + ")");
+    return group->vertices;
+}
+
+std::vector<Index> Pins::colorVertices(const Cloth& cloth) const {
+    if (color_ == kNoColor) return {};
+    char text[96];
+    std::snprintf(text, sizeof text, "(%g, %g, %g)", color_.x(), color_.y(), color_.z());
+    if (cloth.color.empty())
+        throw ParameterError(name(), "color",
+                             std::string("no vertex has the colour ") + text +
+                                 ": the cloth's mesh file has no vertex colours");
+    std::vector<Index> found = verticesOfColor(cloth, color_);
+    if (found.empty())
+        throw ParameterError(name(), "color", std::string("no vertex has the colour ") + text);
+    return found;
 }
 
 void Pins::attach(Cloth& cloth) {
@@ -182,11 +221,13 @@ void Pins::unpin(Cloth& cloth, Index vertex) {
                              "vertex " + std::to_string(vertex) + " is not pinned by " + name());
     }
     const bool listed = std::find(vertices_.begin(), vertices_.end(), vertex) != vertices_.end();
-    if (!listed && select_ != Select::None) {
-        // The vertex came from the selector: spell the selection out as a list so that the
-        // edit survives the next attach (reset, rebuild).
+    if (!listed && (select_ != Select::None || !group_.empty() || color_ != kNoColor)) {
+        // The vertex came from the selector, the group or the colour: spell the pins out as
+        // a list so that the edit survives the next attach (reset, rebuild).
         vertices_.assign(pinned_.begin(), pinned_.end());
         select_ = Select::None;
+        group_.clear();
+        color_ = kNoColor;
     }
     std::erase(vertices_, vertex);
     params().touch();
@@ -243,6 +284,8 @@ void Pins::move(Cloth& cloth, double time, std::optional<Index> vertex, const Ve
 void Pins::pinOnly(const std::vector<Index>& vertices) {
     vertices_.assign(vertices.begin(), vertices.end());
     select_ = Select::None;
+    group_.clear();
+    color_ = kNoColor;
     params().touch();
 }
 

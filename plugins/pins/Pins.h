@@ -24,9 +24,10 @@ public:
 
     Pins();
 
-    // Pins the listed and selected vertices; frees the ones a previous attach pinned and
-    // that are no longer named. Throws ParameterError before changing anything when an
-    // index is out of range or a selector needs a grid that the cloth is not.
+    // Pins the listed and selected vertices, and those of the named group or colour; frees
+    // the ones a previous attach pinned and that are no longer named. Throws ParameterError
+    // before changing anything when an index is out of range, a selector needs a grid that
+    // the cloth is not, or the cloth has no such group or no vertex of that colour.
     void attach(Cloth& cloth) override;
     // Advances the moves in progress to the end of this substep.
     void project(const StepContext& context, Cloth& cloth) override;
@@ -60,6 +61,8 @@ private:
     };
 
     std::vector<Index> resolveVertices(const Cloth& cloth) const;
+    std::vector<Index> groupVertices(const Cloth& cloth) const;
+    std::vector<Index> colorVertices(const Cloth& cloth) const;
     Index checkedVertex(const Cloth& cloth, std::int64_t vertex, const std::string& what) const;
     void dropMotion(Index particle);
 
@@ -68,6 +71,9 @@ private:
 
     IntList vertices_;
     Select select_ = Select::None;
+    std::string group_;       // a group of the mesh file (VertexGroups.h), or none
+    Vec3d color_ = kNoColor;  // a vertex colour of the mesh file, or kNoColor
+    static inline const Vec3d kNoColor = Vec3d(-1, -1, -1);
     std::vector<Index> pinned_;
     std::vector<Motion> motions_;
 };

@@ -7,6 +7,7 @@
 // released pin gets it back.
 
 #include <weft/Types.h>
+#include <weft/VertexGroups.h>
 
 #include <array>
 #include <cstddef>
@@ -48,13 +49,27 @@ private:
 };
 
 // Triangles by vertex index, counter-clockwise seen from the front. Same removal rule.
+//
+// A mesh file may give one vertex several texture coordinates (a seam: the corners of the
+// triangles on either side carry different uvs). The particle stays one, so that the cloth
+// is not cut there; the corners keep their own uvs in `cornerUV`, which drawing and export
+// read (TexturedSurface.h). Empty when every corner takes its particle's uv; otherwise one
+// entry per triangle, and triangles are added with theirs.
 struct TriangleArrays {
     std::vector<std::array<Index, 3>> v;
+    std::vector<std::array<Vec2, 3>> cornerUV;
 
     std::size_t size() const { return v.size(); }
     bool empty() const { return v.empty(); }
-    void clear() { v.clear(); }
+    void clear() {
+        v.clear();
+        cornerUV.clear();
+    }
     void add(Index a, Index b, Index c) { v.push_back({a, b, c}); }
+    void add(Index a, Index b, Index c, const std::array<Vec2, 3>& uvs) {
+        v.push_back({a, b, c});
+        cornerUV.push_back(uvs);
+    }
     void remove(std::size_t t);
 };
 
@@ -82,6 +97,12 @@ struct Cloth {
     // can name grid vertices: vertex (row, col) is row * gridCols + col.
     int gridRows = 0;
     int gridCols = 0;
+
+    // Named sets of particles and per-particle colours from the mesh file (OBJ groups and
+    // objects, vertex colours), for pinning by name or colour. Empty for a grid, and
+    // `color` is empty when the file has no vertex colours.
+    std::vector<VertexGroup> groups;
+    std::vector<Vec3> color;
 
     std::size_t particleCount() const { return x.size(); }
 
