@@ -34,6 +34,8 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(assimp REQUIRED)
+# glTF export (Debian: libtinygltf-dev, which needs nlohmann-json3-dev).
+find_package(TinyGLTF REQUIRED)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WeftWarnings)

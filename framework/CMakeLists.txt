@@ -13,7 +13,7 @@ target_include_directories(weft PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(weft
   PUBLIC Eigen3::Eigen
-  PRIVATE yaml-cpp assimp::assimp ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp assimp::assimp TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 target_compile_definitions(weft PUBLIC EIGEN_MPL2_ONLY)
 # The public headers are C++20: a plugin built against the installed weft::weft gets it too.
 target_compile_features(weft PUBLIC cxx_std_20)

@@ -69,3 +69,6 @@ set_property(TEST longrun.long_runs APPEND PROPERTY ENVIRONMENT QTEST_FUNCTION_T
 # high cost, so that CTest starts it early.
 add_dependencies(weft_test_sdk_sdk weft_editor)
 set_tests_properties(sdk.sdk PROPERTIES TIMEOUT 900 COST 500 LABELS sdk)
+# The export test reads the glTF files back through assimp, a reader independent of the
+# writer (tinygltf).
+target_link_libraries(weft_test_cli_export PRIVATE assimp::assimp)

@@ -8,7 +8,8 @@
 #include "SceneLoading.h"
 #include "StatsTable.h"
 
-#include <weft/ObjWriter.h>
+#include <weft/AnimationExport.h>
+#include <weft/AnimationRecording.h>
 #include <weft/Simulation.h>
 #include <weft/Stats.h>
 #include <weft/StepFailureText.h>
@@ -25,12 +26,6 @@ namespace {
 constexpr double kDefaultDuration = 2.0;    // simulated seconds
 constexpr double kDefaultFrameRate = 30.0;  // exported frames per simulated second
 
-std::string frameFileName(int frame) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%05d.obj", frame);
-    return name;
-}
-
 }  // namespace
 
 int runCommand(const std::vector<std::string>& rawArgs) {
@@ -38,13 +33,17 @@ int runCommand(const std::vector<std::string>& rawArgs) {
     try {
         parsed.emplace(rawArgs,
                        std::set<std::string>{"--duration", "--steps", "--set", "--export",
-                                             "--every", "--stats", "--threads", "--plugin-dir"},
-                       std::set<std::string>{"--quiet"});
+                                             "--every", "--frame-rate", "--stats", "--threads",
+                                             "--plugin-dir"},
+                       std::set<std::string>{"--quiet", "--with-colliders"});
         if (parsed->positionals().size() != 1) throw UsageError("run takes one scene file");
         if (parsed->has("--duration") && parsed->has("--steps"))
             throw UsageError("give --duration or --steps, not both");
         if (parsed->has("--every") && !parsed->has("--export") && !parsed->has("--stats"))
             throw UsageError("--every goes with --export or --stats");
+        for (const char* option : {"--frame-rate", "--with-colliders"})
+            if (parsed->has(option) && !parsed->has("--export"))
+                throw UsageError(std::string(option) + " goes with --export");
     } catch (const UsageError& e) {
         std::cerr << "weft run: " << e.what() << "\n";
         return kExitBadInput;
@@ -61,6 +60,8 @@ int runCommand(const std::vector<std::string>& rawArgs) {
     long long steps = 0;
     long long every = 1;
     int threads = 1;
+    ExportOptions exportOptions;
+    exportOptions.withColliders = args.has("--with-colliders");
     try {
         const double dt = simulation.timeStep();
         if (const auto n = args.integer("--steps", 0, 1'000'000'000'000LL)) {
@@ -69,8 +70,10 @@ int runCommand(const std::vector<std::string>& rawArgs) {
             const double duration = args.real("--duration", 0.0, 1e9).value_or(kDefaultDuration);
             steps = static_cast<long long>(std::ceil(duration / dt - 1e-9));
         }
+        exportOptions.frameRate = args.real("--frame-rate", 1e-3, 1e6).value_or(kDefaultFrameRate);
+        // By default a frame every 1/FPS simulated seconds: the export plays in real time.
         every = args.integer("--every", 1, 1'000'000'000LL)
-                    .value_or(std::max(1LL, std::llround(1.0 / (kDefaultFrameRate * dt))));
+                    .value_or(std::max(1LL, std::llround(1.0 / (exportOptions.frameRate * dt))));
         threads = static_cast<int>(args.integer("--threads", 1, 256).value_or(1));
     } catch (const UsageError& e) {
         std::cerr << "weft run: " << e.what() << "\n";
@@ -78,41 +81,46 @@ int runCommand(const std::vector<std::string>& rawArgs) {
     }
     simulation.setThreads(threads);
 
-    const auto exportDir = args.value("--export");
+    const auto exportPath = args.value("--export");
     const auto statsFile = args.value("--stats");
-    if (exportDir) {
-        std::error_code error;
-        std::filesystem::create_directories(*exportDir, error);
-        if (error) {
-            std::cerr << "weft run: cannot create export folder " << *exportDir << ": "
-                      << error.message() << "\n";
+    // Checked before the first step: a path that cannot take the export costs no simulation
+    // and leaves nothing behind.
+    std::unique_ptr<AnimationWriter> writer;
+    if (exportPath) {
+        try {
+            writer = makeAnimationWriter(*exportPath, exportOptions);
+        } catch (const ExportError& e) {
+            std::cerr << "weft run: " << e.what() << "\n";
             return kExitBadInput;
         }
     }
 
     StatsTable table;
-    int frame = 0;
-    auto emitFrame = [&] {
-        if (exportDir)
-            writeObj(std::filesystem::path(*exportDir) / frameFileName(frame), simulation.cloth(),
-                     "weft frame " + std::to_string(frame) +
-                         ", t = " + std::to_string(simulation.time()) + " s");
-        if (statsFile) table.record(simulation, frame);
-        ++frame;
-    };
-
+    RecordingPlan plan;
+    plan.steps = steps;
+    plan.every = every;
+    plan.withColliders = exportOptions.withColliders;
+    RecordingCallbacks callbacks;
+    if (statsFile) callbacks.frame = [&](int frame) { table.record(simulation, frame); };
     ProgressBar progress(!quiet);
+    callbacks.progress = [&](long long s) {
+        if ((s & 63) == 0 || s == steps)
+            progress.update(double(s) / double(steps),
+                            "t = " + std::to_string(simulation.time()).substr(0, 6) + " s, step " +
+                                std::to_string(s) + "/" + std::to_string(steps) +
+                                (s == steps && writer ? ", writing " + *exportPath : ""));
+        return true;
+    };
     const auto start = std::chrono::steady_clock::now();
     int exitCode = kExitSuccess;
     try {
-        if (exportDir || statsFile) emitFrame();
-        for (long long s = 1; s <= steps; ++s) {
-            simulation.step();
-            if ((exportDir || statsFile) && s % every == 0) emitFrame();
-            if ((s & 63) == 0)
-                progress.update(double(s) / double(steps),
-                                "t = " + std::to_string(simulation.time()).substr(0, 6) +
-                                    " s, step " + std::to_string(s) + "/" + std::to_string(steps));
+        if (writer || statsFile) {
+            recordAnimation(simulation, writer.get(), plan, callbacks);
+        } else {
+            for (long long s = 1; s <= steps; ++s) {
+                simulation.step();
+                callbacks.progress(s);
+            }
         }
     } catch (const SimulationError& e) {
         progress.finish();
@@ -151,8 +159,10 @@ int runCommand(const std::vector<std::string>& rawArgs) {
                 static_cast<long long>(simulation.steps()), wall, stepsPerSecond,
                 simulation.cloth().particleCount(), simulation.cloth().springs.size(),
                 stats.maxStrain, stats.tornSprings,
-                exportDir ? (", " + std::to_string(frame) + " frames in " + *exportDir).c_str()
-                          : "");
+                writer ? (", " + std::to_string(writer->frames()) + " frames in " + *exportPath +
+                          " (" + exportFormatName(exportFormatFor(*exportPath)) + ")")
+                             .c_str()
+                       : "");
     return kExitSuccess;
 }
 

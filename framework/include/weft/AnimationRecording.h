@@ -1,0 +1,37 @@
+#pragma once
+// Simulating a stretch of time and handing every K-th step to an export (AnimationExport.h):
+// what `weft run --export` and the editor's File > Export Animation both run, so that the
+// same scene gives the same file from either.
+
+#include <weft/AnimationExport.h>
+#include <weft/Simulation.h>
+
+#include <functional>
+#include <vector>
+
+namespace weft {
+
+// The surfaces of the scene's enabled colliders that draw one (the Drawable role), each named
+// after its component; a name given twice gets a number ("sphere", "sphere_2").
+std::vector<ColliderSurface> colliderSurfaces(const Simulation& simulation);
+
+struct RecordingPlan {
+    long long steps = 0;  // steps to simulate after frame 0
+    long long every = 1;  // a frame every this many steps (frame 0 is the state before them)
+    bool withColliders = false;
+};
+
+struct RecordingCallbacks {
+    // After each frame, with its number (0, 1, ...).
+    std::function<void(int frame)> frame;
+    // After each step, with the steps done; false cancels the recording.
+    std::function<bool(long long step)> progress;
+};
+
+// Runs the plan, giving each frame to `writer` (when not null), then finishes the writer.
+// Returns false when `progress` cancelled: the writer is not finished, so that a file format
+// leaves nothing behind. A SimulationError or a failed write propagates.
+bool recordAnimation(Simulation& simulation, AnimationWriter* writer, const RecordingPlan& plan,
+                     const RecordingCallbacks& callbacks = {});
+
+}  // namespace weft
