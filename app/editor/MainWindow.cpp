@@ -1,6 +1,8 @@
 #include "MainWindow.h"
 
+#include "AnimationExportJob.h"
 #include "EditorDocument.h"
+#include "ExportAnimationDialog.h"
 #include "ParameterPanel.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
@@ -8,6 +10,7 @@
 #include "Viewport.h"
 
 #include <weft/Registry.h>
+#include <weft/SceneIO.h>
 #include <weft/StepFailureText.h>
 
 #include <QAction>
@@ -21,6 +24,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -133,6 +137,8 @@ void MainWindow::createMenus() {
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveFile(); });
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAsDialog(); });
+    file->addSeparator();
+    file->addAction(tr("Export &Animation…"), this, [this] { exportAnimationDialog(); });
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -284,6 +290,57 @@ bool MainWindow::maybeSave() {
                              QMessageBox::Save);
     if (answer == QMessageBox::Save) return saveFile();
     return answer == QMessageBox::Discard;
+}
+
+void MainWindow::exportAnimationDialog() {
+    if (!document_->hasScene()) return;
+    const QString scenePath = document_->filePath();
+    const QString suggested = scenePath.isEmpty() ? QDir::home().filePath("animation")
+                                                  : QFileInfo(scenePath).path() + "/" +
+                                                        QFileInfo(scenePath).completeBaseName();
+    ExportAnimationDialog dialog(suggested, this);
+    if (dialog.exec() == QDialog::Accepted) startAnimationExport(dialog.settings());
+}
+
+AnimationExportJob* MainWindow::startAnimationExport(const AnimationExportSettings& settings,
+                                                     bool quiet) {
+    // The scene as it is now, as text: the job simulates a copy and the editor goes on.
+    std::string yaml, sceneFile;
+    document_->controller().locked([&] {
+        yaml = sceneToYaml(document_->scene());
+        sceneFile = document_->filePath().isEmpty()
+                        ? (document_->scene().baseDirectory() / "untitled.yaml").string()
+                        : document_->filePath().toStdString();
+    });
+    auto* job =
+        new AnimationExportJob(registry_, std::move(yaml), std::move(sceneFile), settings, this);
+    try {
+        job->start();
+    } catch (const std::exception& e) {
+        delete job;
+        if (!quiet) showError(tr("Export Animation"), QString::fromUtf8(e.what()));
+        return nullptr;
+    }
+    auto* progress = new QProgressDialog(
+        tr("Exporting %1…").arg(QString::fromStdString(settings.path.filename().string())),
+        tr("Cancel"), 0, 1000, this);
+    progress->setWindowTitle(tr("Export Animation"));
+    progress->setWindowModality(Qt::WindowModal);
+    progress->setMinimumDuration(quiet ? 1000000 : 300);
+    progress->setAutoClose(false);
+    progress->setAutoReset(false);
+    connect(job, &AnimationExportJob::progressed, progress,
+            [progress](double fraction) { progress->setValue(int(fraction * 1000)); });
+    connect(progress, &QProgressDialog::canceled, job, &AnimationExportJob::cancel);
+    connect(job, &AnimationExportJob::finished, this,
+            [this, job, progress, quiet](bool written, const QString& message) {
+                const bool cancelled = progress->wasCanceled();
+                progress->deleteLater();
+                job->deleteLater();
+                statusBar()->showMessage(message, 10000);
+                if (!written && !cancelled && !quiet) showError(tr("Export Animation"), message);
+            });
+    return job;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -18,6 +18,8 @@ class Registry;
 
 namespace weft::editor {
 
+class AnimationExportJob;
+struct AnimationExportSettings;
 class EditorDocument;
 class ParameterPanel;
 class PluginsDialog;
@@ -43,6 +45,13 @@ public:
     bool saveFile(bool quiet = false);
     bool saveFileAs(const QString& path, bool quiet = false);
 
+    // File > Export Animation… without its dialog: starts the export on a thread of its own
+    // with a progress dialog (Cancel stops it) and returns the job, whose finished() says how
+    // it ended; a path that cannot take the export shows the message (unless quiet) and
+    // returns null. The job deletes itself once finished.
+    AnimationExportJob* startAnimationExport(const AnimationExportSettings& settings,
+                                             bool quiet = false);
+
     // Says on stderr and in the status bar which plugin files failed to load (the Plugins
     // window has the details).
     void reportPluginProblems();
@@ -66,6 +75,7 @@ private:
     void openDialog();
     bool saveAsDialog();
     void showPlugins();
+    void exportAnimationDialog();
     // The outcome of a reload (the Plugins window's or the watcher's) in the status bar; a
     // refused build that the Plugins window does not show gets a message box as well.
     void onPluginReloaded(const QString& file, const PluginReloadReport& report);

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
 #include <random>
 #include <system_error>
+#include <unistd.h>
 
 namespace weft {
 
@@ -21,19 +24,21 @@ std::string lowerExtension(const std::filesystem::path& path) {
     return extension;
 }
 
-// Whether a file can be made in `folder`: tried with a file of a name nobody uses, removed
-// at once, so that a run never simulates for an hour to fail at the write.
-bool takesFiles(const std::filesystem::path& folder) {
+// Whether a file can be made in the folder of `file`: tried with a file of a name nobody
+// uses, removed at once, so that a run never simulates for an hour to fail at the write.
+// Throws ExportError worded as the write's own failure would be (AtomicFile.cpp).
+void checkWritable(const std::filesystem::path& file) {
+    const std::filesystem::path folder =
+        file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
     std::random_device seed;
     const std::filesystem::path probe =
         folder / (".weft-export-check-" + std::to_string(seed()) + ".tmp");
-    {
-        std::ofstream out(probe, std::ios::binary);
-        if (!out) return false;
-    }
-    std::error_code ignored;
-    std::filesystem::remove(probe, ignored);
-    return true;
+    const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (fd < 0)
+        throw ExportError("cannot write " + file.string() + ": cannot create a file in " +
+                          folder.string() + ": " + std::strerror(errno));
+    ::close(fd);
+    ::unlink(probe.c_str());
 }
 
 }  // namespace
@@ -96,8 +101,7 @@ std::unique_ptr<AnimationWriter> makeAnimationWriter(const std::filesystem::path
         if (error)
             throw ExportError("cannot create export folder '" + path.string() +
                               "': " + error.message());
-        if (!takesFiles(path))
-            throw ExportError("cannot write in export folder '" + path.string() + "'");
+        checkWritable(path / "frame_00000.obj");
         return makeObjFramesWriter(path);
     }
     const std::filesystem::path folder =
@@ -107,9 +111,7 @@ std::unique_ptr<AnimationWriter> makeAnimationWriter(const std::filesystem::path
                           folder.string() + "' does not exist");
     if (std::filesystem::is_directory(path, error))
         throw ExportError("cannot export to '" + path.string() + "': it is a folder");
-    if (!takesFiles(folder))
-        throw ExportError("cannot export to '" + path.string() + "': the folder '" +
-                          folder.string() + "' cannot be written");
+    checkWritable(path);
     switch (format) {
     case ExportFormat::Pc2: return makePc2Writer(path);
     case ExportFormat::Mdd: return makeMddWriter(path, options);
