@@ -3,6 +3,7 @@
 #include "AnimationExportJob.h"
 #include "EditorDocument.h"
 #include "ExportAnimationDialog.h"
+#include "MeshGroupsDialog.h"
 #include "ParameterPanel.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
@@ -166,6 +167,10 @@ void MainWindow::createMenus() {
     simulation->addAction(tr("Select Next Pin to &Move"), QKeySequence(Qt::Key_M), this,
                           [this] { viewport_->selectNextPin(); });
     simulation->addSeparator();
+    simulation->addAction(tr("Mesh &Groups…"), this, [this] {
+        MeshGroupsDialog dialog(*document_, this);
+        dialog.exec();
+    });
     QMenu* threads = simulation->addMenu(tr("&Threads"));
     for (int count : {1, 2}) {
         threads->addAction(tr("%n thread(s)", nullptr, count), this,
