@@ -8,6 +8,7 @@
 #include "ChildProcess.h"
 #include "TestSupport.h"
 
+#include <QDir>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -42,13 +43,14 @@ private slots:
     void theCorpusIsComplete() {
         const auto& cases = badInputCases();
         QVERIFY2(cases.size() >= 90, qPrintable(QString::number(cases.size())));
-        const QStringList outcomes{"refused", "warning", "loads", "run_fails"};
+        const QStringList outcomes{"refused", "warning", "loads", "run_fails", "export_refused"};
         for (const BadInputCase& c : cases) {
             QVERIFY2(outcomes.contains(c.outcome), qPrintable(c.name + ": " + c.outcome));
             QVERIFY2(!c.description.isEmpty(), qPrintable(c.name));
             if (c.outcome != "loads") QVERIFY2(!c.expect.isEmpty(), qPrintable(c.name));
             if (c.outcome == "warning" || c.outcome == "loads")
                 QVERIFY2(!c.result.isEmpty(), qPrintable(c.name));
+            QCOMPARE(c.outcome == "export_refused", !c.exportPath.isEmpty());
         }
     }
 
@@ -75,7 +77,7 @@ private slots:
             const QString line = weft::test::matchingLine(c, r.err);
             QVERIFY2(line.contains(": warning: "), qPrintable(what));
         }
-        if (c.outcome == "loads" || c.outcome == "run_fails")
+        if (c.outcome == "loads" || c.outcome == "run_fails" || c.outcome == "export_refused")
             QVERIFY2(!r.err.contains("warning"), qPrintable(what));
     }
 
@@ -86,11 +88,25 @@ private slots:
         QTemporaryDir plugins;
         QString error;
         QVERIFY2(weft::test::fillPluginFolder(c, plugins.path(), &error), qPrintable(error));
+        // An export goes to a fresh folder, which must stay empty when the export is refused.
+        QTemporaryDir exports;
+        const QStringList exportArguments =
+            c.exportPath.isEmpty() ? QStringList{}
+                                   : QStringList{"--export", exports.filePath(c.exportPath)};
         // 2000 steps: the exploding case diverges within a few hundred (test_nonfinite_guard).
-        const auto r = runCli(QStringList{"run"} + caseArguments(c, plugins) +
+        const auto r = runCli(QStringList{"run"} + caseArguments(c, plugins) + exportArguments +
                               QStringList{"--steps", "2000", "--quiet"});
         const QString what = c.name + "\nstdout: " + r.out + "\nstderr: " + r.err;
-        if (c.outcome == "refused") {
+        if (c.outcome == "export_refused") {
+            // The message names the export path rather than the scene.
+            QVERIFY2(r.exitCode == 2, qPrintable(what));
+            QVERIFY2(r.err.startsWith("weft run: "), qPrintable(what));
+            for (const QString& expected : c.expect)
+                QVERIFY2(r.err.contains(expected), qPrintable(what + "\nexpected: " + expected));
+            QVERIFY2(!r.out.contains("simulated"), qPrintable(what));
+            QCOMPARE(QDir(exports.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries),
+                     QStringList{});
+        } else if (c.outcome == "refused") {
             QVERIFY2(r.exitCode == 2, qPrintable(what));
             QVERIFY2(!weft::test::matchingLine(c, r.err).isEmpty(), qPrintable(what));
         } else if (c.outcome == "run_fails") {

@@ -4,6 +4,7 @@
 // announced. Cases that load show their warnings and the cloth the case describes; cases that
 // fail while running pause the simulation with the message and keep the scene.
 
+#include "AnimationExportJob.h"
 #include "BadInputCorpus.h"
 #include "EditorDocument.h"
 #include "ReceivedSignals.h"
@@ -11,6 +12,7 @@
 
 #include <weft/SceneIO.h>
 
+#include <QDir>
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -138,6 +140,27 @@ private Q_SLOTS:
             QVERIFY2(notes.isEmpty(), qPrintable(notes.join('\n')));
         }
         if (!c.result.isEmpty()) QCOMPARE(clothCounts(doc), c.result);
+        if (c.outcome == "export_refused") {
+            // File > Export Animation with that path: refused before anything starts.
+            QTemporaryDir exports;
+            AnimationExportSettings settings;
+            settings.path = exports.filePath(c.exportPath).toStdString();
+            const std::string yaml =
+                doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+            AnimationExportJob job(*registry, yaml, c.file.toStdString(), settings);
+            QString refusal;
+            try {
+                job.start();
+            } catch (const ExportError& e) {
+                refusal = QString::fromUtf8(e.what());
+            }
+            for (const QString& expected : c.expect)
+                QVERIFY2(refusal.contains(expected),
+                         qPrintable(c.name + ": " + refusal + "\nexpected: " + expected));
+            QCOMPARE(QDir(exports.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries),
+                     QStringList{});
+            return;
+        }
         if (c.outcome != "run_fails") return;
 
         // Runs until the failure: paused, the message shown, the scene kept, Reset offered.

@@ -40,6 +40,8 @@ BadInputCase readCase(const QString& path) {
             badCase.pluginFiles = list();
         else if (key == "result")
             badCase.result = value;
+        else if (key == "export")
+            badCase.exportPath = value;
         else if (first)
             badCase.description = body;
         first = false;

@@ -4,7 +4,8 @@
 //
 //   # expect: TEXT          each one must appear in the message (repeatable)
 //   # line: N               the line of the scene file that the message points at
-//   # outcome: WORD         refused (default), warning, loads or run_fails
+//   # outcome: WORD         refused (default), warning, loads, run_fails or export_refused
+//   # export: PATH          for export_refused: the export path, in a fresh folder
 //   # plugins: A, B         test plugins of this build to put, in this order, in a --plugin-dir
 //   # plugin_files: F       files of tests/data/bad/plugins to put there too
 //   # result: P particles, S springs, T triangles   (warning, loads: what the cloth becomes)
@@ -25,6 +26,7 @@ struct BadInputCase {
     QStringList plugins;
     QStringList pluginFiles;
     QString result;
+    QString exportPath;  // export_refused: relative to a fresh folder
 };
 
 // Every case, in file name order.
