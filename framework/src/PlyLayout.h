@@ -14,10 +14,12 @@ namespace weft {
 // starts with the magic line `ply`.
 bool looksLikePly(const std::filesystem::path& file);
 
-// Throws BuildError naming the file and the first problem: a malformed header line (one
-// that starts with a carriage return too), an element declared twice, no `end_header`,
-// data that ends before every element the header declares, a face without corners, or an
-// ASCII number too long for assimp to read once.
+// Throws BuildError naming the file and the first problem: a malformed `format`, `element`
+// or `property` line (or a line that starts with a carriage return), an element declared
+// twice, no `end_header`, data that ends before every element the header declares, a face
+// without corners, an ASCII list whose count is missing from its line, or an ASCII number
+// too long for assimp to read once. Other header lines pass, as assimp skips them; like
+// assimp, the check ends an element's properties at the first line that is not one.
 void checkPlyLayout(const std::filesystem::path& file);
 
 }  // namespace weft
