@@ -6,6 +6,7 @@
 #include "ObjLines.h"
 #include "TestSupport.h"
 
+#include <weft/AnimationExport.h>
 #include <weft/ClothBuilder.h>
 #include <weft/TexturedSurface.h>
 #include <weft/VertexGroups.h>
@@ -96,6 +97,23 @@ private slots:
         QCOMPARE(verticesOfColor(cloth, Vec3d(0.039, 20 / 255.0, 30 / 255.0)).size(),
                  std::size_t(1));
         QVERIFY(verticesOfColor(cloth, Vec3d(0.043, 20 / 255.0, 30 / 255.0)).empty());
+    }
+
+    // A glTF's vertices in accessor order: the skirt written as glTF (one frame) and read
+    // back as a cloth has the OBJ's vertices in the OBJ's order.
+    void gltfKeepsItsAccessorOrder() {
+        const std::string obj = dataPath("skirt_groups.obj");
+        const Cloth skirt = loadMeshGeometry(obj);
+        QTemporaryDir dir;
+        const std::string file = dir.filePath("skirt.glb").toStdString();
+        auto writer = makeAnimationWriter(file, ExportOptions{});
+        writer->addFrame(skirt, {});
+        writer->finish();
+        const Cloth cloth = loadMeshGeometry(file);
+        const std::vector<Vec3> lines = test::readObjLines(obj).v;
+        QCOMPARE(cloth.particleCount(), lines.size());
+        for (std::size_t k = 0; k < lines.size(); ++k) QCOMPARE(cloth.x[k], lines[k]);
+        QCOMPARE(cloth.triangles.v, skirt.triangles.v);
     }
 
     void seamKeepsOneParticleAndTwoUvs() {
