@@ -4,6 +4,7 @@
 
 #include <weft/Overlay.h>
 #include <weft/RenderMesh.h>
+#include <weft/TexturedSurface.h>
 #include <weft/Types.h>
 
 #include <array>
@@ -18,6 +19,9 @@ struct ClothFrame {
     std::vector<Vec2> uv;
     std::vector<std::uint8_t> pinned;  // 1 where invMass is 0
     std::vector<std::array<Index, 3>> triangles;
+    // Where a texture seam gives particles several uvs (TexturedSurface.h): the surface as
+    // drawn, one vertex per particle and uv. Empty without seams: the particles are drawn.
+    TexturedSurface seamSurface;
     std::vector<std::array<Index, 2>> springs;
     std::vector<Real> springStrain;  // (l - L0) / L0, per spring
     // What the enabled components draw through their roles (SceneDrawing): the Drawable

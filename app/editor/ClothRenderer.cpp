@@ -222,13 +222,20 @@ void ClothRenderer::uploadSurface(const ClothFrame& frame, bool withStrain) {
     if (withStrain) strain = vertexStrain(frame, n);
     const bool hasUv = frame.uv.size() == n;
     const bool hasStrain = strain.size() == n;
+    // Across a texture seam a particle is drawn once per uv (ClothFrame::seamSurface).
+    const TexturedSurface& seams = frame.seamSurface;
+    const bool split = seams.vertexCount() > 0 &&
+                       std::all_of(seams.particle.begin(), seams.particle.end(),
+                                   [n](Index p) { return p >= 0 && std::size_t(p) < n; });
+    const std::size_t vertices = split ? seams.vertexCount() : n;
 
     std::vector<float> data;
-    data.reserve(n * kSurfaceFloats);
-    for (std::size_t p = 0; p < n; ++p) {
+    data.reserve(vertices * kSurfaceFloats);
+    for (std::size_t k = 0; k < vertices; ++k) {
+        const auto p = split ? std::size_t(seams.particle[k]) : k;
         const Vec3& x = frame.positions[p];
         const Vec3& nn = normals[p];
-        const Vec2 t = hasUv ? frame.uv[p] : Vec2::Zero();
+        const Vec2 t = split ? seams.uv[k] : hasUv ? frame.uv[p] : Vec2::Zero();
         data.insert(data.end(), {x.x(), x.y(), x.z(), nn.x(), nn.y(), nn.z(), t.x(), t.y(),
                                  hasStrain ? strain[p] : 0.0f});
     }
@@ -241,13 +248,17 @@ void ClothRenderer::uploadSurface(const ClothFrame& frame, bool withStrain) {
         uploadedTriangles_ != frame.triangles.size()) {
         std::vector<std::uint32_t> indices;
         indices.reserve(frame.triangles.size() * 3);
-        const auto count = static_cast<Index>(n);
-        for (const auto& t : frame.triangles) {
-            if (std::any_of(t.begin(), t.end(), [count](Index v) { return v < 0 || v >= count; })) {
-                continue;  // never let the driver read past the vertex buffer
-            }
-            for (Index v : t) indices.push_back(static_cast<std::uint32_t>(v));
-        }
+        const auto count = static_cast<Index>(vertices);
+        const auto addTriangle = [&](const auto& t) {
+            if (std::any_of(t.begin(), t.end(),
+                            [count](auto v) { return Index(v) < 0 || Index(v) >= count; }))
+                return;  // never let the driver read past the vertex buffer
+            for (auto v : t) indices.push_back(static_cast<std::uint32_t>(v));
+        };
+        if (split)
+            for (const auto& t : seams.triangles) addTriangle(t);
+        else
+            for (const auto& t : frame.triangles) addTriangle(t);
         surfaceIndices_.bind();
         surfaceIndices_.allocate(indices.data(),
                                  static_cast<int>(indices.size() * sizeof(std::uint32_t)));

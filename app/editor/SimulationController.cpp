@@ -201,6 +201,8 @@ void SimulationController::publishLocked() {
         frame.pinned[p] = cloth.invMass[p] == 0 ? 1 : 0;
     if (frame.topologyVersion != topologyVersion_) {
         frame.triangles = cloth.triangles.v;
+        frame.seamSurface =
+            cloth.triangles.cornerUV.empty() ? TexturedSurface{} : texturedSurface(cloth);
         frame.springs.resize(cloth.springs.size());
         for (std::size_t s = 0; s < cloth.springs.size(); ++s)
             frame.springs[s] = {cloth.springs.i[s], cloth.springs.j[s]};

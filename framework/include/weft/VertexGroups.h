@@ -1,7 +1,7 @@
 #pragma once
 // Named sets of a cloth's vertices, as a mesh file gives them (an OBJ's `g` groups and `o`
-// objects, a glTF's nodes), and the lookups by which a scene names vertices without their
-// indices: `pins: {group: waist}`, `{color: [1, 0, 0]}`.
+// objects, a glTF's nodes below its top one), and the lookups by which a scene names
+// vertices without their indices: `pins: {group: waist}`, `{color: [1, 0, 0]}`.
 
 #include <weft/Types.h>
 
