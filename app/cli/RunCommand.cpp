@@ -87,6 +87,7 @@ int runCommand(const std::vector<std::string>& rawArgs) {
     // and leaves nothing behind.
     std::unique_ptr<AnimationWriter> writer;
     if (exportPath) {
+        exportOptions.texture = sceneTexture(loaded->scene);
         try {
             writer = makeAnimationWriter(*exportPath, exportOptions);
         } catch (const ExportError& e) {

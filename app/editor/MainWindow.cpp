@@ -10,6 +10,7 @@
 #include "SceneTreePanel.h"
 #include "Viewport.h"
 
+#include <weft/AnimationRecording.h>
 #include <weft/Registry.h>
 #include <weft/SceneIO.h>
 #include <weft/StepFailureText.h>
@@ -311,14 +312,16 @@ AnimationExportJob* MainWindow::startAnimationExport(const AnimationExportSettin
                                                      bool quiet) {
     // The scene as it is now, as text: the job simulates a copy and the editor goes on.
     std::string yaml, sceneFile;
+    AnimationExportSettings withTexture = settings;
     document_->controller().locked([&] {
         yaml = sceneToYaml(document_->scene());
+        withTexture.options.texture = sceneTexture(document_->scene());
         sceneFile = document_->filePath().isEmpty()
                         ? (document_->scene().baseDirectory() / "untitled.yaml").string()
                         : document_->filePath().toStdString();
     });
     auto* job =
-        new AnimationExportJob(registry_, std::move(yaml), std::move(sceneFile), settings, this);
+        new AnimationExportJob(registry_, std::move(yaml), std::move(sceneFile), withTexture, this);
     try {
         job->start();
     } catch (const std::exception& e) {

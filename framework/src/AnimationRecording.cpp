@@ -21,6 +21,12 @@ std::vector<ColliderSurface> colliderSurfaces(const Simulation& simulation) {
     return surfaces;
 }
 
+std::filesystem::path sceneTexture(const Scene& scene) {
+    if (scene.cloth.texture.empty()) return {};
+    const std::filesystem::path texture(scene.cloth.texture);
+    return texture.is_absolute() ? texture : scene.baseDirectory() / texture;
+}
+
 bool recordAnimation(Simulation& simulation, AnimationWriter* writer, const RecordingPlan& plan,
                      const RecordingCallbacks& callbacks) {
     int frame = 0;

@@ -3,7 +3,8 @@
 // animation whose weights switch from one target to the next at the frame times, blending
 // linearly between them. Morph targets are what every glTF viewer plays (three.js, Blender's
 // importer, the Khronos sample viewer); the cloth keeps its texture coordinates (glTF puts
-// v = 0 at the top of an image, so v is turned over) and is drawn from both sides.
+// v = 0 at the top of an image, so v is turned over) and the scene's texture, embedded, and is
+// drawn from both sides.
 
 #include "AnimatedMeshes.h"
 #include "AnimationWriters.h"
@@ -13,7 +14,10 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -41,6 +45,35 @@ public:
         collider.doubleSided = false;
         collider.pbrMetallicRoughness.baseColorFactor = {0.45, 0.5, 0.55, 1.0};
         model_.materials.push_back(collider);
+    }
+
+    // The image as the cloth's base colour, its bytes in the buffer (glTF reads PNG and JPEG
+    // only: other images are left out).
+    void addClothTexture(const std::filesystem::path& image) {
+        std::string extension = image.extension().string();
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        const char* mime = extension == ".png"                           ? "image/png"
+                           : extension == ".jpg" || extension == ".jpeg" ? "image/jpeg"
+                                                                         : nullptr;
+        if (!mime) return;
+        std::ifstream in(image, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+        if (!in.good() && !in.eof())
+            throw std::runtime_error("cannot read the texture '" + image.string() + "'");
+        if (bytes.empty()) return;
+        tinygltf::Image picture;
+        picture.name = image.filename().string();
+        picture.mimeType = mime;
+        picture.bufferView = view(bytes.data(), bytes.size(), 0);
+        model_.images.push_back(picture);
+        tinygltf::Texture texture;
+        texture.source = int(model_.images.size() - 1);
+        model_.textures.push_back(texture);
+        tinygltf::Material& cloth = model_.materials.front();
+        cloth.pbrMetallicRoughness.baseColorTexture.index = int(model_.textures.size() - 1);
+        cloth.pbrMetallicRoughness.baseColorFactor = {1.0, 1.0, 1.0, 1.0};
     }
 
     void addMesh(const MeshAnimation& animation, bool isCloth) {
@@ -207,6 +240,7 @@ public:
 
     void finish() override {
         GltfBuilder builder(options_.frameRate);
+        if (!options_.texture.empty()) builder.addClothTexture(options_.texture);
         for (std::size_t m = 0; m < meshes_.meshes().size(); ++m)
             builder.addMesh(meshes_.meshes()[m], m == 0);
         std::string bytes;

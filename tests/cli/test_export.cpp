@@ -8,6 +8,7 @@
 #include "TestSupport.h"
 
 #include <assimp/Importer.hpp>
+#include <assimp/material.h>
 #include <assimp/scene.h>
 
 #include <QDir>
@@ -275,6 +276,28 @@ private slots:
             const aiVector3D& t = cloth->mTextureCoords[0][k];
             QVERIFY((Vec2(t.x, t.y) - uvs[k]).norm() < 1e-6f);
         }
+    }
+
+    // The scene's texture rides along inside the glTF, byte for byte, as the cloth's colour.
+    void gltfEmbedsTheScenesTexture() {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("skirt.glb");
+        const auto r = exportRun(scene("export_skirt_textured.yaml"), file);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        Assimp::Importer importer;
+        const aiScene* read = importer.ReadFile(file.toStdString(), 0);
+        QVERIFY2(read, importer.GetErrorString());
+        QCOMPARE(read->mNumTextures, 1u);
+        const aiTexture* texture = read->mTextures[0];
+        const QByteArray png = readBytes(QString::fromStdString(test::dataPath("checker_2x2.png")));
+        QCOMPARE(texture->mHeight, 0u);  // compressed: mWidth is its size in bytes
+        QCOMPARE(qsizetype(texture->mWidth), png.size());
+        QCOMPARE(QByteArray(reinterpret_cast<const char*>(texture->pcData), png.size()), png);
+        const aiMaterial* material = read->mMaterials[read->mMeshes[0]->mMaterialIndex];
+        aiString path;
+        QVERIFY(material->GetTexture(aiTextureType_DIFFUSE, 0, &path) == aiReturn_SUCCESS ||
+                material->GetTexture(aiTextureType_BASE_COLOR, 0, &path) == aiReturn_SUCCESS);
+        QCOMPARE(QString(path.C_Str()), QString("*0"));
     }
 
     void usdaHoldsPointsOverTimeNormalsAndUvs() {

@@ -44,6 +44,10 @@ struct ExportOptions {
     double frameRate = 30.0;
     // Colliders beside the cloth, in the formats that hold several meshes (glTF, USD).
     bool withColliders = false;
+    // The scene's texture (sceneTexture in AnimationRecording.h), which glTF embeds as the
+    // cloth's base colour when it is PNG or JPEG, the two image formats glTF knows. Empty:
+    // none.
+    std::filesystem::path texture;
 };
 
 // A collider's surface at one frame, named after its component.

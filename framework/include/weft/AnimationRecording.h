@@ -15,6 +15,9 @@ namespace weft {
 // after its component; a name given twice gets a number ("sphere", "sphere_2").
 std::vector<ColliderSurface> colliderSurfaces(const Simulation& simulation);
 
+// The scene's `cloth.texture` resolved against its folder, or empty when it has none.
+std::filesystem::path sceneTexture(const Scene& scene);
+
 struct RecordingPlan {
     long long steps = 0;  // steps to simulate after frame 0
     long long every = 1;  // a frame every this many steps (frame 0 is the state before them)
