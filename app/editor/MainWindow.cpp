@@ -1,13 +1,18 @@
 #include "MainWindow.h"
 
+#include "AnimationExportJob.h"
 #include "EditorDocument.h"
+#include "ExportAnimationDialog.h"
+#include "MeshGroupsDialog.h"
 #include "ParameterPanel.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
 #include "SceneTreePanel.h"
 #include "Viewport.h"
 
+#include <weft/AnimationRecording.h>
 #include <weft/Registry.h>
+#include <weft/SceneIO.h>
 #include <weft/StepFailureText.h>
 
 #include <QAction>
@@ -21,6 +26,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -134,6 +140,8 @@ void MainWindow::createMenus() {
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveFile(); });
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAsDialog(); });
     file->addSeparator();
+    file->addAction(tr("Export &Animation…"), this, [this] { exportAnimationDialog(); });
+    file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
@@ -160,6 +168,10 @@ void MainWindow::createMenus() {
     simulation->addAction(tr("Select Next Pin to &Move"), QKeySequence(Qt::Key_M), this,
                           [this] { viewport_->selectNextPin(); });
     simulation->addSeparator();
+    simulation->addAction(tr("Mesh &Groups…"), this, [this] {
+        MeshGroupsDialog dialog(*document_, this);
+        dialog.exec();
+    });
     QMenu* threads = simulation->addMenu(tr("&Threads"));
     for (int count : {1, 2}) {
         threads->addAction(tr("%n thread(s)", nullptr, count), this,
@@ -284,6 +296,59 @@ bool MainWindow::maybeSave() {
                              QMessageBox::Save);
     if (answer == QMessageBox::Save) return saveFile();
     return answer == QMessageBox::Discard;
+}
+
+void MainWindow::exportAnimationDialog() {
+    if (!document_->hasScene()) return;
+    const QString scenePath = document_->filePath();
+    const QString suggested = scenePath.isEmpty() ? QDir::home().filePath("animation")
+                                                  : QFileInfo(scenePath).path() + "/" +
+                                                        QFileInfo(scenePath).completeBaseName();
+    ExportAnimationDialog dialog(suggested, this);
+    if (dialog.exec() == QDialog::Accepted) startAnimationExport(dialog.settings());
+}
+
+AnimationExportJob* MainWindow::startAnimationExport(const AnimationExportSettings& settings,
+                                                     bool quiet) {
+    // The scene as it is now, as text: the job simulates a copy and the editor goes on.
+    std::string yaml, sceneFile;
+    AnimationExportSettings withTexture = settings;
+    document_->controller().locked([&] {
+        yaml = sceneToYaml(document_->scene());
+        withTexture.options.texture = sceneTexture(document_->scene());
+        sceneFile = document_->filePath().isEmpty()
+                        ? (document_->scene().baseDirectory() / "untitled.yaml").string()
+                        : document_->filePath().toStdString();
+    });
+    auto* job =
+        new AnimationExportJob(registry_, std::move(yaml), std::move(sceneFile), withTexture, this);
+    try {
+        job->start();
+    } catch (const std::exception& e) {
+        delete job;
+        if (!quiet) showError(tr("Export Animation"), QString::fromUtf8(e.what()));
+        return nullptr;
+    }
+    auto* progress = new QProgressDialog(
+        tr("Exporting %1…").arg(QString::fromStdString(settings.path.filename().string())),
+        tr("Cancel"), 0, 1000, this);
+    progress->setWindowTitle(tr("Export Animation"));
+    progress->setWindowModality(Qt::WindowModal);
+    progress->setMinimumDuration(quiet ? 1000000 : 300);
+    progress->setAutoClose(false);
+    progress->setAutoReset(false);
+    connect(job, &AnimationExportJob::progressed, progress,
+            [progress](double fraction) { progress->setValue(int(fraction * 1000)); });
+    connect(progress, &QProgressDialog::canceled, job, &AnimationExportJob::cancel);
+    connect(job, &AnimationExportJob::finished, this,
+            [this, job, progress, quiet](bool written, const QString& message) {
+                const bool cancelled = progress->wasCanceled();
+                progress->deleteLater();
+                job->deleteLater();
+                statusBar()->showMessage(message, 10000);
+                if (!written && !cancelled && !quiet) showError(tr("Export Animation"), message);
+            });
+    return job;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
