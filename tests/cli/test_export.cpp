@@ -396,20 +396,23 @@ private slots:
         {
             QFile file(script);
             QVERIFY(file.open(QIODevice::WriteOnly));
+            // Blender 3.4's glTF importer uses numpy.bool, which numpy 1.24 (beside it in
+            // Debian 12) no longer has: the alias is restored for it.
             file.write(R"(import bpy, sys
+import numpy
+if not hasattr(numpy, "bool"):
+    numpy.bool = bool
 obj_path, pc2_path, glb_path, frame = sys.argv[sys.argv.index("--") + 1:]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 if hasattr(bpy.ops.wm, "obj_import"):
-    bpy.ops.wm.obj_import(filepath=obj_path, forward_axis="NEGATIVE_Z", up_axis="Y")
+    bpy.ops.wm.obj_import(filepath=obj_path, forward_axis="Y", up_axis="Z")
 else:
-    bpy.ops.import_scene.obj(filepath=obj_path, split_mode="OFF", axis_forward="-Z", axis_up="Y")
+    bpy.ops.import_scene.obj(filepath=obj_path, split_mode="OFF", axis_forward="Y", axis_up="Z")
 mesh = bpy.context.selected_objects[0]
 cache = mesh.modifiers.new("cache", "MESH_CACHE")
 cache.cache_format = "PC2"
 cache.filepath = pc2_path
 cache.frame_start = 1
-cache.forward_axis = "NEG_Z"
-cache.up_axis = "POS_Y"
 scene = bpy.context.scene
 scene.frame_set(int(frame) + 1)
 evaluated = mesh.evaluated_get(bpy.context.evaluated_depsgraph_get())
@@ -433,15 +436,27 @@ for v in keys[-1].data:
         for (const QString& line : out.split('\n')) {
             const QStringList n = line.split(' ');
             if (n.size() != 4 || (n[0] != "PC2" && n[0] != "GLB")) continue;
-            // Both importers turn Y up into Z up: (x, y, z) arrives as (x, -z, y).
-            (n[0] == "PC2" ? played : imported)
-                .emplace_back(n[1].toFloat(), n[3].toFloat(), -n[2].toFloat());
+            // The OBJ and its cache keep the file's axes (Blender's identity: forward Y, up
+            // Z); the glTF importer turns glTF's Y up into Z up: (x, y, z) arrives as
+            // (x, -z, y).
+            if (n[0] == "PC2")
+                played.emplace_back(n[1].toFloat(), n[2].toFloat(), n[3].toFloat());
+            else
+                imported.emplace_back(n[1].toFloat(), n[3].toFloat(), -n[2].toFloat());
         }
         QVERIFY2(out.contains("KEYS 11"), qPrintable(out));  // the basis and 10 frames
         QCOMPARE(played.size(), std::size_t(9));
         QCOMPARE(imported.size(), std::size_t(9));
         for (std::size_t p = 0; p < 9; ++p) {
-            QVERIFY((played[p] - cache.positions.back()[p]).norm() < 1e-4f);
+            QVERIFY2((played[p] - cache.positions.back()[p]).norm() < 1e-4f,
+                     qPrintable(QString("vertex %1: Blender %2 %3 %4, cache %5 %6 %7")
+                                    .arg(p)
+                                    .arg(played[p].x())
+                                    .arg(played[p].y())
+                                    .arg(played[p].z())
+                                    .arg(cache.positions.back()[p].x())
+                                    .arg(cache.positions.back()[p].y())
+                                    .arg(cache.positions.back()[p].z())));
             QVERIFY((imported[p] - cache.positions.back()[p]).norm() < 1e-4f);
         }
     }
