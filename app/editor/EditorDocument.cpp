@@ -3,6 +3,7 @@
 #include "ComponentListCommands.h"
 #include "PinVertexCommand.h"
 #include "ReloadComponentsCommand.h"
+#include "SetClothCommand.h"
 #include "SetParameterCommand.h"
 
 #include <weft/ClothBuilder.h>
@@ -172,6 +173,79 @@ bool EditorDocument::setParameter(Component& component, const std::string& name,
     }
     undoStack_.push(new SetParameterCommand(*this, component, name, before, value));
     notifyParameterChanged(component, name);
+    return true;
+}
+
+ClothSpec EditorDocument::cloth() const {
+    if (!scene_) return {};
+    return controller_.locked([&] { return scene_->cloth; });
+}
+
+namespace {
+
+QString vertexList(const std::vector<Index>& vertices) {
+    QStringList words;
+    for (Index v : vertices) words << QString::number(v);
+    return words.join(", ");
+}
+
+}  // namespace
+
+bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringList* notes) {
+    if (!scene_) return false;
+    // Built once beforehand, outside the lock, for its vertex count: the pins to drop are
+    // known before the scene changes. A description that does not build stops here.
+    std::size_t particles = 0;
+    try {
+        const auto directory = controller_.locked([&] { return scene_->baseDirectory(); });
+        particles = buildCloth(cloth, directory).particleCount();
+    } catch (const std::bad_alloc&) {
+        if (error) *error = "cloth: not enough memory to build the cloth";
+        return false;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+
+    ClothState before, after;
+    QStringList dropped;
+    controller_.locked([&] {
+        before.cloth = scene_->cloth;
+        after.cloth = cloth;
+        for (const WithRole<Pinning>& pins : withRole<Pinning>(scene_->components())) {
+            before.pins.push_back(ParameterSnapshot::of(*pins.component));
+            std::vector<Index> kept, gone;
+            for (Index v : pins.role->pinnedVertices())
+                (static_cast<std::size_t>(v) < particles ? kept : gone).push_back(v);
+            if (gone.empty()) continue;
+            // Pins by selector or group are resolved again on the new cloth; only vertices
+            // that it lacks are spelled out as a list without them.
+            pins.role->pinOnly(kept);
+            after.pins.push_back(ParameterSnapshot::of(*pins.component));
+            before.pins.back().restore();
+            const QString what = gone.size() == 1
+                                     ? QString("vertex %1 is not on the new cloth (%2 vertices) "
+                                               "and is no longer pinned")
+                                     : QString("vertices %1 are not on the new cloth (%2 "
+                                               "vertices) and are no longer pinned");
+            dropped << QString::fromStdString(pins.component->name()) + ": " +
+                           what.arg(vertexList(gone)).arg(particles);
+        }
+    });
+    try {
+        controller_.rebuildCloth([&](Scene& scene) { after.applyTo(scene); },
+                                 [&](Scene& scene) { before.applyTo(scene); });
+    } catch (const std::bad_alloc&) {
+        if (error) *error = "cloth: not enough memory to build the cloth";
+        return false;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    if (notes) *notes = dropped;
+    undoStack_.push(new SetClothCommand(*this, std::move(before), std::move(after),
+                                        QStringLiteral("Change the cloth")));
+    notifyClothChanged();
     return true;
 }
 
@@ -346,6 +420,10 @@ void EditorDocument::notifyParameterChanged(Component& component, const std::str
 }
 
 void EditorDocument::notifyComponentsChanged() { Q_EMIT componentsChanged(); }
+
+void EditorDocument::notifyClothChanged() { Q_EMIT clothChanged(); }
+
+void EditorDocument::notifyClothRefused(const QString& message) { Q_EMIT clothRefused(message); }
 
 void EditorDocument::notifyComponentReplaced(Component& before, Component& after) {
     Q_EMIT componentReplaced(&before, &after);

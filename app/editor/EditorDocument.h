@@ -90,6 +90,16 @@ public:
     using PinEdit = std::function<void(Pinning& pins, Cloth& cloth, double time)>;
     bool editPins(Component& component, const PinEdit& edit, QString* error = nullptr);
 
+    // Changes the cloth's description (the cloth panel), one undoable step: the cloth is
+    // built anew from it, every component is attached to it, and the simulation starts again
+    // at 0 s. A pin whose vertex the new cloth does not have is dropped, and *notes says so;
+    // the other pins stay. False with *error when the description does not build (a missing
+    // mesh file, too large a grid) or a component refuses the new cloth; then nothing
+    // changed.
+    bool setCloth(const ClothSpec& cloth, QString* error = nullptr, QStringList* notes = nullptr);
+    // The cloth's description now.
+    ClothSpec cloth() const;
+
     // Runs an action now (not undoable: actions act on the running state, like the report's
     // keys). Throws nothing; false with *error when the action refused.
     bool invokeAction(Component& component, const std::string& action, const ActionArgs& args,
@@ -107,6 +117,8 @@ public:
     void notifyParameterChanged(Component& component, const std::string& name);
     void notifyComponentsChanged();
     void notifyComponentReplaced(Component& before, Component& after);
+    void notifyClothChanged();
+    void notifyClothRefused(const QString& message);
 
 Q_SIGNALS:
     void sceneReplaced();  // a new scene: views rebuild everything
@@ -116,6 +128,11 @@ Q_SIGNALS:
     // a view can follow its selection to the new instance.
     void componentReplaced(weft::Component* before, weft::Component* after);
     void fileStateChanged();  // path or modified flag
+    // The cloth was built anew from a changed description (an edit, its undo or redo).
+    void clothChanged();
+    // An undo or redo of a cloth edit could not build its cloth (a file it names is gone);
+    // the cloth stayed as it was.
+    void clothRefused(const QString& message);
 
 private:
     // Runs a change of the component on the running cloth between two steps, then shows it;

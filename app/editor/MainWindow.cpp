@@ -4,6 +4,7 @@
 #include "EditorDocument.h"
 #include "ExportAnimationDialog.h"
 #include "MeshGroupsDialog.h"
+#include "ClothPanel.h"
 #include "ParameterPanel.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
@@ -21,6 +22,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QStackedWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -111,14 +113,22 @@ void MainWindow::createDocks() {
     treeDock->setWidget(sceneTree_);
     addDockWidget(Qt::LeftDockWidgetArea, treeDock);
 
+    // One dock for the selected row: a component's parameters, or the cloth's panel.
     parameterPanel_ = new ParameterPanel(*document_, this);
+    clothPanel_ = new ClothPanel(*document_, this);
+    auto* panels = new QStackedWidget(this);
+    panels->addWidget(parameterPanel_);
+    panels->addWidget(clothPanel_);
     auto* panelDock = new QDockWidget(tr("Parameters"), this);
     panelDock->setObjectName("parameterDock");
-    panelDock->setWidget(parameterPanel_);
+    panelDock->setWidget(panels);
     addDockWidget(Qt::RightDockWidgetArea, panelDock);
 
     connect(sceneTree_, &SceneTreePanel::componentSelected, parameterPanel_,
             &ParameterPanel::setComponent);
+    connect(sceneTree_, &SceneTreePanel::clothSelected, panels, [=](bool cloth) {
+        panels->setCurrentWidget(cloth ? static_cast<QWidget*>(clothPanel_) : parameterPanel_);
+    });
 }
 
 void MainWindow::createMenus() {

@@ -21,6 +21,7 @@ namespace weft::editor {
 class AnimationExportJob;
 struct AnimationExportSettings;
 class EditorDocument;
+class ClothPanel;
 class ParameterPanel;
 class PluginsDialog;
 class PluginWatcher;
@@ -37,6 +38,7 @@ public:
     EditorDocument& document() { return *document_; }
     PluginWatcher& pluginWatcher() { return *watcher_; }
     Viewport& viewport() { return *viewport_; }
+    ClothPanel& clothPanel() { return *clothPanel_; }
 
     // Opens a scene file; on failure shows the message in a dialog (unless quiet) and keeps
     // the current scene. Returns whether it opened.
@@ -85,6 +87,7 @@ private:
     Viewport* viewport_ = nullptr;
     SceneTreePanel* sceneTree_ = nullptr;
     ParameterPanel* parameterPanel_ = nullptr;
+    ClothPanel* clothPanel_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* playAction_ = nullptr;
     QLabel* statusLabel_ = nullptr;

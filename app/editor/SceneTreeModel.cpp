@@ -4,13 +4,18 @@
 
 #include <QColor>
 #include <QFont>
+#include <filesystem>
 
 namespace weft::editor {
 
 namespace {
 
-// Group rows carry this internal id; a component row carries its group's row + 1.
+// Top-level rows (the cloth, then the four groups) carry this internal id; a component row
+// carries its group's number + 1.
 constexpr quintptr kGroupId = 0;
+// The cloth's row comes first; group g is top-level row g + kFirstGroupRow.
+constexpr int kClothRow = 0;
+constexpr int kFirstGroupRow = 1;
 
 int groupRow(ComponentKind kind) {
     for (std::size_t g = 0; g < SceneTreeModel::kGroupKinds.size(); ++g)
@@ -34,6 +39,19 @@ QString groupToolTip(ComponentKind kind) {
 
 }  // namespace
 
+QString SceneTreeModel::clothSourceText(const ClothSpec& cloth) {
+    if (cloth.grid) return tr("grid %1 × %2").arg(cloth.grid->rows).arg(cloth.grid->cols);
+    return QString::fromStdString(std::filesystem::path(cloth.mesh).filename().string());
+}
+
+QModelIndex SceneTreeModel::clothIndex(int column) const {
+    return createIndex(kClothRow, column, kGroupId);
+}
+
+bool SceneTreeModel::isCloth(const QModelIndex& index) const {
+    return index.isValid() && index.internalId() == kGroupId && index.row() == kClothRow;
+}
+
 QString SceneTreeModel::groupTitle(ComponentKind kind) {
     QString key = QString::fromLatin1(componentKindListKey(kind));
     if (!key.isEmpty()) key[0] = key[0].toUpper();
@@ -44,13 +62,16 @@ SceneTreeModel::SceneTreeModel(EditorDocument& document, QObject* parent)
     : QAbstractItemModel(parent), document_(document) {
     connect(&document_, &EditorDocument::sceneReplaced, this, [this] { reload(true); });
     connect(&document_, &EditorDocument::componentsChanged, this, [this] { reload(false); });
+    connect(&document_, &EditorDocument::clothChanged, this, [this] { reload(false); });
     reload(true);
 }
 
 void SceneTreeModel::reload(bool forceReset) {
     std::array<std::vector<Row>, 4> snapshot;
+    QString clothSource;
     if (document_.hasScene()) {
         document_.controller().locked([&] {
+            clothSource = clothSourceText(document_.scene().cloth);
             for (Component* c : document_.scene().components()) {
                 const int g = groupRow(c->kind());
                 if (g < 0) continue;
@@ -79,8 +100,13 @@ void SceneTreeModel::reload(bool forceReset) {
     if (!sameStructure) {
         beginResetModel();
         groups_ = std::move(snapshot);
+        clothSource_ = clothSource;
         endResetModel();
         return;
+    }
+    if (clothSource != clothSource_) {
+        clothSource_ = clothSource;
+        Q_EMIT dataChanged(clothIndex(TypeColumn), clothIndex(TypeColumn));
     }
     for (std::size_t g = 0; g < snapshot.size(); ++g) {
         for (std::size_t r = 0; r < snapshot[g].size(); ++r) {
@@ -89,7 +115,8 @@ void SceneTreeModel::reload(bool forceReset) {
             if (old.name == now.name && old.type == now.type && old.enabled == now.enabled)
                 continue;
             old = now;
-            const QModelIndex parentIndex = createIndex(static_cast<int>(g), 0, kGroupId);
+            const QModelIndex parentIndex =
+                createIndex(static_cast<int>(g) + kFirstGroupRow, 0, kGroupId);
             Q_EMIT dataChanged(index(static_cast<int>(r), 0, parentIndex),
                                index(static_cast<int>(r), ColumnCount - 1, parentIndex));
         }
@@ -108,24 +135,26 @@ const SceneTreeModel::Row* SceneTreeModel::rowAt(const QModelIndex& index) const
 QModelIndex SceneTreeModel::index(int row, int column, const QModelIndex& parent) const {
     if (row < 0 || column < 0 || column >= ColumnCount) return {};
     if (!parent.isValid()) {
-        if (row >= static_cast<int>(groups_.size())) return {};
+        if (row >= static_cast<int>(groups_.size()) + kFirstGroupRow) return {};
         return createIndex(row, column, kGroupId);
     }
-    if (parent.internalId() != kGroupId) return {};  // components have no children
-    const std::size_t g = static_cast<std::size_t>(parent.row());
+    // Components and the cloth have no children.
+    if (parent.internalId() != kGroupId || parent.row() < kFirstGroupRow) return {};
+    const std::size_t g = static_cast<std::size_t>(parent.row() - kFirstGroupRow);
     if (g >= groups_.size() || row >= static_cast<int>(groups_[g].size())) return {};
     return createIndex(row, column, static_cast<quintptr>(g + 1));
 }
 
 QModelIndex SceneTreeModel::parent(const QModelIndex& child) const {
     if (!child.isValid() || child.internalId() == kGroupId) return {};
-    return createIndex(static_cast<int>(child.internalId() - 1), 0, kGroupId);
+    return createIndex(static_cast<int>(child.internalId() - 1) + kFirstGroupRow, 0, kGroupId);
 }
 
 int SceneTreeModel::rowCount(const QModelIndex& parent) const {
-    if (!parent.isValid()) return static_cast<int>(groups_.size());
-    if (parent.internalId() != kGroupId || parent.column() != 0) return 0;
-    const std::size_t g = static_cast<std::size_t>(parent.row());
+    if (!parent.isValid()) return static_cast<int>(groups_.size()) + kFirstGroupRow;
+    if (parent.internalId() != kGroupId || parent.column() != 0 || parent.row() < kFirstGroupRow)
+        return 0;
+    const std::size_t g = static_cast<std::size_t>(parent.row() - kFirstGroupRow);
     return g < groups_.size() ? static_cast<int>(groups_[g].size()) : 0;
 }
 
@@ -133,9 +162,25 @@ int SceneTreeModel::columnCount(const QModelIndex&) const { return ColumnCount; 
 
 QVariant SceneTreeModel::data(const QModelIndex& index, int role) const {
     if (!index.isValid()) return {};
+    if (isCloth(index)) {
+        switch (role) {
+        case Qt::DisplayRole:
+            return index.column() == NameColumn ? tr("Cloth") : QVariant(clothSource_);
+        case Qt::ToolTipRole:
+            return tr("The cloth: its grid or mesh, its mass and its springs. A change builds "
+                      "it anew and starts the simulation again.");
+        case Qt::FontRole: {
+            QFont font;
+            font.setBold(true);
+            return font;
+        }
+        default: return {};
+        }
+    }
     if (index.internalId() == kGroupId) {
-        if (index.row() < 0 || index.row() >= static_cast<int>(kGroupKinds.size())) return {};
-        const ComponentKind kind = kGroupKinds[static_cast<std::size_t>(index.row())];
+        const int g = index.row() - kFirstGroupRow;
+        if (g < 0 || g >= static_cast<int>(kGroupKinds.size())) return {};
+        const ComponentKind kind = kGroupKinds[static_cast<std::size_t>(g)];
         switch (role) {
         case Qt::DisplayRole: return index.column() == NameColumn ? groupTitle(kind) : QVariant();
         case Qt::ToolTipRole: return groupToolTip(kind);
@@ -220,13 +265,13 @@ QModelIndex SceneTreeModel::indexOf(const Component* component, int column) cons
 
 QModelIndex SceneTreeModel::groupIndex(ComponentKind kind) const {
     const int g = groupRow(kind);
-    return g < 0 ? QModelIndex() : createIndex(g, 0, kGroupId);
+    return g < 0 ? QModelIndex() : createIndex(g + kFirstGroupRow, 0, kGroupId);
 }
 
 std::optional<ComponentKind> SceneTreeModel::kindAt(const QModelIndex& index) const {
-    if (!index.isValid()) return std::nullopt;
-    const int g =
-        index.internalId() == kGroupId ? index.row() : static_cast<int>(index.internalId() - 1);
+    if (!index.isValid() || isCloth(index)) return std::nullopt;
+    const int g = index.internalId() == kGroupId ? index.row() - kFirstGroupRow
+                                                 : static_cast<int>(index.internalId() - 1);
     if (g < 0 || g >= static_cast<int>(kGroupKinds.size())) return std::nullopt;
     return kGroupKinds[static_cast<std::size_t>(g)];
 }

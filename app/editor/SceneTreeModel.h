@@ -1,11 +1,13 @@
 #pragma once
-// The scene's components as a tree: four group rows (Integrator, Forces, Colliders,
-// Constraints), each with the components of that kind in the scene's order. Column 0 shows
-// the name and a check box that enables or disables the component; column 1 its type.
+// The scene as a tree: the cloth's row first (its panel edits the cloth's description), then
+// four group rows (Integrator, Forces, Colliders, Constraints), each with the components of
+// that kind in the scene's order. Column 0 shows the name and a check box that enables or
+// disables the component; column 1 its type (for the cloth: the grid's size or the mesh file).
 //
 // The model keeps a snapshot of names, types and enabled states, taken inside locked() when
 // the document reports a change, so that painting never waits for the simulation.
 
+#include <weft/ClothSpec.h>
 #include <weft/Component.h>
 
 #include <QAbstractItemModel>
@@ -42,12 +44,17 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation,
                         int role = Qt::DisplayRole) const override;
 
-    // nullptr for a group row or an invalid index.
+    QModelIndex clothIndex(int column = NameColumn) const;
+    bool isCloth(const QModelIndex& index) const;
+    // "grid 32 × 32", or the mesh file's name: the cloth row's second column.
+    static QString clothSourceText(const ClothSpec& cloth);
+
+    // nullptr for a group row, the cloth's row or an invalid index.
     Component* componentAt(const QModelIndex& index) const;
     // Invalid when the component is not in the scene.
     QModelIndex indexOf(const Component* component, int column = NameColumn) const;
     QModelIndex groupIndex(ComponentKind kind) const;
-    // The kind of a group row, or of a component row's group.
+    // The kind of a group row, or of a component row's group; none for the cloth's row.
     std::optional<ComponentKind> kindAt(const QModelIndex& index) const;
 
     // Takes a new snapshot of the scene. When the same components are listed in the same
@@ -65,6 +72,7 @@ private:
 
     EditorDocument& document_;
     std::array<std::vector<Row>, 4> groups_;
+    QString clothSource_;
 };
 
 }  // namespace weft::editor

@@ -79,6 +79,10 @@ SceneTreePanel::SceneTreePanel(EditorDocument& document, QWidget* parent)
         selected_ = nullptr;
         view_->clearSelection();
         updateActions();
+        if (clothSelected_) {
+            clothSelected_ = false;
+            Q_EMIT clothSelected(false);
+        }
         Q_EMIT componentSelected(nullptr);
     });
     connect(view_, &QTreeView::customContextMenuRequested, this, [this](const QPoint& at) {
@@ -119,13 +123,17 @@ void SceneTreePanel::onSelectionChanged() {
     Component* component = selectedComponent();
     const bool changed = component != selected_;
     selected_ = component;
+    const bool cloth = isClothSelected();
+    const bool clothChanged = cloth != clothSelected_;
+    clothSelected_ = cloth;
     updateActions();
+    if (clothChanged) Q_EMIT clothSelected(cloth);
     if (changed) Q_EMIT componentSelected(component);
 }
 
 void SceneTreePanel::restoreSelection() {
     view_->expandAll();
-    const QModelIndex index = model_->indexOf(selected_);
+    const QModelIndex index = clothSelected_ ? model_->clothIndex() : model_->indexOf(selected_);
     if (index.isValid()) {
         view_->selectionModel()->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect |
                                                             QItemSelectionModel::Rows);
@@ -144,6 +152,16 @@ void SceneTreePanel::restoreSelection() {
 QMenu* SceneTreePanel::addMenu() {
     rebuildAddMenu();
     return addMenu_;
+}
+
+bool SceneTreePanel::isClothSelected() const {
+    const QModelIndexList rows = view_->selectionModel()->selectedRows(SceneTreeModel::NameColumn);
+    return !rows.isEmpty() && model_->isCloth(rows.first());
+}
+
+void SceneTreePanel::selectCloth() {
+    view_->selectionModel()->setCurrentIndex(
+        model_->clothIndex(), QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
 }
 
 std::optional<ComponentKind> SceneTreePanel::selectedKind() const {

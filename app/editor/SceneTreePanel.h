@@ -1,5 +1,5 @@
 #pragma once
-// The scene tree with its edit buttons: add a component of the selected group's kind (from
+// The scene tree (the cloth, then the components) with its edit buttons: add a component of the selected group's kind (from
 // the registry's list, each type with its description), remove, move up, move down. The
 // check box of a row enables or disables the component. Every edit goes through the
 // document, so each one is undoable.
@@ -35,13 +35,16 @@ public:
 
     Component* selectedComponent() const;
     void selectComponent(Component* component);
+    bool isClothSelected() const;
+    void selectCloth();
 
     // Adds a component of that type through the document; an error is shown in a message
     // box. Returns the new component (selected), or nullptr.
     Component* addComponent(const QString& type);
 
 Q_SIGNALS:
-    void componentSelected(weft::Component* component);  // nullptr: nothing, or a group
+    void componentSelected(weft::Component* component);  // nullptr: nothing, a group, the cloth
+    void clothSelected(bool selected);                    // the cloth's row, or no longer
 
 private:
     void rebuildAddMenu();
@@ -62,6 +65,7 @@ private:
     QAction* moveDown_ = nullptr;
     // Kept across model resets (an add, a move, an undo) to select the same component again.
     Component* selected_ = nullptr;
+    bool clothSelected_ = false;
     bool restoring_ = false;
 };
 

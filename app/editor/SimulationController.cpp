@@ -95,11 +95,21 @@ void SimulationController::reset() {
     Q_EMIT frameReady();
 }
 
-void SimulationController::rebuild() {
+void SimulationController::rebuildCloth(const std::function<void(Scene&)>& change,
+                                        const std::function<void(Scene&)>& revert) {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         if (!simulation_) return;
-        simulation_->rebuild();
+        change(*scene_);
+        try {
+            simulation_->rebuild();  // replaces the running cloth only once all attached
+        } catch (...) {
+            revert(*scene_);
+            // The components were attached to the cloth that was refused; the running one
+            // took them before the change, so it takes them again.
+            simulation_->reattach();
+            throw;
+        }
         drag_.reset();
         ++topologyVersion_;
         publishLocked();

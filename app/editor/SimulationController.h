@@ -16,6 +16,7 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -65,7 +66,13 @@ public:
     void setPlaying(bool playing);
     void stepOnce();  // one step (pauses first)
     void reset();     // back to the initial cloth, time 0
-    void rebuild();   // after the cloth description changed; throws like setScene
+    // Changes the scene with `change` (the cloth's description, the pins) and builds the
+    // cloth anew from it, all between two steps; the simulation starts again at time 0. When
+    // the new cloth does not build or a component refuses it, `revert` undoes the change, the
+    // components are attached to the running cloth again and the error is thrown (BuildError,
+    // ParameterError): the simulation goes on as it was.
+    void rebuildCloth(const std::function<void(Scene&)>& change,
+                      const std::function<void(Scene&)>& revert);
     // Re-attaches one component after a parameter that attach() reads changed (pins).
     void reattach(Component& component);
     // Publishes a new frame of the current state: after an edit made inside locked() (an

@@ -1,5 +1,7 @@
 #include <weft/Scene.h>
 
+#include <weft/ClothParameters.h>
+
 #include <set>
 
 namespace weft {
@@ -117,10 +119,14 @@ void Scene::setFromAssignment(const std::string& assignment) {
     const std::string componentName = assignment.substr(0, dot);
     const std::string parameter = assignment.substr(dot + 1, equals - dot - 1);
     Component* component = find(componentName);
+    const std::string value = assignment.substr(equals + 1);
+    if (!component && componentName == kClothName) {
+        setClothFieldFromString(cloth, parameter, value);
+        return;
+    }
     if (!component)
         throw ParameterError("'" + assignment + "': no component named '" + componentName +
                              "'; the scene has " + componentNames(*this));
-    const std::string value = assignment.substr(equals + 1);
     if (parameter == "enabled" && !component->params().contains("enabled")) {
         ParamSpec spec;
         spec.name = "enabled";

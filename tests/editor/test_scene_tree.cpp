@@ -133,11 +133,17 @@ private Q_SLOTS:
 
     void listsTheComponentsByKind() {
         const SceneTreeModel& model = *tree_->model();
-        QCOMPARE(model.rowCount(), 4);
-        QCOMPARE(model.data(model.index(0, 0)).toString(), QString("Integrator"));
-        QCOMPARE(model.data(model.index(1, 0)).toString(), QString("Forces"));
-        QCOMPARE(model.data(model.index(2, 0)).toString(), QString("Colliders"));
-        QCOMPARE(model.data(model.index(3, 0)).toString(), QString("Constraints"));
+        // The cloth's row first, with its source in the second column, then the four kinds.
+        QCOMPARE(model.rowCount(), 5);
+        QCOMPARE(model.data(model.index(0, 0)).toString(), QString("Cloth"));
+        QCOMPARE(model.data(model.index(0, 1)).toString(), QString("grid 3 × 3"));
+        QCOMPARE(model.rowCount(model.index(0, 0)), 0);
+        QVERIFY(model.isCloth(model.index(0, 0)));
+        QVERIFY(!model.kindAt(model.index(0, 0)));
+        QCOMPARE(model.data(model.index(1, 0)).toString(), QString("Integrator"));
+        QCOMPARE(model.data(model.index(2, 0)).toString(), QString("Forces"));
+        QCOMPARE(model.data(model.index(3, 0)).toString(), QString("Colliders"));
+        QCOMPARE(model.data(model.index(4, 0)).toString(), QString("Constraints"));
 
         QCOMPARE(childNames(model, ComponentKind::Integrator), QStringList{"test_integrator"});
         QCOMPARE(childNames(model, ComponentKind::Force),
