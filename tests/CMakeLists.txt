@@ -76,3 +76,8 @@ set_tests_properties(sdk.sdk PROPERTIES TIMEOUT 900 COST 500 LABELS sdk)
 # The export test reads the glTF files back through assimp, a reader independent of the
 # writer (tinygltf).
 target_link_libraries(weft_test_cli_export PRIVATE assimp::assimp)
+# The command line's SHA-256 is tested on its own source, compiled into the test.
+target_sources(weft_test_cli_sha256 PRIVATE ${CMAKE_SOURCE_DIR}/app/cli/Sha256.cpp)
+target_include_directories(weft_test_cli_sha256 PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
+# The Slurm test starts a cluster of its own: bounded well under its timeout.
+set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 180)

@@ -11,5 +11,6 @@ int validateCommand(const std::vector<std::string>& args);
 int pluginsCommand(const std::vector<std::string>& args);
 int benchCommand(const std::vector<std::string>& args);
 int newPluginCommand(const std::vector<std::string>& args);
+int sweepCommand(const std::vector<std::string>& args);
 
 }  // namespace weft::cli

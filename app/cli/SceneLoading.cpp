@@ -9,15 +9,16 @@
 namespace weft::cli {
 
 std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Registry& registry,
-                                               const std::vector<std::string>& assignments) {
+                                               const std::vector<std::string>& assignments,
+                                               std::ostream& messages) {
     auto loaded = std::make_unique<LoadedScene>();
     try {
         loaded->scene = loadScene(file, registry);
     } catch (const SceneError& e) {
-        for (const Diagnostic& d : e.diagnostics()) std::cerr << d.toString() << "\n";
+        for (const Diagnostic& d : e.diagnostics()) messages << d.toString() << "\n";
         return nullptr;
     } catch (const std::exception& e) {  // a plugin's code threw while the scene was read
-        std::cerr << file << ": " << e.what() << "\n";
+        messages << file << ": " << e.what() << "\n";
         return nullptr;
     }
     bool ok = true;
@@ -25,7 +26,7 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
         try {
             loaded->scene.setFromAssignment(assignment);
         } catch (const ParameterError& e) {
-            std::cerr << "--set " << e.what() << "\n";
+            messages << "--set " << e.what() << "\n";
             ok = false;
         }
     }
@@ -34,26 +35,26 @@ std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Re
         loaded->simulation = std::make_unique<Simulation>(loaded->scene);
     } catch (const BuildError& e) {
         const char* part = loaded->scene.cloth.mesh.empty() ? "cloth" : "cloth.mesh";
-        std::cerr << locateProblem(loaded->scene, e, part).toString() << "\n";
+        messages << locateProblem(loaded->scene, e, part).toString() << "\n";
         return nullptr;
     } catch (const ParameterError& e) {
-        std::cerr << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
+        messages << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
         return nullptr;
     } catch (const std::bad_alloc&) {
-        std::cerr << locateAt(loaded->scene, "cloth", "cloth: not enough memory to build the cloth")
-                         .toString()
-                  << "\n";
+        messages << locateAt(loaded->scene, "cloth", "cloth: not enough memory to build the cloth")
+                        .toString()
+                 << "\n";
         return nullptr;
     } catch (const std::exception& e) {
-        std::cerr << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
+        messages << locateProblem(loaded->scene, e, "cloth").toString() << "\n";
         return nullptr;
     }
     // Loaded, with what was read under an old name (response: seed, now stop), placed at the
     // parameter, and what the builder worked around (degenerate triangles dropped, ...).
-    auto warn = [&loaded](const std::string& key, const std::string& note) {
+    auto warn = [&loaded, &messages](const std::string& key, const std::string& note) {
         Diagnostic d = locateAt(loaded->scene, key, note);
         d.message = "warning: " + d.message;
-        std::cerr << d.toString() << "\n";
+        messages << d.toString() << "\n";
     };
     for (const Component* component : loaded->scene.components())
         for (const ParameterSet::Note& note : component->params().notes())

@@ -6,6 +6,7 @@
 #include <weft/Scene.h>
 #include <weft/Simulation.h>
 
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,8 +18,10 @@ struct LoadedScene {
     std::unique_ptr<Simulation> simulation;  // refers to scene: LoadedScene never moves
 };
 
-// nullptr when the scene is bad input (the messages are printed already).
+// nullptr when the scene is bad input (the messages are printed already, on `messages`:
+// stderr, or what a sweep's run keeps for its manifest).
 std::unique_ptr<LoadedScene> loadRunnableScene(const std::string& file, const Registry& registry,
-                                               const std::vector<std::string>& assignments);
+                                               const std::vector<std::string>& assignments,
+                                               std::ostream& messages = std::cerr);
 
 }  // namespace weft::cli

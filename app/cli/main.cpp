@@ -1,5 +1,5 @@
 // weft: the command line. `weft run`, `weft validate`, `weft plugins`, `weft bench`,
-// `weft new-plugin`.
+// `weft sweep`, `weft new-plugin`.
 
 #include "Commands.h"
 #include "ExitCodes.h"
@@ -25,6 +25,12 @@ const char* kUsage =
     "        [--seconds S] [--repeat R] [--presets DIR] [--quiet]\n"
     "                 time the standard scene drape-N with each integrator's preset, and\n"
     "                 the scenes of --scenes (names in scenes/ or YAML paths, NAME:SECONDS)\n"
+    "  sweep SWEEP.yaml [--jobs J] [--out DIR] [--resume] [--force]\n"
+    "                 [--commands | --slurm [--partition P] [--max-parallel M] [--submit]\n"
+    "                  | --index K]\n"
+    "  sweep --collect DIR\n"
+    "                 run a scene many times with parameters varied (docs/sweeps.md): one\n"
+    "                 folder per run with its scene and manifest.json, and DIR/summary.csv\n"
     "  new-plugin NAME --kind force|integrator|collider|constraint [DIR]\n"
     "                 write DIR/NAME (default ./NAME): a plugin project with one component\n"
     "                 of that kind and its test, to build against an installed Weft\n"
@@ -49,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "plugins") return weft::cli::pluginsCommand(args);
     if (command == "bench") return weft::cli::benchCommand(args);
     if (command == "new-plugin") return weft::cli::newPluginCommand(args);
+    if (command == "sweep") return weft::cli::sweepCommand(args);
     if (command == "--help" || command == "-h" || command == "help") {
         std::cout << kUsage;
         return weft::cli::kExitSuccess;
