@@ -26,9 +26,15 @@ private:
     std::uint64_t state_;
 };
 
+// The shortest text that reads back as the same double; plain decimals for ordinary
+// magnitudes (0.0001 rather than 1e-04), as scenes are written.
 std::string shortest(double value) {
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    char buffer[512];
+    const double magnitude = std::abs(value);
+    const bool plain = magnitude == 0 || (magnitude >= 1e-4 && magnitude < 1e15);
+    const auto result =
+        plain ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
+              : std::to_chars(buffer, buffer + sizeof buffer, value);
     return std::string(buffer, result.ptr);
 }
 

@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
@@ -109,7 +110,8 @@ public:
                      "--pid-file=" + root + "/munge/munged.pid",
                      "--seed-file=" + root + "/munge/munged.seed", "--num-threads=2"});
         if (!waitFor([&] { return QFile::exists(socket_); }, 10000)) {
-            *why = "munged did not start: " + tail(root + "/log/munged.log");
+            *why = "munged did not start: " + tail(root + "/log/munged.log") + "\n" +
+                   tail(root + "/log/munged.out");
             return false;
         }
 
@@ -214,8 +216,10 @@ private:
     void startDaemon(const QString& program, const QStringList& args) {
         auto daemon = std::make_unique<QProcess>();
         daemon->setProcessEnvironment(environment());
-        daemon->setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        daemon->setStandardOutputFile(QProcess::nullDevice());
+        // Their own log files say what went wrong; their terminal output goes beside them.
+        const QString log = dir_.path() + "/log/" + QFileInfo(program).fileName() + ".out";
+        daemon->setStandardOutputFile(log, QIODevice::Append);
+        daemon->setStandardErrorFile(log, QIODevice::Append);
         daemon->start(program, args);
         daemon->waitForStarted(5000);
         daemons_.push_back(std::move(daemon));
