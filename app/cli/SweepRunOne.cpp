@@ -79,8 +79,7 @@ std::string manifestPath(const SweepPlan& plan, const fs::path& file) {
     const fs::path base = absoluteNormal(plan.file.file).parent_path();
     const fs::path target = absoluteNormal(file);
     const fs::path relative = target.lexically_relative(base);
-    if (relative.empty() || *relative.begin() == "..") return target.string();
-    return relative.string();
+    return relative.empty() ? target.string() : relative.string();
 }
 
 RunManifest manifestOfLostRun(const SweepPlan& plan, long long index, const std::string& why) {

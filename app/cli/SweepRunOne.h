@@ -22,8 +22,8 @@ int runSweepIndex(const SweepPlan& plan, Scene& scene, const Registry& registry,
 // The manifest of a run that ended without writing its own (a crash): failed, with why.
 RunManifest manifestOfLostRun(const SweepPlan& plan, long long index, const std::string& why);
 
-// A path as the manifest names it: relative to the sweep file's folder when it lies below it,
-// so that the same sweep gives the same manifests wherever it is run from.
+// A path as the manifest names it: relative to the sweep file's folder (absolute only on
+// another root), so that the same sweep gives the same manifests wherever it is run from.
 std::string manifestPath(const SweepPlan& plan, const std::filesystem::path& file);
 
 }  // namespace weft::cli
