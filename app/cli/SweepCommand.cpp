@@ -328,7 +328,12 @@ int sweepCommand(const std::vector<std::string>& rawArgs) {
     if (args.has("--slurm")) return writeSlurm(*plan, out, args);
     const int jobs =
         static_cast<int>(args.integer("--jobs", 1, 4096).value_or(availableProcessors()));
-    return runLocally(*plan, out, args, jobs);
+    try {
+        return runLocally(*plan, out, args, jobs);
+    } catch (const std::exception& e) {  // a folder or a file the output folder refused
+        std::cerr << "weft sweep: " << e.what() << "\n";
+        return kExitBadInput;
+    }
 }
 
 }  // namespace weft::cli

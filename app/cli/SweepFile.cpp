@@ -2,6 +2,7 @@
 
 #include "Sha256.h"
 
+#include <weft/AnimationExport.h>
 #include <weft/Parameter.h>
 
 #include <yaml-cpp/yaml.h>
@@ -180,11 +181,16 @@ void readKeep(Reader& reader, const YAML::Node& node, SweepKeep& keep) {
                 reader.problem(item, "keep: '" + word +
                                          "': an export path is relative to the run's folder and "
                                          "stays inside it");
-            else if (path.extension().empty() && word.find('.') != std::string::npos &&
-                     word.back() != '/')
-                reader.problem(item, "keep: '" + word + "': not an export path");
+            else if (!keep.exports.empty())
+                reader.problem(item, "keep: one export per run; '" + keep.exports.front().first +
+                                         "' is the export already");
             else
-                keep.exports.emplace_back(word, placeOf(item));
+                try {
+                    exportFormatFor(path);  // the format from the extension, as weft run picks it
+                    keep.exports.emplace_back(word, placeOf(item));
+                } catch (const ExportError& e) {
+                    reader.problem(item, std::string("keep: ") + e.what());
+                }
         }
     };
     if (node.IsSequence()) {

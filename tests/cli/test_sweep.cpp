@@ -334,6 +334,10 @@ private slots:
             << head + "vary:\n  springs.stiffness_scale: {from: 1, to: 2, count: 1000}\n"
                       "  springs.damping_scale: {from: 1, to: 2, count: 101}\n"
             << 5 << "101000 runs, more than 100000: give --force";
+        QTest::newRow("unknown export format") << head + "keep: [stats, frames.xyz]\n"
+                                               << 4 << "keep: ";
+        QTest::newRow("two exports") << head + "keep:\n  - frames.pc2\n  - frames.usda\n"
+                                     << 6 << "one export per run";
         QTest::newRow("no version") << "scene: small.yaml\n" << 1 << "weft_sweep: 1";
     }
     void badInputIsRefusedWithItsLine() {
