@@ -1,5 +1,6 @@
 #include "JsonWriter.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -27,38 +28,48 @@ std::string jsonEscape(const std::string& text) {
     return out + "\"";
 }
 
-void JsonWriter::separate() {
+void JsonWriter::newLine() {
+    out_ += "\n";
+    out_.append(2 * open_.size(), ' ');
+}
+
+void JsonWriter::separate(bool nested) {
     if (afterKey_) {
         afterKey_ = false;
         return;
     }
-    if (!first_.empty()) {
-        if (!first_.back()) out_ += ",";
-        first_.back() = false;
+    if (open_.empty()) return;
+    Open& container = open_.back();
+    if (!container.empty) out_ += ",";
+    container.empty = false;
+    if (indent_ && (!container.array || nested)) {
+        container.multiline = true;
+        newLine();
+    } else if (indent_ && out_.back() == ',') {
+        out_ += " ";
     }
 }
 
-void JsonWriter::beginObject() {
-    separate();
-    out_ += "{";
-    first_.push_back(true);
+void JsonWriter::open(char bracket, bool array) {
+    separate(true);
+    out_ += bracket;
+    open_.push_back({array, true, false});
 }
-void JsonWriter::endObject() {
-    out_ += "}";
-    first_.pop_back();
+
+void JsonWriter::close(char bracket) {
+    const bool multiline = open_.back().multiline;
+    open_.pop_back();
+    if (multiline) newLine();
+    out_ += bracket;
 }
-void JsonWriter::beginArray() {
-    separate();
-    out_ += "[";
-    first_.push_back(true);
-}
-void JsonWriter::endArray() {
-    out_ += "]";
-    first_.pop_back();
-}
+
+void JsonWriter::beginObject() { open('{', false); }
+void JsonWriter::endObject() { close('}'); }
+void JsonWriter::beginArray() { open('[', true); }
+void JsonWriter::endArray() { close(']'); }
 void JsonWriter::key(const std::string& name) {
     separate();
-    out_ += jsonEscape(name) + ":";
+    out_ += jsonEscape(name) + (indent_ ? ": " : ":");
     afterKey_ = true;
 }
 void JsonWriter::value(const std::string& text) {
@@ -71,9 +82,10 @@ void JsonWriter::value(double number) {
         out_ += "null";
         return;
     }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", number);
-    out_ += text;
+    // The shortest text that reads back as the same double: exact, and 1.62 rather than
+    // 1.6200000000000001.
+    char text[64];
+    out_.append(text, std::to_chars(text, text + sizeof text, number).ptr);
 }
 void JsonWriter::value(long long number) {
     separate();

@@ -1,6 +1,6 @@
 #pragma once
-// A minimal streaming JSON writer for `weft plugins --json` (keeps the CLI free of a JSON
-// dependency; it only ever writes).
+// A minimal streaming JSON writer for `weft plugins --json` and the manifests of `weft sweep`
+// (it only ever writes).
 
 #include <string>
 #include <vector>
@@ -9,6 +9,10 @@ namespace weft::cli {
 
 class JsonWriter {
 public:
+    // indent: each member of an object, and each object or array in an array, on a line of
+    // its own, indented by two spaces per level (for files people read, such as a sweep's
+    // manifests); an array of numbers stays on one line. Otherwise all on one line.
+    explicit JsonWriter(bool indent = false) : indent_(indent) {}
     void beginObject();
     void endObject();
     void beginArray();
@@ -24,9 +28,19 @@ public:
     const std::string& text() const { return out_; }
 
 private:
-    void separate();
+    struct Open {
+        bool array = false;
+        bool empty = true;       // no element written yet
+        bool multiline = false;  // an element went on a line of its own
+    };
+    // Before an element; `nested`: the element is an object or an array.
+    void separate(bool nested = false);
+    void open(char bracket, bool array);
+    void close(char bracket);
+    void newLine();
+    bool indent_ = false;
     std::string out_;
-    std::vector<bool> first_;  // per open container: no element written yet
+    std::vector<Open> open_;
     bool afterKey_ = false;
 };
 

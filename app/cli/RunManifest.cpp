@@ -51,7 +51,7 @@ std::string utcNow() {
 }
 
 std::string manifestJson(const RunManifest& m) {
-    JsonWriter json;
+    JsonWriter json(true);
     json.beginObject();
     json.key("weft_manifest");
     json.value(static_cast<long long>(kManifestFormatVersion));

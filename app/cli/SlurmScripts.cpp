@@ -33,7 +33,8 @@ std::string slurmArrayScript(const SlurmOptions& options) {
     text += "# of " + options.out.string() + ", with its manifest.\n";
     text += "exec " + shellQuote(options.executable.string()) + " sweep " +
             shellQuote(options.sweepFile.string()) + " --out " + shellQuote(options.out.string()) +
-            " --index \"$SLURM_ARRAY_TASK_ID\" --quiet" + pluginArguments(options) + "\n";
+            " --index \"$SLURM_ARRAY_TASK_ID\" --quiet" + (options.force ? " --force" : "") +
+            pluginArguments(options) + "\n";
     return text;
 }
 

@@ -18,6 +18,7 @@ struct SlurmOptions {
     std::optional<std::string> partition;
     std::optional<long long> maxParallel;  // the array's %M
     std::vector<std::string> pluginDirs;   // absolute
+    bool force = false;                    // the sweep was given --force: each task needs it too
 };
 
 std::string slurmArrayScript(const SlurmOptions& options);

@@ -105,6 +105,7 @@ int writeSlurm(const SweepPlan& plan, const fs::path& out, const Arguments& args
     options.runs = plan.runCount;
     options.partition = args.value("--partition");
     options.maxParallel = args.integer("--max-parallel", 1, 1'000'000);
+    options.force = args.has("--force");
     for (const std::string& dir : args.values("--plugin-dir"))
         options.pluginDirs.push_back(absoluteNormal(dir).string());
     const fs::path arrayScript = options.out / "sweep.sbatch";
