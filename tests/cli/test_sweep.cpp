@@ -219,6 +219,28 @@ private slots:
         QVERIFY2(summary.contains("\n1,run_00001,done,0,1,"), qPrintable(summary));
     }
 
+    // A plugin that aborts the process takes its run down, not the sweep: the run's manifest,
+    // written by the sweep, names the signal, and the next run is done.
+    void aCrashedRunIsRecordedAndTheSweepGoesOn() {
+        SweepFolder folder("weft_sweep: 1\nscene: crash.yaml\nsteps: 20\n"
+                           "vary:\n  crash.at_step: [5, 1000]\n");
+        // The crashing force goes beside the scene's others.
+        QString scene = QString::fromUtf8(readBytes(folder.dir.filePath("small.yaml")));
+        scene.replace("forces:\n", "forces:\n  - {type: fake_crashing_force, name: crash}\n");
+        writeText(folder.dir.filePath("crash.yaml"), scene);
+        const QString plugins = QStringLiteral(WEFT_TEST_PLUGIN_DIR) + "/failing";
+        const auto r =
+            runCli({"sweep", folder.sweep, "--out", folder.out(), "--plugin-dir", plugins});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.out.contains("2 runs: 1 done, 1 failed"), qPrintable(r.out + r.err));
+        const QJsonObject crashed = manifest(folder.out() + "/run_00000");
+        QCOMPARE(crashed["status"].toString(), QString("failed"));
+        QVERIFY2(crashed["message"].toString().contains("killed by signal 6"),
+                 qPrintable(crashed["message"].toString()));
+        QCOMPARE(crashed["parameters"].toObject()["crash.at_step"].toInt(), 5);
+        QCOMPARE(manifest(folder.out() + "/run_00001")["status"].toString(), QString("done"));
+    }
+
     // --resume reruns what is not done (a failed run, a run without its manifest) and leaves
     // the rest as it was, timing and all.
     void resumeRunsOnlyWhatIsNotDone() {

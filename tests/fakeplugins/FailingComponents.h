@@ -5,6 +5,7 @@
 #include <weft/Cloth.h>
 #include <weft/Force.h>
 
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -36,6 +37,21 @@ public:
     }
     void addForces(const weft::StepContext& context, weft::Cloth&) override {
         if (context.step == atStep_) throw std::runtime_error("the fake widget jammed");
+    }
+
+private:
+    int atStep_ = 0;
+};
+
+// Ends the process with abort() from addForces at step `at_step`: a plugin that crashes, which
+// no exception handler can catch (the sweep test: a crashed run is recorded as failed).
+class CrashingForce : public weft::Force {
+public:
+    CrashingForce() {
+        params().integer("at_step", atStep_, 0).min(0).help("Step at which it crashes.");
+    }
+    void addForces(const weft::StepContext& context, weft::Cloth&) override {
+        if (context.step == atStep_) std::abort();
     }
 
 private:
