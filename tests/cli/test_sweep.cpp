@@ -18,6 +18,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <memory>
+
 using weft::test::dataPath;
 using weft::test::runCli;
 
@@ -70,15 +72,22 @@ const char* kGrid = "weft_sweep: 1\n"
 
 class TestSweep : public QObject {
     Q_OBJECT
+    // The sweep, run once with two processes: several tests read its folder.
+    std::unique_ptr<SweepFolder> grid_;
+
 private slots:
+    void initTestCase() {
+        grid_ = std::make_unique<SweepFolder>(kGrid);
+        const auto r = runCli({"sweep", grid_->sweep, "--out", grid_->out(), "--jobs", "2"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
+        QVERIFY2(r.out.contains("6 runs: 6 done, 0 failed"), qPrintable(r.out));
+    }
+
     // The form: 3 x 2 runs, the last parameter varying fastest, each folder holding
     // the resolved scene, what `keep` asks for and a manifest whose figures are those of a
     // separate `weft run` of that scene.
     void aGridRunsEveryCombinationWithAManifestEach() {
-        SweepFolder folder(kGrid);
-        const auto r = runCli({"sweep", folder.sweep, "--out", folder.out(), "--jobs", "2"});
-        QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
-        QVERIFY2(r.out.contains("6 runs: 6 done, 0 failed"), qPrintable(r.out));
+        const SweepFolder& folder = *grid_;
         const double scales[] = {0.5, 0.5, 1, 1, 2, 2};
         const double gravity[] = {-9.81, -1.62, -9.81, -1.62, -9.81, -1.62};
         for (int k = 0; k < 6; ++k) {
@@ -159,28 +168,25 @@ private slots:
 
     // One process or two: the same bits in every file but the manifests' timing.
     void oneProcessOrTwoGiveTheSameBits() {
-        SweepFolder folder(kGrid);
+        const SweepFolder& folder = *grid_;
         QCOMPARE(
             runCli({"sweep", folder.sweep, "--out", folder.out("one"), "--jobs", "1"}).exitCode, 0);
-        QCOMPARE(
-            runCli({"sweep", folder.sweep, "--out", folder.out("two"), "--jobs", "2"}).exitCode, 0);
         QCOMPARE(readBytes(folder.out("one") + "/summary.csv"),
-                 readBytes(folder.out("two") + "/summary.csv"));
+                 readBytes(folder.out() + "/summary.csv"));
         for (int k = 0; k < 6; ++k) {
             const QString name = QString("/run_%1").arg(k, 5, 10, QChar('0'));
             QCOMPARE(withoutTiming(manifest(folder.out("one") + name)),
-                     withoutTiming(manifest(folder.out("two") + name)));
+                     withoutTiming(manifest(folder.out() + name)));
             for (const char* file : {"/scene.yaml", "/stats.csv", "/frames.pc2", "/last_frame.obj"})
                 QVERIFY2(readBytes(folder.out("one") + name + file) ==
-                             readBytes(folder.out("two") + name + file),
+                             readBytes(folder.out() + name + file),
                          qPrintable(name + file));
         }
     }
 
     // The command line printed for a run writes the statistics the sweep's run wrote.
     void commandsPrintASelfContainedRunEach() {
-        SweepFolder folder(kGrid);
-        QCOMPARE(runCli({"sweep", folder.sweep, "--out", folder.out(), "--jobs", "2"}).exitCode, 0);
+        const SweepFolder& folder = *grid_;
         const auto r =
             runCli({"sweep", folder.sweep, "--out", folder.out("commands"), "--commands"});
         QCOMPARE(r.exitCode, 0);
@@ -404,29 +410,28 @@ private slots:
 
     // The job array script runs each index; --collect writes the summary a local sweep writes.
     void slurmScriptAndCollect() {
-        SweepFolder folder(kGrid);
-        const auto r = runCli({"sweep", folder.sweep, "--out", folder.out(), "--slurm",
-                               "--partition", "batch", "--max-parallel", "3"});
+        const SweepFolder& folder = *grid_;
+        const QString out = folder.out("slurm");
+        const auto r = runCli({"sweep", folder.sweep, "--out", out, "--slurm", "--partition",
+                               "batch", "--max-parallel", "3"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        const QString script = QString::fromUtf8(readBytes(folder.out() + "/sweep.sbatch"));
+        const QString script = QString::fromUtf8(readBytes(out + "/sweep.sbatch"));
         QVERIFY2(script.contains("#SBATCH --array=0-5%3\n"), qPrintable(script));
         QVERIFY2(script.contains("#SBATCH --partition=batch\n"), qPrintable(script));
         QVERIFY2(script.contains("--index \"$SLURM_ARRAY_TASK_ID\""), qPrintable(script));
-        QVERIFY(readBytes(folder.out() + "/summary.sbatch").contains("sweep --collect"));
+        QVERIFY(readBytes(out + "/summary.sbatch").contains("sweep --collect"));
         // The tasks' work, by hand: each index, then the summary.
         for (int k = 0; k < 6; ++k) {
             QProcess task;
             QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
             environment.insert("SLURM_ARRAY_TASK_ID", QString::number(k));
             task.setProcessEnvironment(environment);
-            task.start("bash", {folder.out() + "/sweep.sbatch"});
+            task.start("bash", {out + "/sweep.sbatch"});
             QVERIFY(task.waitForFinished(60000));
             QCOMPARE(task.exitCode(), 0);
         }
-        QCOMPARE(runCli({"sweep", "--collect", folder.out()}).exitCode, 0);
-        QCOMPARE(runCli({"sweep", folder.sweep, "--out", folder.out("local")}).exitCode, 0);
-        QCOMPARE(readBytes(folder.out() + "/summary.csv"),
-                 readBytes(folder.out("local") + "/summary.csv"));
+        QCOMPARE(runCli({"sweep", "--collect", out}).exitCode, 0);
+        QCOMPARE(readBytes(out + "/summary.csv"), readBytes(folder.out() + "/summary.csv"));
     }
 };
 
