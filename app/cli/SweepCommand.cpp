@@ -321,9 +321,9 @@ int sweepCommand(const std::vector<std::string>& rawArgs) {
     // A folder that holds another sweep's runs would end up mixing two sweeps' results.
     const ManifestScan scan = scanManifests(out, plan->file.sha256);
     if (scan.foreignManifest) {
-        std::cerr << "weft sweep: " << *scan.foreignManifest
-                  << ": the output folder holds another sweep's runs (its manifest names another "
-                     "sweep file or another version of it); give another --out\n";
+        std::cerr << *scan.foreignManifest
+                  << ":1:1: the output folder holds another sweep's runs (this manifest names "
+                     "another sweep file, or another version of this one); give another --out\n";
         return kExitBadInput;
     }
     if (args.has("--slurm")) return writeSlurm(*plan, out, args);

@@ -400,9 +400,9 @@ private slots:
         for (const QStringList& mode : {QStringList{}, QStringList{"--slurm"}}) {
             const auto r = runCli(QStringList{"sweep", other, "--out", folder.out()} + mode);
             QCOMPARE(r.exitCode, 2);
-            QVERIFY2(
-                r.err.contains("run_00000/manifest.json: the output folder holds another sweep"),
-                qPrintable(r.err));
+            QVERIFY2(r.err.contains(
+                         "run_00000/manifest.json:1:1: the output folder holds another sweep"),
+                     qPrintable(r.err));
         }
         QCOMPARE(QDir(folder.out()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot), before);
         QCOMPARE(readBytes(folder.out() + "/summary.csv"), summary);
