@@ -225,6 +225,23 @@ private slots:
         QVERIFY2(summary.contains("\n1,run_00001,done,0,1,"), qPrintable(summary));
     }
 
+    // Pins on vertex 99 of a 30-particle cloth: that run's scene is bad input (exit code 2,
+    // the message placed in its resolved scene), the other run is done.
+    void aRunOfBadInputIsRecordedAndTheSweepGoesOn() {
+        SweepFolder folder("weft_sweep: 1\nscene: small.yaml\nsteps: 5\n"
+                           "vary:\n  pins.vertices: [[0, 99], [0, 4]]\n");
+        const auto r = runCli({"sweep", folder.sweep, "--out", folder.out()});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.out.contains("2 runs: 1 done, 1 failed"), qPrintable(r.out + r.err));
+        const QJsonObject bad = manifest(folder.out() + "/run_00000");
+        QCOMPARE(bad["status"].toString(), QString("failed"));
+        QCOMPARE(bad["exit_code"].toInt(), 2);
+        QVERIFY2(bad["message"].toString().contains(
+                     QRegularExpression("run_00000/scene.yaml:\\d+:\\d+: pins.vertices: .*99")),
+                 qPrintable(bad["message"].toString()));
+        QCOMPARE(manifest(folder.out() + "/run_00001")["status"].toString(), QString("done"));
+    }
+
     // A plugin that aborts the process takes its run down, not the sweep: the run's manifest,
     // written by the sweep, names the signal, and the next run is done.
     void aCrashedRunIsRecordedAndTheSweepGoesOn() {
