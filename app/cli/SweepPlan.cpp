@@ -19,6 +19,8 @@ public:
         z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
         return z ^ (z >> 31);
     }
+    // As if next() had been called n times: the state only counts the calls.
+    void skip(std::uint64_t n) { state_ += n * 0x9e3779b97f4a7c15ULL; }
     // Uniform in [0, 1), from the top 53 bits: exact arithmetic, the same bits everywhere.
     double uniform() { return double(next() >> 11) * 0x1.0p-53; }
 
@@ -242,7 +244,7 @@ SweepRun SweepPlan::run(long long index) const {
         // Sample `within` is the same in every combination: the combinations are compared on
         // the same draws. Each sample takes one draw per axis, in file order.
         SplitMix64 random(file.seed);
-        for (long long skip = 0; skip < within * (long long)axes.size(); ++skip) random.next();
+        random.skip(std::uint64_t(within) * axes.size());
         for (const Axis& axis : axes) {
             const SweepAxis& source = file.vary[axis.source];
             const double u = random.uniform();
