@@ -68,8 +68,19 @@ RunManifest startManifest(const SweepPlan& plan, long long index) {
     return manifest;
 }
 
+// The message names the run's files from the output folder (run_00042/scene.yaml:12:3: ...),
+// so that the manifest is the same whatever --out the sweep was given.
+std::string fromOutputFolder(std::string message, const fs::path& runDir) {
+    const std::string full = runDir.string() + "/";
+    const std::string shortName = runDir.filename().string() + "/";
+    for (auto at = message.find(full); at != std::string::npos; at = message.find(full, at))
+        message.replace(at, full.size(), shortName);
+    return message;
+}
+
 void writeManifest(const fs::path& runDir, RunManifest& manifest) {
     if (manifest.end.empty()) manifest.end = utcNow();
+    manifest.message = fromOutputFolder(manifest.message, runDir);
     writeFileAtomically(runDir / "manifest.json", manifestJson(manifest));
 }
 

@@ -237,7 +237,7 @@ private slots:
         QCOMPARE(bad["status"].toString(), QString("failed"));
         QCOMPARE(bad["exit_code"].toInt(), 2);
         QVERIFY2(bad["message"].toString().contains(
-                     QRegularExpression("run_00000/scene.yaml:\\d+:\\d+: pins.vertices: .*99")),
+                     QRegularExpression("^run_00000/scene.yaml:\\d+:\\d+: pins.vertices: .*99")),
                  qPrintable(bad["message"].toString()));
         QCOMPARE(manifest(folder.out() + "/run_00001")["status"].toString(), QString("done"));
     }
