@@ -1,5 +1,7 @@
 #include "SweepPlan.h"
 
+#include <weft/ClothParameters.h>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -95,6 +97,14 @@ const ParamSpec* findParameter(const Scene& scene, const std::string& parameter,
     const std::string name = parameter.substr(0, dot);
     const std::string param = parameter.substr(dot + 1);
     const Component* component = scene.find(name);
+    if (!component && name == kClothName) {
+        if (const ParamSpec* field = findClothField(param)) return field;
+        std::string names;
+        for (const ParamSpec& spec : clothFieldSpecs())
+            names += (names.empty() ? "" : ", ") + spec.name;
+        *message = parameter + ": the cloth has no field '" + param + "'; its fields: " + names;
+        return nullptr;
+    }
     if (!component) {
         std::string names;
         for (const Component* c : scene.components())
@@ -116,6 +126,10 @@ void applyAssignment(Scene& scene, const SweepAssignment& assignment) {
     const auto dot = assignment.parameter.find('.');
     Component* component = scene.find(assignment.parameter.substr(0, dot));
     const std::string param = assignment.parameter.substr(dot + 1);
+    if (!component) {  // findParameter accepted it: a field of the cloth
+        setClothField(scene.cloth, param, assignment.value);
+        return;
+    }
     if (!component->params().contains(param) && param == "enabled") {
         component->setEnabled(std::get<bool>(assignment.value));
         return;

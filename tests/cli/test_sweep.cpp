@@ -10,6 +10,7 @@
 #include <QCryptographicHash>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -334,6 +335,35 @@ private slots:
             enabled += line.contains("pins.enabled=true");
         }
         QVERIFY2(enabled > 10 && enabled < 40, qPrintable(QString::number(enabled)));
+    }
+
+    // The cloth's fields vary like a component's parameters: each run's cloth is the grid its
+    // parameters give (rows x 5 particles), in the run, in its resolved scene and in its
+    // command line; a field the cloth does not have is refused at its line.
+    void theClothsFieldsVaryToo() {
+        SweepFolder folder("weft_sweep: 1\nscene: small.yaml\nsteps: 2\nvary:\n"
+                           "  cloth.grid.rows: [3, 8]\n  cloth.bend.enabled: [false]\n");
+        const auto r = runCli({"sweep", folder.sweep, "--out", folder.out(), "--jobs", "1"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        for (const auto& [run, rows] : {std::pair{0, 3}, std::pair{1, 8}}) {
+            const QString runFolder = folder.out() + QString("/run_%1").arg(run, 5, 10, QChar('0'));
+            QCOMPARE(manifest(runFolder)["figures"].toObject()["particles"].toInt(), rows * 5);
+            const QString resolved = QString::fromUtf8(readBytes(runFolder + "/scene.yaml"));
+            QVERIFY2(resolved.contains(QString("rows: %1").arg(rows)), qPrintable(resolved));
+            QVERIFY2(resolved.contains("bend: false"), qPrintable(resolved));
+        }
+        const auto commands = runCli({"sweep", folder.sweep, "--commands"});
+        QVERIFY2(commands.out.contains("--set cloth.grid.rows=8 --set cloth.bend.enabled=false"),
+                 qPrintable(commands.out));
+
+        SweepFolder bad("weft_sweep: 1\nscene: small.yaml\nsteps: 2\nvary:\n"
+                        "  cloth.grid.row: [3, 8]\n");
+        const auto refused = runCli({"sweep", bad.sweep, "--out", bad.out()});
+        QCOMPARE(refused.exitCode, 2);
+        QVERIFY2(refused.err.contains("sweep.yaml:5:") &&
+                     refused.err.contains("the cloth has no field 'grid.row'"),
+                 qPrintable(refused.err));
+        QVERIFY(!QFileInfo::exists(bad.out()));
     }
 
     // A scene with a mesh file: the resolved scene names the mesh from the run's folder, and
