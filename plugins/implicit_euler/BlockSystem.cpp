@@ -107,24 +107,35 @@ void BlockSystem::multiply(const std::vector<Vec3d>& x, std::vector<Vec3d>& y, i
         kGrain);
 }
 
-void BlockSystem::addStiffnessTimes(const std::vector<Vec3>& v, std::vector<Vec3d>& y, double h2,
-                                    int threads) const {
+template <class Vector>
+void BlockSystem::addStiffnessTimesOf(const std::vector<Vector>& v, std::vector<Vec3d>& y,
+                                      double h2, int threads) const {
     const std::vector<ForceJacobian::Pair>& pairs = jacobian_->pairs;
     parallelFor(
         threads, v.size(),
         [&](std::size_t begin, std::size_t end) {
             for (std::size_t p = begin; p < end; ++p) {
                 Vec3d sum = Vec3d::Zero();
-                const Vec3d vp = v[p].cast<double>();
+                const Vec3d vp = v[p].template cast<double>();
                 for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
-                    sum += toDouble(pairs[pairOf_[k]].dfdx) * (v[other_[k]].cast<double>() - vp);
+                    sum += toDouble(pairs[pairOf_[k]].dfdx) * (v[other_[k]].template cast<double>() - vp);
                 y[p] += h2 * sum;
             }
         },
         kGrain);
     for (const ForceJacobian::Block& block : jacobian_->blocks)
         y[std::size_t(block.p)] +=
-            h2 * (toDouble(block.dfdx) * v[std::size_t(block.p)].cast<double>());
+            h2 * (toDouble(block.dfdx) * v[std::size_t(block.p)].template cast<double>());
+}
+
+void BlockSystem::addStiffnessTimes(const std::vector<Vec3>& v, std::vector<Vec3d>& y, double h2,
+                                    int threads) const {
+    addStiffnessTimesOf(v, y, h2, threads);
+}
+
+void BlockSystem::addStiffnessTimes(const std::vector<Vec3d>& v, std::vector<Vec3d>& y, double h2,
+                                    int threads) const {
+    addStiffnessTimesOf(v, y, h2, threads);
 }
 
 double BlockSystem::dot(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b,
@@ -145,8 +156,29 @@ double BlockSystem::dot(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b
     return total;
 }
 
+bool BlockSystem::updateGraph(SpringGraphPreconditioner& graph, const std::vector<Real>& mass,
+                              int threads) {
+    const std::vector<ForceJacobian::Pair>& pairs = jacobian_->pairs;
+    graphI_.resize(pairs.size());
+    graphJ_.resize(pairs.size());
+    graphWeight_.resize(pairs.size());
+    parallelFor(
+        threads, pairs.size(),
+        [&](std::size_t begin, std::size_t end) {
+            for (std::size_t e = begin; e < end; ++e) {
+                graphI_[e] = std::uint32_t(pairs[e].i);
+                graphJ_[e] = std::uint32_t(pairs[e].j);
+                graphWeight_[e] = double(coupling_[e].trace());
+            }
+        },
+        kGrain);
+    graphMass_.assign(mass.begin(), mass.end());
+    return graph.update(graphI_, graphJ_, graphWeight_, graphMass_, fixed_);
+}
+
 BlockSystem::Result BlockSystem::solve(const std::vector<Vec3d>& b, std::vector<Vec3d>& x,
-                                       double tolerance, int maxIterations, int threads) {
+                                       double tolerance, int maxIterations, int threads,
+                                       const SpringGraphPreconditioner* graph) {
     const std::size_t n = b.size();
     x.assign(n, Vec3d::Zero());
     r_.resize(n);
@@ -164,9 +196,10 @@ BlockSystem::Result BlockSystem::solve(const std::vector<Vec3d>& b, std::vector<
     // r = S b, z = P r, d = z: the filter leaves the pins' components at zero throughout.
     forEach([&](std::size_t p) {
         r_[p] = fixed_[p] ? Vec3d(Vec3d::Zero()) : b[p];
-        z_[p] = inverse_[p] * r_[p];
-        d_[p] = z_[p];
+        if (!graph) z_[p] = inverse_[p] * r_[p];
     });
+    if (graph) graph->apply(r_, z_);
+    forEach([&](std::size_t p) { d_[p] = z_[p]; });
     Result result;
     const double bb = dot(r_, r_, threads);
     const double target = tolerance * tolerance * bb;
@@ -186,11 +219,12 @@ BlockSystem::Result BlockSystem::solve(const std::vector<Vec3d>& b, std::vector<
         forEach([&](std::size_t p) {
             x[p] += alpha * d_[p];
             r_[p] -= alpha * q_[p];
-            z_[p] = inverse_[p] * r_[p];
+            if (!graph) z_[p] = inverse_[p] * r_[p];
         });
         result.iterations = it + 1;
         rr = dot(r_, r_, threads);
         if (rr <= target) break;
+        if (graph) graph->apply(r_, z_);
         const double rzNext = dot(r_, z_, threads);
         const double beta = rzNext / rz;
         rz = rzNext;

@@ -14,6 +14,8 @@
 // projected out of the residual and of every search direction, so the iteration works in
 // the space of the free particles and meets the pins exactly at every step.
 
+#include "SpringGraphPreconditioner.h"
+
 #include <weft/ForceJacobian.h>
 #include <weft/Types.h>
 
@@ -36,6 +38,8 @@ public:
     // y += h^2 K v: the right-hand side's term h (f + h K v) without the factor h.
     void addStiffnessTimes(const std::vector<Vec3>& v, std::vector<Vec3d>& y, double h2,
                            int threads) const;
+    void addStiffnessTimes(const std::vector<Vec3d>& v, std::vector<Vec3d>& y, double h2,
+                           int threads) const;
 
     struct Result {
         int iterations = 0;
@@ -43,15 +47,24 @@ public:
         bool converged = false;
     };
     // Solves A x = b from x = 0 until |r| <= tolerance |b| or maxIterations, preconditioned
-    // by the inverses of the diagonal blocks (block Jacobi). From 0, every iterate is a
-    // partial, damped step (each lowers the error's energy norm), so a solve cut short by
-    // maxIterations stays stable; a guess from the last step does not have that property.
+    // by `graph` when given, otherwise by the inverses of the diagonal blocks (block Jacobi).
+    // From 0, every iterate is a partial, damped step (each lowers the error's energy norm),
+    // so a solve cut short by maxIterations stays stable; a guess from the last step does not
+    // have that property.
     Result solve(const std::vector<Vec3d>& b, std::vector<Vec3d>& x, double tolerance,
-                 int maxIterations, int threads);
+                 int maxIterations, int threads, const SpringGraphPreconditioner* graph = nullptr);
+
+    // Brings `graph` up to date with the assembled matrix: the pairs' ends, the traces of
+    // their coupling blocks, the masses and the pins. True when it refactored.
+    bool updateGraph(SpringGraphPreconditioner& graph, const std::vector<Real>& mass,
+                     int threads);
 
     std::size_t size() const { return diagonal_.size(); }
 
 private:
+    template <class Vector>
+    void addStiffnessTimesOf(const std::vector<Vector>& v, std::vector<Vec3d>& y, double h2,
+                             int threads) const;
     double dot(const std::vector<Vec3d>& a, const std::vector<Vec3d>& b, int threads) const;
 
     const ForceJacobian* jacobian_ = nullptr;
@@ -65,6 +78,9 @@ private:
     // Conjugate gradient vectors, kept between steps.
     std::vector<Vec3d> r_, z_, d_, q_;
     mutable std::vector<double> partial_;
+    // The preconditioner's inputs, kept between steps.
+    std::vector<std::uint32_t> graphI_, graphJ_;
+    std::vector<double> graphWeight_, graphMass_;
 };
 
 }  // namespace weft::implicit_euler

@@ -1,1 +1,2 @@
-weft_add_plugin(implicit_euler ImplicitEuler.cpp BlockSystem.cpp Plugin.cpp)
+weft_add_plugin(implicit_euler ImplicitEuler.cpp BlockSystem.cpp SpringGraphPreconditioner.cpp
+                 Plugin.cpp)

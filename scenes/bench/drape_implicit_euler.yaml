@@ -10,7 +10,7 @@ cloth:
     structural: {stiffness: 100000, damping: 0.5}
     shear: {stiffness: 1000, damping: 0.5}
     bend: {stiffness: 50, damping: 0.1}
-integrator: {type: implicit_euler, dt: 0.0166666666667, tolerance: 0.001, max_iterations: 200, damping_rate: 0.5}
+integrator: {type: implicit_euler, dt: 0.0166666666667, tolerance: 0.1, max_iterations: 200, damping_rate: 0.5}
 forces:
   - {type: springs}
   - {type: gravity, g: [0, -9.81, 0]}

@@ -1,7 +1,9 @@
 // The implicit_euler plugin: one step of (M - h df/dv - h^2 df/dx) dv = h (f + h df/dx v)
 // against the same solve by hand, a hanging chain at its statics, stiff springs that an
 // explicit step cannot carry kept stable at dt = 1/60 s with the energy never above where it
-// started (backward Euler only dissipates), free fall, and pins.
+// started (backward Euler only dissipates), free fall, and pins; the spring graph
+// preconditioner against block Jacobi; BDF2 against the undamped oscillator's analytic
+// motion and the known amplitude decay of both methods, with their orders of convergence.
 
 #include "CreateComponent.h"
 #include "IntegratorStages.h"
@@ -18,6 +20,8 @@
 
 #include <QtTest>
 #include <cmath>
+#include <complex>
+#include <numbers>
 #include <memory>
 
 using namespace weft;
@@ -65,6 +69,58 @@ Scene stiffCurtain(const std::string& integrator) {
     return scene;
 }
 
+// An undamped spring-mass oscillator along x: particle 1 (m = 1 kg) on a spring of
+// k = 4 pi^2 N/m, L0 = 1 m, to pinned particle 0 at the origin, released at rest from
+// x = 1.1 m: x(t) = 1 + 0.1 cos(2 pi t), a period of 1 s. The force is linear in x along the
+// spring, so each linearised step is the method's exact step.
+struct Oscillator {
+    static constexpr double omega = 2 * std::numbers::pi;
+    test::StepRig rig;
+
+    Oscillator(const std::string& method, double h) {
+        rig.cloth.addParticle(Vec3(0, 0, 0), 1);
+        rig.cloth.addParticle(Vec3(1.1f, 0, 0), 1);
+        rig.cloth.pin(0);
+        rig.cloth.springs.add(0, 1, 1.0f, Real(omega * omega), 0.0f, SpringKind::Structural);
+        rig.addForce("springs");
+        rig.useIntegrator("implicit_euler", h);
+        rig.integrator->params().set("method", method);
+        rig.integrator->params().set("tolerance", 1e-12);
+    }
+    double displacement() const { return double(rig.cloth.x[1].x()) - 1.0; }
+    // Spring plus kinetic energy, J.
+    double energy() const {
+        const double u = displacement(), v = double(rig.cloth.v[1].x());
+        return 0.5 * omega * omega * u * u + 0.5 * v * v;
+    }
+};
+
+// |x(T) - x_exact(T)| after one period with step h.
+double periodError(const std::string& method, double h) {
+    Oscillator oscillator(method, h);
+    const long steps = std::lround(1.0 / h);
+    for (long s = 0; s < steps; ++s) oscillator.rig.step();
+    return std::abs(oscillator.displacement() - 0.1);
+}
+
+// The slope of ln E over the steps [from, to) of a run of `to` steps: the energy's decay rate
+// per step, least squares (the energy of a BDF2 orbit wobbles a little within a period).
+double energyDecayPerStep(Oscillator& oscillator, int from, int to) {
+    double sn = 0, se = 0, snn = 0, sne = 0;
+    int count = 0;
+    for (int s = 0; s < to; ++s) {
+        oscillator.rig.step();
+        if (s + 1 < from) continue;
+        const double n = s + 1, e = std::log(oscillator.energy());
+        sn += n;
+        se += e;
+        snn += n * n;
+        sne += n * e;
+        ++count;
+    }
+    return (count * sne - sn * se) / (count * snn - sn * sn);
+}
+
 }  // namespace
 
 class TestImplicitEuler : public QObject {
@@ -83,6 +139,7 @@ private slots:
         QCOMPARE(params.getReal("dt"), 1.0 / 60.0);
         QCOMPARE(params.getInt("substeps"), std::int64_t(1));
         QVERIFY(params.getReal("tolerance") > 0 && params.getReal("tolerance") < 1e-2);
+        QCOMPARE(params.getString("method"), std::string("backward_euler"));
         QVERIFY(params.getInt("max_iterations") >= 50);
         // It leaves the constraints and colliders to the Simulation.
         const StepContext::Trace stages = test::stagesRunBy(*integrator);
@@ -208,6 +265,107 @@ private slots:
         for (int step = 0; step < 10; ++step) rig.step();
         QVERIFY(std::abs(rig.cloth.v[0].y() + 9.81f) < 1e-4f);
         QVERIFY(std::abs(rig.cloth.x[0].y() + 5.3955f) < 1e-4f);
+    }
+
+    // The two preconditioners solve the same system: a step of the stiff curtain swinging down
+    // (after 20 converged steps), solved to 1e-8 with either, leaves the springs with the same
+    // lengths. A preconditioner that were not the inverse of a symmetric positive definite
+    // matrix (a wrong ordering or factor) would stall the conjugate gradient short of that.
+    void springGraphSolvesTheSameSystem() {
+        auto run = [](const std::string& preconditioner, double tolerance, std::int64_t cap) {
+            Scene scene = stiffCurtain("implicit_euler");
+            ParameterSet& params = scene.integrator->params();
+            params.set("tolerance", 1e-8);
+            params.set("max_iterations", std::int64_t(100000));
+            Simulation simulation(scene);
+            for (int step = 0; step < 20; ++step) simulation.step();
+            params.set("preconditioner", preconditioner);
+            params.set("tolerance", tolerance);
+            params.set("max_iterations", cap);
+            simulation.step();
+            // Each structural spring's strain.
+            const Cloth& cloth = simulation.cloth();
+            std::vector<double> strain;
+            for (std::size_t e = 0; e < cloth.springs.size(); ++e)
+                if (cloth.springs.kind[e] == SpringKind::Structural)
+                    strain.push_back(
+                        double((cloth.x[cloth.springs.j[e]] - cloth.x[cloth.springs.i[e]]).norm()) /
+                            double(cloth.springs.restLength[e]) -
+                        1);
+            return strain;
+        };
+        QCOMPARE(stiffCurtain("implicit_euler").integrator->params().getString("preconditioner"),
+                 std::string("spring_graph"));
+        const std::vector<double> converged = run("spring_graph", 1e-8, 100000);
+        const std::vector<double> jacobiConverged = run("block_jacobi", 1e-8, 100000);
+        auto distance = [](const std::vector<double>& a, const std::vector<double>& b) {
+            double largest = 0;
+            for (std::size_t e = 0; e < a.size(); ++e)
+                largest = std::max(largest, std::abs(a[e] - b[e]));
+            return largest;
+        };
+        const double same = distance(converged, jacobiConverged);
+        qInfo("structural strains of the two converged steps within %.2e", same);
+        QVERIFY(same < 1e-5);
+    }
+
+    // Backward Euler's step on the undamped oscillator is the scaled rotation
+    // (x, v / w) -> (x + h v1, v1 / w) with factor 1 / sqrt(1 + (w h)^2): the energy falls by
+    // exactly 1 + (w h)^2 per step. BDF2's falls by |z|^2, z the principal root of
+    // (3/2 - i w h) z^2 - 2 z + 1/2 = 0 (its other root, near 1/3, dies out within a few
+    // steps), and its period is 2 pi / arg z steps.
+    void oscillatorLosesTheKnownEnergyPerStep() {
+        const double h = 1.0 / 40.0, wh = Oscillator::omega * h;
+        Oscillator euler("backward_euler", h);
+        const double eulerRate = energyDecayPerStep(euler, 1, 80);
+        const double eulerExpected = -std::log(1 + wh * wh);
+        Oscillator bdf2("bdf2", h);
+        const double bdf2Rate = energyDecayPerStep(bdf2, 40, 400);
+        const std::complex<double> a(1.5, -wh), disc = std::sqrt(4.0 - 2.0 * a);
+        const std::complex<double> z1 = (2.0 + disc) / (2.0 * a), z2 = (2.0 - disc) / (2.0 * a);
+        const std::complex<double> z = std::abs(z1) > std::abs(z2) ? z1 : z2;
+        const double bdf2Expected = 2 * std::log(std::abs(z));
+        qInfo("energy decay per step: Euler %.5e (expected %.5e), BDF2 %.5e (expected %.5e)",
+              eulerRate, eulerExpected, bdf2Rate, bdf2Expected);
+        QVERIFY(std::abs(eulerRate / eulerExpected - 1) < 0.01);
+        QVERIFY(std::abs(bdf2Rate / bdf2Expected - 1) < 0.1);
+        // The swing kept over 40 steps (one period): BDF2 keeps far more of it.
+        QVERIFY(std::exp(40 * bdf2Rate) > 0.97 && std::exp(40 * eulerRate) < 0.4);
+
+        // The period of BDF2's orbit, from its upward zero crossings, against 2 pi / arg z
+        // steps and against the exact 1 s it approaches as h falls.
+        Oscillator timing("bdf2", h);
+        std::vector<double> crossings;
+        double before = timing.displacement();
+        for (int s = 1; s <= 400; ++s) {
+            timing.rig.step();
+            const double now = timing.displacement();
+            if (s > 40 && before < 0 && now >= 0) crossings.push_back(s - now / (now - before));
+            before = now;
+        }
+        QVERIFY(crossings.size() >= 5);
+        const double period = h * (crossings.back() - crossings.front()) / (crossings.size() - 1);
+        const double expectedPeriod = h * 2 * std::numbers::pi / std::arg(z);
+        qInfo("BDF2 period %.5f s (root %.5f s, exact 1 s)", period, expectedPeriod);
+        QVERIFY(std::abs(period - expectedPeriod) < 1e-3);
+        QVERIFY(std::abs(period - 1) < 0.03);
+    }
+
+    // The error after one period falls as h for backward Euler and as h^2 for BDF2: halving
+    // the step halves the one and quarters the other.
+    void convergenceOrdersAreOneAndTwo() {
+        const double steps[] = {1.0 / 100, 1.0 / 200, 1.0 / 400};
+        for (const char* method : {"backward_euler", "bdf2"}) {
+            double errors[3];
+            for (int k = 0; k < 3; ++k) errors[k] = periodError(method, steps[k]);
+            const double order1 = std::log2(errors[0] / errors[1]);
+            const double order2 = std::log2(errors[1] / errors[2]);
+            qInfo("%s: errors %.3e %.3e %.3e, observed orders %.2f %.2f", method, errors[0],
+                  errors[1], errors[2], order1, order2);
+            const double expected = std::string(method) == "bdf2" ? 2.0 : 1.0;
+            QVERIFY(std::abs(order1 - expected) < 0.2);
+            QVERIFY(std::abs(order2 - expected) < 0.2);
+        }
     }
 
     // Pinned particles of the stiff cloth stay exactly where they are, at rest.
