@@ -90,14 +90,17 @@ public:
     Bench(const BenchOptions& options, const Registry& registry, int total)
         : options_(options), registry_(registry), timer_(options.repeat, total, options.quiet) {}
 
-    // Runs one preset at one size for every thread count; false when the preset itself is
-    // bad input (the message is printed).
-    bool runPreset(const Preset& preset, int n) {
+    // Runs one preset at one size for every thread count, as drape-N or (swing) swing-N;
+    // false when the preset itself is bad input (the message is printed).
+    bool runPreset(const Preset& preset, int n, bool swing) {
         for (int threads : options_.threads) {
             Scene scene;
             try {
                 scene = loadScene(preset.file, registry_);
-                makeDrape(scene, n);
+                if (swing)
+                    makeSwing(scene, n);
+                else
+                    makeDrape(scene, n);
             } catch (const SceneError& e) {
                 for (const Diagnostic& d : e.diagnostics()) std::cerr << d.toString() << "\n";
                 return false;
@@ -122,9 +125,9 @@ public:
             BenchResult identity;
             identity.scene = scene.name;
             identity.integrator = preset.integrator;
-            identity.drape = true;
+            identity.drape = !swing;
             report(timer_.run(*simulation, identity, threads,
-                              options_.seconds.value_or(kDrapeSeconds)));
+                              options_.seconds.value_or(kDrapeSeconds), swing));
         }
         return true;
     }
@@ -199,14 +202,18 @@ int benchCommand(const std::vector<std::string>& rawArgs) {
         loadedScenes.push_back(std::move(loaded));
     }
 
+    const std::size_t kinds = std::size_t(options.drape) + std::size_t(options.swing);
     const std::size_t cases =
-        (presets.size() * options.sizes.size() + scenes.size()) * options.threads.size();
+        (presets.size() * options.sizes.size() * kinds + scenes.size()) * options.threads.size();
     Bench bench(options, *registry, int(cases));
     for (const Preset& preset : presets) {
         for (int n : options.sizes) {
-            if (!bench.runPreset(preset, n)) {
-                bench.finish();
-                return kExitBadInput;
+            for (const bool swing : {false, true}) {
+                if (swing ? !options.swing : !options.drape) continue;
+                if (!bench.runPreset(preset, n, swing)) {
+                    bench.finish();
+                    return kExitBadInput;
+                }
             }
         }
     }

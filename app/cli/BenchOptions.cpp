@@ -57,7 +57,7 @@ std::vector<std::string> splitList(const std::string& option, const std::string&
 
 BenchOptions parseBenchOptions(const std::vector<std::string>& rawArgs) {
     const Arguments args(rawArgs,
-                         std::set<std::string>{"--sizes", "--integrators", "--scenes", "--threads",
+                         std::set<std::string>{"--sizes", "--cases", "--integrators", "--scenes", "--threads",
                                                "--seconds", "--repeat", "--presets",
                                                "--plugin-dir"},
                          std::set<std::string>{"--quiet"});
@@ -70,8 +70,19 @@ BenchOptions parseBenchOptions(const std::vector<std::string>& rawArgs) {
     if (const auto list = args.value("--integrators"))
         options.integrators = splitList("--integrators", *list);
     if (const auto list = args.value("--scenes")) options.scenes = splitList("--scenes", *list);
+    if (const auto list = args.value("--cases")) {
+        options.drape = options.swing = false;
+        for (const std::string& item : splitList("--cases", *list)) {
+            if (item == "drape")
+                options.drape = true;
+            else if (item == "swing")
+                options.swing = true;
+            else
+                throw UsageError("--cases expects drape, swing or both, got '" + item + "'");
+        }
+    }
     options.runDrape = options.scenes.empty() || args.has("--sizes") || args.has("--integrators") ||
-                       args.has("--presets");
+                       args.has("--presets") || args.has("--cases");
     options.seconds = args.real("--seconds", 1e-6, 1e6);
     options.repeat = static_cast<int>(args.integer("--repeat", 1, 1000).value_or(options.repeat));
     options.quiet = args.has("--quiet");

@@ -14,6 +14,10 @@ struct BenchOptions {
     // or --presets asks for it too).
     bool runDrape = true;
     std::vector<int> sizes{32, 64, 128, 256};
+    // Which of the standard scenes run at each size: drape-N (damped, as the presets say) and
+    // swing-N (the same with no damping anywhere, reporting the energy kept).
+    bool drape = true;
+    bool swing = false;
     std::vector<std::string> integrators;  // empty: every preset
     std::filesystem::path presets;
     // The items of --scenes as given: scene names or YAML paths, each perhaps with :SECONDS.

@@ -58,6 +58,7 @@ std::string benchLine(const BenchResult& r) {
         << " mean_abs_strain=" << general(r.meanAbsStrain, 3)
         << " wall_per_sim_s=" << general(r.wallPerSimulatedSecond(), 3)
         << " intersecting_pairs=" << r.intersectingPairs;
+    if (r.energyKept) out << " energy_kept=" << general(*r.energyKept, 3);
     return out.str();
 }
 
@@ -66,7 +67,7 @@ std::string benchTable(const std::vector<BenchResult>& results) {
                                              "springs",  "steps",      "sim s",      "wall s",
                                              "wall/sim", "ms/step",    "p-steps/s",  "ns/p-step",
                                              "speed-up", "cost x",     "max strain", "mean strain",
-                                             "pairs"};
+                                             "pairs",    "energy kept"};
     std::vector<std::vector<std::string>> rows;
     for (const BenchResult& r : results) {
         const double nsPerParticleStep =
@@ -92,7 +93,8 @@ std::string benchTable(const std::vector<BenchResult>& results) {
                         fixed(r.wallSeconds, 3), general(r.wallPerSimulatedSecond(), 3),
                         general(r.msPerStep(), 3), compactScientific(r.particleStepsPerSecond(), 2),
                         general(nsPerParticleStep, 3), speedUp, cost, general(r.maxStrain, 3),
-                        general(r.meanAbsStrain, 3), std::to_string(r.intersectingPairs)});
+                        general(r.meanAbsStrain, 3), std::to_string(r.intersectingPairs),
+                        r.energyKept ? general(*r.energyKept, 3) : "-"});
     }
     std::vector<std::size_t> width(header.size());
     for (std::size_t c = 0; c < header.size(); ++c) width[c] = header[c].size();

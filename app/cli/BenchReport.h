@@ -3,6 +3,7 @@
 // line per case for scripts, and a table for people.
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct BenchResult {
     // Pairs of triangles that intersect without sharing a vertex, at the end of the run
     // (countIntersectingTrianglePairs): layers that went through each other or touch.
     std::size_t intersectingPairs = 0;
+    // swing-N only: the mechanical energy kept, 1 + (E_end - E_start) / (gravity's potential
+    // energy released from the start to the end). 1 keeps every joule the fall released (as
+    // kinetic and elastic energy), 0 has lost them all, above 1 made energy.
+    std::optional<double> energyKept;
 
     double msPerStep() const;
     double particleStepsPerSecond() const;
@@ -31,7 +36,8 @@ struct BenchResult {
 
 // bench scene=drape-64 integrator=xpbd threads=1 particles=4096 springs=23938 steps=1200
 // sim_s=1 wall_s=0.123 ms_per_step=0.103 particle_steps_per_s=4.00e7 max_strain=0.012
-// mean_abs_strain=0.002 wall_per_sim_s=0.123 intersecting_pairs=0 (one line, no newline)
+// mean_abs_strain=0.002 wall_per_sim_s=0.123 intersecting_pairs=0 (one line, no newline),
+// then energy_kept=0.98 for swing-N
 std::string benchLine(const BenchResult& result);
 
 // A table of every case, with each case's speed-up over the same scene and integrator on

@@ -10,8 +10,33 @@
 
 namespace weft::cli {
 
+namespace {
+
+// Kinetic energy plus every force's potential energy (springs, gravity), J.
+double mechanicalEnergy(const Simulation& simulation) {
+    double energy = measure(simulation.cloth()).kineticEnergy;
+    for (const auto& force : simulation.scene().forces)
+        if (force->enabled())
+            if (const auto potential = force->potentialEnergy(simulation.cloth()))
+                energy += *potential;
+    return energy;
+}
+
+// The work of the cloth's uniform acceleration (gravity) on its free particles from `start` to
+// where they are now: the potential energy the fall released, J.
+double releasedByFall(const Cloth& cloth, const std::vector<Vec3>& start) {
+    const Vec3d g = cloth.acceleration.cast<double>();
+    double released = 0;
+    for (std::size_t p = 0; p < cloth.particleCount(); ++p)
+        if (cloth.invMass[p] > 0)
+            released += double(cloth.mass[p]) * g.dot((cloth.x[p] - start[p]).cast<double>());
+    return released;
+}
+
+}  // namespace
+
 CaseRun BenchTimer::run(Simulation& simulation, const BenchResult& identity, int threads,
-                        double seconds) {
+                        double seconds, bool energy) {
     CaseRun run;
     BenchResult& r = run.result;
     r = identity;
@@ -28,10 +53,17 @@ CaseRun BenchTimer::run(Simulation& simulation, const BenchResult& identity, int
     // Untimed warm-up: the caches, the first allocations and the worker threads.
     const long long warmUp = std::min(r.steps, std::max(10LL, r.steps / 10));
     std::vector<double> walls;
+    double startEnergy = 0;
+    std::vector<Vec3> startPositions;
     try {
         for (long long s = 0; s < warmUp; ++s) simulation.step();
         for (int repeat = 0; repeat < repeat_; ++repeat) {
             simulation.reset();
+            // Untimed: the state the energy kept is measured from, in the last run.
+            if (energy && repeat + 1 == repeat_) {
+                startEnergy = mechanicalEnergy(simulation);
+                startPositions = simulation.cloth().x;
+            }
             const auto start = std::chrono::steady_clock::now();
             for (long long s = 1; s <= r.steps; ++s) {
                 simulation.step();
@@ -58,6 +90,11 @@ CaseRun BenchTimer::run(Simulation& simulation, const BenchResult& identity, int
     r.maxStrain = stats.maxStrain;
     r.meanAbsStrain = stats.meanAbsStrain;
     r.intersectingPairs = countIntersectingTrianglePairs(simulation.cloth());
+    if (energy) {
+        const double released = releasedByFall(simulation.cloth(), startPositions);
+        if (released > 0)
+            r.energyKept = 1 + (mechanicalEnergy(simulation) - startEnergy) / released;
+    }
     run.ok = true;
     return run;
 }

@@ -25,8 +25,10 @@ public:
         : repeat_(repeat), total_(total), progress_(!quiet) {}
 
     // Runs one case on `threads` threads for ceil(seconds / dt) steps. `identity` gives the
-    // scene's and integrator's names and whether it is drape-N; the rest is measured.
-    CaseRun run(Simulation& simulation, const BenchResult& identity, int threads, double seconds);
+    // scene's and integrator's names and whether it is drape-N; the rest is measured, and the
+    // energy kept (BenchResult::energyKept) when `energy` is set (swing-N).
+    CaseRun run(Simulation& simulation, const BenchResult& identity, int threads, double seconds,
+                bool energy = false);
 
     // Clears the progress bar (before printing a case's line).
     void finish() { progress_.finish(); }

@@ -8,6 +8,7 @@
 namespace weft::cli {
 
 std::string drapeSceneName(int n) { return "drape-" + std::to_string(n); }
+std::string swingSceneName(int n) { return "swing-" + std::to_string(n); }
 
 void makeDrape(Scene& preset, int n) {
     GridSpec grid;
@@ -36,6 +37,24 @@ void makeDrape(Scene& preset, int n) {
     // Vertex (0, 0) and (0, N - 1): the two corners of the first row.
     pins.front().role->pinOnly({0, n - 1});
     pins.front().component->setEnabled(true);
+}
+
+}  // namespace weft::cli
+
+namespace weft::cli {
+
+void makeSwing(Scene& preset, int n) {
+    makeDrape(preset, n);
+    preset.name = swingSceneName(n);
+    preset.cloth.structural.damping = 0;
+    preset.cloth.shear.damping = 0;
+    preset.cloth.bend.damping = 0;
+    // The parameters by which the standard components damp, each set to what damps nothing.
+    const std::pair<const char*, double> undamped[] = {
+        {"damping_rate", 0.0}, {"viscosity", 1.0}, {"damping_scale", 0.0}};
+    for (Component* component : preset.components())
+        for (const auto& [parameter, value] : undamped)
+            if (component->params().contains(parameter)) component->params().set(parameter, value);
 }
 
 }  // namespace weft::cli

@@ -21,7 +21,7 @@ const char* kUsage =
     "                 simulate a scene headless and print a summary\n"
     "  validate SCENE.yaml   check a scene and list every error with file:line:column\n"
     "  plugins [--json]      list plugin files, their status, and every component type\n"
-    "  bench [--sizes 32,64,128,256] [--integrators LIST] [--scenes LIST] [--threads 1,2]\n"
+    "  bench [--sizes 32,64,128,256] [--cases drape,swing] [--integrators LIST] [--scenes LIST] [--threads 1,2]\n"
     "        [--seconds S] [--repeat R] [--presets DIR] [--quiet]\n"
     "                 time the standard scene drape-N with each integrator's preset, and\n"
     "                 the scenes of --scenes (names in scenes/ or YAML paths, NAME:SECONDS)\n"
