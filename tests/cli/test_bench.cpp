@@ -3,7 +3,9 @@
 // 306 springs, the step count follows from the preset's dt), identical strains for 1 and 2
 // threads, a table, and clear errors for bad input and unusable presets. Scene files named
 // with --scenes run the same way, for their own duration, and report the pairs of triangles
-// that intersect at the end (a mesh of two crossing triangles has one).
+// that intersect at the end (a mesh of two crossing triangles has one). swing-N, the drape
+// with no damping, reports the energy kept: all of it for semi-implicit Euler at its small
+// step (a symplectic method), much less for backward Euler at 1/60 s.
 
 #include "TestSupport.h"
 
@@ -130,6 +132,29 @@ private slots:
         QVERIFY(r.out.contains(QRegularExpression(R"(\nscene +integrator +threads +particles)")));
     }
 
+    void swingReportsTheEnergyKept() {
+        const auto r = runCli({"bench", "--sizes", "8", "--cases", "swing", "--integrators",
+                               "semi_implicit_euler,implicit_euler", "--threads", "1",
+                               "--seconds", "0.5", "--repeat", "1"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QRegularExpression swing(
+            R"(^bench scene=swing-8 integrator=([a-z_]+) threads=1 .* intersecting_pairs=\d+ )"
+            R"(energy_kept=(\S+)$)",
+            QRegularExpression::MultilineOption);
+        std::map<std::string, double> kept;
+        for (auto it = swing.globalMatch(r.out); it.hasNext();) {
+            const auto m = it.next();
+            kept[m.captured(1).toStdString()] = m.captured(2).toDouble();
+        }
+        QVERIFY2(kept.size() == 2, qPrintable(r.out));
+        QVERIFY(!r.out.contains("scene=drape-8"));
+        qInfo("energy kept: semi-implicit Euler %.4f, backward Euler %.4f",
+              kept["semi_implicit_euler"], kept["implicit_euler"]);
+        QVERIFY(std::abs(kept["semi_implicit_euler"] - 1) < 0.02);
+        QVERIFY(kept["implicit_euler"] > 0 && kept["implicit_euler"] < 0.9);
+        QVERIFY(r.out.contains(QRegularExpression(R"(\n *scene +integrator .*energy kept\n)")));
+    }
+
     void rejectsBadInput() {
         auto check = [](const QStringList& args, const QString& message) {
             const auto r = runCli(QStringList{"bench"} + args);
@@ -142,6 +167,7 @@ private slots:
         check({"--threads", "0"}, "--threads");
         check({"--seconds", "-1"}, "--seconds");
         check({"--repeat", "0"}, "--repeat");
+        check({"--cases", "drape,sway"}, "--cases expects drape, swing or both");
         check({"--integrators", "no_such_integrator"}, "drape_no_such_integrator.yaml");
         check({"scene.yaml"}, "no scene file");
         // Scenes: an unknown name (the message lists the scenes there), a missing file, an
