@@ -233,8 +233,12 @@ void Simulation::step() {
         context.time = time_ + dt * s / substeps;
         StepContext::Trace trace;
         context.trace = &trace;
-        copyStartPositions();
-        context.startPositions = substepStart_;
+        // Only colliders look at where a substep started (continuous collision detection):
+        // without one, the copy would be a parallel loop, a fork and a join, for nothing.
+        if (!colliders.empty()) {
+            copyStartPositions();
+            context.startPositions = substepStart_;
+        }
         applyTracks(time_ + dt * (s + 1) / substeps);
         detail::runGuarded(*integrator, "step", steps_, context.time,
                            [&] { integrator->step(context, cloth_); });
