@@ -215,7 +215,8 @@ private slots:
         }
         QCOMPARE(lines[0].maxStrain, lines[1].maxStrain);
         QCOMPARE(lines[2].meanStrain, lines[3].meanStrain);
-        QVERIFY(r.out.contains(QRegularExpression(R"(\nscene +integrator +threads .* pairs\n)")));
+        QVERIFY(r.out.contains(
+            QRegularExpression(R"(\nscene +integrator +threads .* pairs +energy kept\n)")));
     }
 
     // A duration per scene (NAME:SECONDS) wins over --seconds, which wins over the default
