@@ -57,8 +57,8 @@ std::vector<std::string> splitList(const std::string& option, const std::string&
 
 BenchOptions parseBenchOptions(const std::vector<std::string>& rawArgs) {
     const Arguments args(rawArgs,
-                         std::set<std::string>{"--sizes", "--cases", "--integrators", "--scenes", "--threads",
-                                               "--seconds", "--repeat", "--presets",
+                         std::set<std::string>{"--sizes", "--cases", "--integrators", "--scenes",
+                                               "--threads", "--seconds", "--repeat", "--presets",
                                                "--plugin-dir"},
                          std::set<std::string>{"--quiet"});
     if (!args.positionals().empty())

@@ -50,8 +50,9 @@ void makeSwing(Scene& preset, int n) {
     preset.cloth.shear.damping = 0;
     preset.cloth.bend.damping = 0;
     // The parameters by which the standard components damp, each set to what damps nothing.
-    const std::pair<const char*, double> undamped[] = {
-        {"damping_rate", 0.0}, {"viscosity", 1.0}, {"damping_scale", 0.0}};
+    const std::pair<const char*, double> undamped[] = {{"damping_rate", 0.0},
+                                                       {"viscosity", 1.0},
+                                                       {"damping_scale", 0.0}};
     for (Component* component : preset.components())
         for (const auto& [parameter, value] : undamped)
             if (component->params().contains(parameter)) component->params().set(parameter, value);

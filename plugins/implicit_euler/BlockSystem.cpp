@@ -118,7 +118,8 @@ void BlockSystem::addStiffnessTimesOf(const std::vector<Vector>& v, std::vector<
                 Vec3d sum = Vec3d::Zero();
                 const Vec3d vp = v[p].template cast<double>();
                 for (std::uint32_t k = offsets_[p]; k < offsets_[p + 1]; ++k)
-                    sum += toDouble(pairs[pairOf_[k]].dfdx) * (v[other_[k]].template cast<double>() - vp);
+                    sum += toDouble(pairs[pairOf_[k]].dfdx) *
+                           (v[other_[k]].template cast<double>() - vp);
                 y[p] += h2 * sum;
             }
         },

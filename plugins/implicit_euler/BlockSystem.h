@@ -56,8 +56,7 @@ public:
 
     // Brings `graph` up to date with the assembled matrix: the pairs' ends, the traces of
     // their coupling blocks, the masses and the pins. True when it refactored.
-    bool updateGraph(SpringGraphPreconditioner& graph, const std::vector<Real>& mass,
-                     int threads);
+    bool updateGraph(SpringGraphPreconditioner& graph, const std::vector<Real>& mass, int threads);
 
     std::size_t size() const { return diagonal_.size(); }
 

@@ -70,8 +70,8 @@ void ImplicitEuler::step(const StepContext& context, Cloth& cloth) {
 
     const double h = double(context.dt);
     const std::size_t n = cloth.particleCount();
-    const bool bdf2 = method_ == Method::Bdf2 && havePrevious_ && previousH_ == h &&
-                      previousX_.size() == n;
+    const bool bdf2 =
+        method_ == Method::Bdf2 && havePrevious_ && previousH_ == h && previousX_.size() == n;
     // The system's step: h for Euler, 2h/3 for BDF2.
     const double b = bdf2 ? 2.0 * h / 3.0 : h;
     system_.assemble(jacobian_, cloth.mass, cloth.invMass, b, context.threads);

@@ -56,7 +56,8 @@ public:
     std::size_t factorNonZeros() const { return lower_.size(); }
 
 private:
-    bool samePattern(const std::vector<std::uint32_t>& pairI, const std::vector<std::uint32_t>& pairJ,
+    bool samePattern(const std::vector<std::uint32_t>& pairI,
+                     const std::vector<std::uint32_t>& pairJ,
                      const std::vector<unsigned char>& fixed) const;
     bool drifted(const std::vector<double>& weight, const std::vector<double>& diagonal) const;
     void factor(const std::vector<std::uint32_t>& pairI, const std::vector<std::uint32_t>& pairJ,

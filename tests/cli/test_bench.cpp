@@ -134,8 +134,8 @@ private slots:
 
     void swingReportsTheEnergyKept() {
         const auto r = runCli({"bench", "--sizes", "8", "--cases", "swing", "--integrators",
-                               "semi_implicit_euler,implicit_euler", "--threads", "1",
-                               "--seconds", "0.5", "--repeat", "1"});
+                               "semi_implicit_euler,implicit_euler", "--threads", "1", "--seconds",
+                               "0.5", "--repeat", "1"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         const QRegularExpression swing(
             R"(^bench scene=swing-8 integrator=([a-z_]+) threads=1 .* intersecting_pairs=\d+ )"

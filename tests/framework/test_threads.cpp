@@ -1,8 +1,9 @@
 // The same scene on 1, 2 and 3 threads gives bit-identical states, for every integrator the
 // standard plugins register: a 64 x 64 drape (4096 particles and 23938 springs, enough for
 // the particle and spring loops to be split in two) stepped 200 times, positions and
-// velocities compared byte for byte; and xpbd on a 96 x 96 drape, large enough for its
-// chains to be solved in two halves (plugins/xpbd/SpringChains.h).
+// velocities compared byte for byte; xpbd on a 96 x 96 drape, large enough for its chains
+// to be solved in two halves (plugins/xpbd/SpringChains.h); and implicit_euler at its own
+// step, with either method.
 
 #include "TestSupport.h"
 
@@ -69,6 +70,20 @@ Cloth runXpbd(int size, int threads) {
     return simulation.cloth();
 }
 
+// implicit_euler at its own step (1/60 s), stiff springs, 8 steps, with `method`: the spring
+// graph preconditioner's serial solve and BDF2's history between the threads' loops.
+Cloth runImplicit(const std::string& method, int threads) {
+    Scene scene = drapeScene("implicit_euler");
+    scene.cloth.structural = {true, 1e5, 0.5};
+    scene.integrator->params().set("dt", 1.0 / 60.0);
+    scene.integrator->params().set("method", method);
+    scene.integrator->params().set("tolerance", 0.1);
+    Simulation simulation(scene);
+    simulation.setThreads(threads);
+    for (int s = 0; s < 8; ++s) simulation.step();
+    return simulation.cloth();
+}
+
 bool sameBytes(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
@@ -104,6 +119,25 @@ private slots:
                      qPrintable(QString("positions, %1 threads").arg(threads)));
             QVERIFY2(sameBytes(one.v, other.v),
                      qPrintable(QString("velocities, %1 threads").arg(threads)));
+        }
+    }
+
+    void implicitEulerAtItsOwnStepIsBitIdentical() {
+        for (const char* method : {"backward_euler", "bdf2"}) {
+            const Cloth one = runImplicit(method, 1);
+            double moved = 0;
+            for (std::size_t p = 0; p < one.particleCount(); ++p)
+                moved = std::max(moved, double((one.x[p] - one.restX[p]).norm()));
+            // 8 steps of 1/60 s: the free corner has fallen by centimetres.
+            QVERIFY2(moved > 0.01, qPrintable(QString("largest displacement %1 m").arg(moved)));
+            for (int threads : {2, 3}) {
+                const Cloth other = runImplicit(method, threads);
+                QVERIFY2(sameBytes(one.x, other.x),
+                         qPrintable(QString("%1: positions, %2 threads").arg(method).arg(threads)));
+                QVERIFY2(
+                    sameBytes(one.v, other.v),
+                    qPrintable(QString("%1: velocities, %2 threads").arg(method).arg(threads)));
+            }
         }
     }
 

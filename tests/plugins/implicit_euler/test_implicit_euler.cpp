@@ -21,8 +21,8 @@
 #include <QtTest>
 #include <cmath>
 #include <complex>
-#include <numbers>
 #include <memory>
+#include <numbers>
 
 using namespace weft;
 using test::create;
