@@ -16,8 +16,10 @@ bool SpringGraphPreconditioner::drifted(const std::vector<double>& weight,
     const auto far = [](double now, double then) {
         return std::abs(now - then) > kRefactorDrift * std::max(std::abs(then), 1e-300);
     };
+    // Pairs left out of P on both sides of the comparison cannot have changed it.
+    const double light = kStiffFraction * heaviest_;
     for (std::size_t e = 0; e < weight.size(); ++e)
-        if (far(weight[e], weight_[e])) return true;
+        if ((weight[e] >= light || weight_[e] >= light) && far(weight[e], weight_[e])) return true;
     for (std::size_t p = 0; p < diagonal.size(); ++p)
         if (far(diagonal[p], diagonal_[p])) return true;
     return false;
@@ -49,6 +51,7 @@ void SpringGraphPreconditioner::factor(const std::vector<std::uint32_t>& pairI,
         if (fixed_[std::size_t(p)]) diagonal[std::size_t(p)] = 1;
     double heaviest = 0;
     for (double w : weight_) heaviest = std::max(heaviest, w);
+    heaviest_ = heaviest;
     for (std::size_t e = 0; e < pairI.size(); ++e) {
         const std::uint32_t i = pairI[e], j = pairJ[e];
         const double w = std::max(0.0, weight_[e]);

@@ -71,6 +71,7 @@ private:
     std::vector<std::uint32_t> pairI_, pairJ_;
     std::vector<unsigned char> fixed_;
     std::vector<double> weight_, diagonal_;
+    double heaviest_ = 0;  // the largest weight factored
     // The factor in the form the solve reads: the ordering, and L's strictly lower entries
     // by column (unit diagonal), and D.
     std::vector<int> order_;  // order_[k]: the particle at position k of the ordering
