@@ -23,8 +23,10 @@ struct StepContext {
 
     // Every particle's position at the start of this substep, as the Simulation saw it
     // before the integrator moved anything: the start of each particle's straight path to
-    // where it is now, for continuous collision detection. Empty when a caller drives one
-    // stage without a Simulation (a test); a collider then has no path to look along.
+    // where it is now, for continuous collision detection. The Simulation keeps them only
+    // when the substep has an enabled collider, the only kind of component that reads them;
+    // empty too when a caller drives one stage without a Simulation (a test), and a collider
+    // then has no path to look along.
     std::span<const Vec3> startPositions;
 
     // The scene's enabled components, in scene order; the colliders that keep the cloth
