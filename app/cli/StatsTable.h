@@ -1,5 +1,6 @@
 #pragma once
-// The rows that `weft run --stats FILE.csv` writes: one per exported frame.
+// The rows that `weft run --stats FILE.csv` writes: one per exported frame, measured and
+// formatted by libweft (FrameStats.h), as the editor's plots are.
 
 #include <weft/Simulation.h>
 
@@ -20,8 +21,5 @@ public:
 private:
     std::vector<std::string> rows_;
 };
-
-// The potential energy of every conservative force of the scene, J.
-double potentialEnergy(const Simulation& simulation);
 
 }  // namespace weft::cli

@@ -49,4 +49,20 @@ bool recordAnimation(Simulation& simulation, AnimationWriter* writer, const Reco
     return true;
 }
 
+bool writeSnapshots(Simulation& simulation,
+                    const std::vector<std::shared_ptr<const SimulationSnapshot>>& frames,
+                    AnimationWriter& writer, long long every, bool withColliders,
+                    const std::function<bool(long long done)>& progress) {
+    if (every < 1) every = 1;
+    for (std::size_t f = 0; f < frames.size(); f += std::size_t(every)) {
+        if (!frames[f]) continue;
+        simulation.restore(*frames[f]);
+        writer.addFrame(simulation.cloth(), withColliders ? colliderSurfaces(simulation)
+                                                          : std::vector<ColliderSurface>{});
+        if (progress && !progress((long long)f + 1)) return false;
+    }
+    writer.finish();
+    return true;
+}
+
 }  // namespace weft

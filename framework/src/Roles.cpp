@@ -6,6 +6,7 @@
 #include <weft/Overlay.h>
 #include <weft/Pinning.h>
 #include <weft/SpringSource.h>
+#include <weft/Stateful.h>
 
 #include <algorithm>
 
@@ -16,6 +17,8 @@ SpringSource::~SpringSource() = default;
 Drawable::~Drawable() = default;
 Overlay::~Overlay() = default;
 AirFlow::~AirFlow() = default;
+Stateful::~Stateful() = default;
+ComponentState::~ComponentState() = default;
 
 bool Pinning::holds(Index vertex) const {
     const std::vector<Index> pinned = pinnedVertices();

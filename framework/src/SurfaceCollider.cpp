@@ -159,4 +159,35 @@ RenderMesh SurfaceCollider::renderMesh() const {
     return mesh;
 }
 
+namespace {
+
+struct PoseState final : ComponentState {
+    std::optional<Eigen::Isometry3d> pose;
+    double time = 0;
+    std::size_t bytes() const override { return sizeof(*this); }
+};
+
+}  // namespace
+
+std::shared_ptr<const ComponentState> SurfaceCollider::saveState(
+    const std::shared_ptr<const ComponentState>& previous) const {
+    // A solid at rest keeps its pose; only the time moves on. Shared while both are the same.
+    if (const auto* before = dynamic_cast<const PoseState*>(previous.get());
+        before && before->time == poseTime_ && before->pose.has_value() == pose_.has_value() &&
+        (!pose_ || before->pose->matrix() == pose_->matrix()))
+        return previous;
+    auto state = std::make_shared<PoseState>();
+    state->pose = pose_;
+    state->time = poseTime_;
+    return state;
+}
+
+void SurfaceCollider::restoreState(const ComponentState& state) {
+    const auto* saved = dynamic_cast<const PoseState*>(&state);
+    if (!saved) return;
+    pose_ = saved->pose;
+    poseTime_ = saved->time;
+    ++poseChanges_;
+}
+
 }  // namespace weft

@@ -324,4 +324,31 @@ void Pins::project(const StepContext& context, Cloth& cloth) {
     });
 }
 
+struct Pins::State final : ComponentState {
+    std::vector<Index> pinned;
+    std::vector<Motion> motions;
+    std::size_t bytes() const override {
+        return sizeof(*this) + pinned.size() * sizeof(Index) + motions.size() * sizeof(Motion);
+    }
+};
+
+std::shared_ptr<const ComponentState> Pins::saveState(
+    const std::shared_ptr<const ComponentState>& previous) const {
+    // Unchanged from step to step but while pins move or a pin is edited: shared then.
+    if (const auto* before = dynamic_cast<const State*>(previous.get());
+        before && before->pinned == pinned_ && motions_.empty() && before->motions.empty())
+        return previous;
+    auto state = std::make_shared<State>();
+    state->pinned = pinned_;
+    state->motions = motions_;
+    return state;
+}
+
+void Pins::restoreState(const ComponentState& state) {
+    const auto* saved = dynamic_cast<const State*>(&state);
+    if (!saved) return;
+    pinned_ = saved->pinned;
+    motions_ = saved->motions;
+}
+
 }  // namespace weft::pins

@@ -12,12 +12,13 @@
 #include <weft/Constraint.h>
 #include <weft/Overlay.h>
 #include <weft/Pinning.h>
+#include <weft/Stateful.h>
 
 #include <vector>
 
 namespace weft::pins {
 
-class Pins final : public Constraint, public Pinning, public Overlay {
+class Pins final : public Constraint, public Pinning, public Overlay, public Stateful {
 public:
     // Grid vertex sets, named on the cloth's rows and columns (row 0 on top).
     enum class Select { None, TopCorners, TopRow, Corners };
@@ -49,6 +50,11 @@ public:
     // Overlay: a line from each moving pin to where its move ends.
     void addOverlay(const Cloth& cloth, OverlayShapes& shapes) const override;
 
+    // Stateful: the pins held and the moves under way.
+    std::shared_ptr<const ComponentState> saveState(
+        const std::shared_ptr<const ComponentState>& previous) const override;
+    void restoreState(const ComponentState& state) override;
+
 private:
     // One pinned particle travelling from `start` by `displacement` over `duration`
     // seconds of simulated time from `startTime`.
@@ -74,6 +80,7 @@ private:
     std::string group_;       // a group of the mesh file (VertexGroups.h), or none
     Vec3d color_ = kNoColor;  // a vertex colour of the mesh file, or kNoColor
     static inline const Vec3d kNoColor = Vec3d(-1, -1, -1);
+    struct State;
     std::vector<Index> pinned_;
     std::vector<Motion> motions_;
 };

@@ -47,6 +47,9 @@ void SelfCollider::attach(Cloth& cloth) {
     topology_.clear();
     candidates_.invalidate();
     nearValid_ = false;
+    ++topologyGeneration_;
+    ++candidatesGeneration_;
+    ++nearGeneration_;
     (void)cloth;
 }
 
@@ -67,6 +70,9 @@ void SelfCollider::resolve(const StepContext& context, Cloth& cloth) {
     if (topology_.update(cloth, context.substep == 0)) {
         candidates_.invalidate();
         nearValid_ = false;
+        ++topologyGeneration_;
+        ++candidatesGeneration_;
+        ++nearGeneration_;
         double total = 0;
         for (const Edge& e : topology_.edges())
             total += (cloth.restX[e[0]] - cloth.restX[e[1]]).norm();
@@ -145,6 +151,7 @@ bool SelfCollider::coverPaths(const StepContext& context, std::span<const Vec3> 
         rebuilt = true;
         candidates_.build(topology_, paths ? start : std::span<const Vec3>(), cloth.x, cloth.v,
                           context.dt, thickness_, skin(), context.threads);
+        ++candidatesGeneration_;
         builtThisCall_ = true;
         if (paths) {
             startLargest_ =
@@ -180,6 +187,7 @@ void SelfCollider::selectNear(const PassInput& in, bool rebuilt) {
     narrow_.selectNear(in, Real(thickness_) + slack, near_);
     nearDeviation_ = deviation_;
     nearValid_ = true;
+    ++nearGeneration_;
 }
 
 void SelfCollider::keepApart(const PassInput& in, Cloth& cloth) {
@@ -273,6 +281,80 @@ void SelfCollider::resolveImpacts(const StepContext& context, const PassInput& i
             return;  // what still collides involves only pinned or reverted particles
         }
     }
+}
+
+struct SelfCollider::State final : ComponentState {
+    struct Lists {
+        MeshTopology topology;
+        double meanEdge = 0;
+    };
+    std::uint64_t topologyGeneration = 0, candidatesGeneration = 0, nearGeneration = 0;
+    std::shared_ptr<const Lists> mesh;
+    std::shared_ptr<const CandidatePairs> candidates;
+    std::vector<PairRef> near;
+    std::vector<Real> nearDeviation;
+    bool nearValid = false;
+
+    std::size_t candidateBytes() const {
+        // The lists' own arrays are private: counted by the pairs and boxes they hold at
+        // most, a particle's reference position and a few boxes each.
+        return candidates ? sizeof(CandidatePairs) + candidates->particleCount() * 64 : 0;
+    }
+    std::size_t meshBytes() const {
+        return mesh ? sizeof(Lists) + mesh->topology.triangles().size() * 48 : 0;
+    }
+    std::size_t ownBytes() const {
+        return sizeof(*this) + near.size() * sizeof(PairRef) + nearDeviation.size() * sizeof(Real);
+    }
+    std::size_t bytes() const override { return ownBytes() + candidateBytes() + meshBytes(); }
+    std::size_t bytesBeyond(const ComponentState* previous) const override {
+        if (previous == this) return 0;
+        const auto* before = dynamic_cast<const State*>(previous);
+        std::size_t total = ownBytes();
+        if (!before || before->candidates != candidates) total += candidateBytes();
+        if (!before || before->mesh != mesh) total += meshBytes();
+        return total;
+    }
+};
+
+std::shared_ptr<const ComponentState> SelfCollider::saveState(
+    const std::shared_ptr<const ComponentState>& previous) const {
+    const auto* before = dynamic_cast<const State*>(previous.get());
+    if (before && before->topologyGeneration == topologyGeneration_ &&
+        before->candidatesGeneration == candidatesGeneration_ &&
+        before->nearGeneration == nearGeneration_)
+        return previous;
+    auto state = std::make_shared<State>();
+    state->topologyGeneration = topologyGeneration_;
+    state->candidatesGeneration = candidatesGeneration_;
+    state->nearGeneration = nearGeneration_;
+    if (before && before->topologyGeneration == topologyGeneration_)
+        state->mesh = before->mesh;
+    else
+        state->mesh = std::make_shared<State::Lists>(State::Lists{topology_, meanEdge_});
+    if (before && before->candidatesGeneration == candidatesGeneration_)
+        state->candidates = before->candidates;
+    else
+        state->candidates = std::make_shared<CandidatePairs>(candidates_);
+    state->near = near_;
+    state->nearDeviation = nearDeviation_;
+    state->nearValid = nearValid_;
+    return state;
+}
+
+void SelfCollider::restoreState(const ComponentState& state) {
+    const auto* saved = dynamic_cast<const State*>(&state);
+    if (!saved || !saved->mesh || !saved->candidates) return;
+    topology_ = saved->mesh->topology;
+    meanEdge_ = saved->mesh->meanEdge;
+    candidates_ = *saved->candidates;
+    near_ = saved->near;
+    nearDeviation_ = saved->nearDeviation;
+    nearValid_ = saved->nearValid;
+    // The lists are those of the saved state again: a save before they change shares them.
+    topologyGeneration_ = saved->topologyGeneration;
+    candidatesGeneration_ = saved->candidatesGeneration;
+    nearGeneration_ = saved->nearGeneration;
 }
 
 }  // namespace weft::self_collision

@@ -45,13 +45,14 @@
 
 #include <weft/Cloth.h>
 #include <weft/Collider.h>
+#include <weft/Stateful.h>
 
 #include <span>
 #include <vector>
 
 namespace weft::self_collision {
 
-class SelfCollider final : public Collider {
+class SelfCollider final : public Collider, public Stateful {
 public:
     SelfCollider();
 
@@ -62,6 +63,12 @@ public:
     Real signedDistance(const Vec3& p) const override;
     // Runs after the solids, so that it sees where they put the cloth.
     bool keepsClothApartFromItself() const override { return true; }
+
+    // Stateful: the broad phase's lists and the mesh they were built for, which decide the
+    // order in which pairs respond; shared between saved states while they are unchanged.
+    std::shared_ptr<const ComponentState> saveState(
+        const std::shared_ptr<const ComponentState>& previous) const override;
+    void restoreState(const ComponentState& state) override;
 
 private:
     // Rebuilds the candidates unless they cover the paths from `start` to cloth.x, and
@@ -101,6 +108,9 @@ private:
     std::vector<PairRef> near_, found_;
     std::vector<Real> nearDeviation_;  // deviation_ when near_ was selected
     bool nearValid_ = false;
+    // Counted up whenever the mesh, the candidates or the near pairs change, for saveState.
+    std::uint64_t topologyGeneration_ = 0, candidatesGeneration_ = 0, nearGeneration_ = 0;
+    struct State;
 };
 
 }  // namespace weft::self_collision

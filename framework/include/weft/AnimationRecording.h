@@ -7,6 +7,7 @@
 #include <weft/Simulation.h>
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace weft {
@@ -36,5 +37,17 @@ struct RecordingCallbacks {
 // leaves nothing behind. A SimulationError or a failed write propagates.
 bool recordAnimation(Simulation& simulation, AnimationWriter* writer, const RecordingPlan& plan,
                      const RecordingCallbacks& callbacks = {});
+
+// Hands frames simulated before to `writer` rather than simulating them: every `every`-th of
+// `frames` (from the first), each restored into `simulation` (Simulation::restore), so that
+// the colliders' surfaces are those of that moment, then finishes the writer. The editor's
+// frame cache exports through it; a run kept step by step gives the file that
+// recordAnimation would have written for it. `progress` is called with the frames done;
+// false cancels (the writer is not finished). The simulation is left at the last frame
+// written.
+bool writeSnapshots(Simulation& simulation,
+                    const std::vector<std::shared_ptr<const SimulationSnapshot>>& frames,
+                    AnimationWriter& writer, long long every, bool withColliders,
+                    const std::function<bool(long long done)>& progress = {});
 
 }  // namespace weft

@@ -9,6 +9,7 @@
 
 #include <weft/Cloth.h>
 #include <weft/Scene.h>
+#include <weft/SimulationSnapshot.h>
 
 #include <cstdint>
 #include <stdexcept>
@@ -62,6 +63,14 @@ public:
     // Re-attaches the components to the current cloth: after one was added, replaced or
     // had a parameter that attach() reads changed.
     void reattach();
+
+    // The whole state as it is now (SimulationSnapshot.h), sharing the parts that did not
+    // change with `previous`, a snapshot of this simulation taken before (or null).
+    SimulationSnapshot snapshot(const SimulationSnapshot* previous = nullptr) const;
+    // Goes back (or forward) to a snapshot of this scene's simulation: the cloth, time, steps,
+    // events and the state of each Stateful component found under the same name and type;
+    // the tracks are set to the snapshot's time. The scene's parameters stay as they are.
+    void restore(const SimulationSnapshot& snapshot);
 
     // One step of dt. Throws SimulationError when the state turns non-finite.
     void step();

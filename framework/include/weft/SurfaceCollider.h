@@ -26,6 +26,7 @@
 #include <weft/Drawable.h>
 #include <weft/RigidMotion.h>
 #include <weft/SharpFeatures.h>
+#include <weft/Stateful.h>
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -43,7 +44,7 @@ struct SurfacePoint {
     Real distance = 0;            // of the query point from the surface, negative inside
 };
 
-class SurfaceCollider : public Collider, public Drawable {
+class SurfaceCollider : public Collider, public Drawable, public Stateful {
 public:
     // stopHelp says what the report's rule does for this solid (ContactResponse::declare).
     explicit SurfaceCollider(const std::string& stopHelp);
@@ -60,6 +61,10 @@ public:
     Real signedDistance(const Vec3& p) const final;
     std::uint64_t renderRevision() const final;
     RenderMesh renderMesh() const final;
+    // Stateful: the pose at the end of the last substep, which the next substep starts from.
+    std::shared_ptr<const ComponentState> saveState(
+        const std::shared_ptr<const ComponentState>& previous) const override;
+    void restoreState(const ComponentState& state) override;
 
     const ContactResponse& response() const { return response_; }
     const RigidMotion& motion() const { return motion_; }
