@@ -20,6 +20,9 @@ namespace weft::editor {
 EditorDocument::EditorDocument(Registry& registry, QObject* parent)
     : QObject(parent), registry_(registry) {
     connect(&undoStack_, &QUndoStack::cleanChanged, this, [this] { Q_EMIT fileStateChanged(); });
+    // An edit, its undo or its redo at a frame before the timeline's last: the simulation
+    // goes on from that frame with it, and the frames that followed go.
+    connect(&undoStack_, &QUndoStack::indexChanged, this, [this] { controller_.discardFuture(); });
 }
 
 EditorDocument::~EditorDocument() = default;
@@ -336,7 +339,7 @@ bool EditorDocument::changeRunningState(
         if (error) *error = QString::fromStdString(e.what());
         return false;
     }
-    controller_.refresh();
+    controller_.discardFuture();  // publishes the frame as refresh() does
     notifyParameterChanged(component, std::string());
     return true;
 }

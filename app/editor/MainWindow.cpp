@@ -5,9 +5,11 @@
 #include "ExportAnimationDialog.h"
 #include "MeshGroupsDialog.h"
 #include "ParameterPanel.h"
+#include "PlotsDock.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
 #include "SceneTreePanel.h"
+#include "TimelineDock.h"
 #include "Viewport.h"
 
 #include <weft/AnimationRecording.h>
@@ -119,6 +121,20 @@ void MainWindow::createDocks() {
 
     connect(sceneTree_, &SceneTreePanel::componentSelected, parameterPanel_,
             &ParameterPanel::setComponent);
+
+    // The plots above the time bar, both across the bottom.
+    plots_ = new PlotsDock(document_->controller(), this);
+    auto* plotsDock = new QDockWidget(tr("Plots"), this);
+    plotsDock->setObjectName("plotsDock");
+    plotsDock->setWidget(plots_);
+    addDockWidget(Qt::BottomDockWidgetArea, plotsDock);
+    timeline_ = new TimelineDock(*document_, this);
+    auto* timelineDock = new QDockWidget(tr("Timeline"), this);
+    timelineDock->setObjectName("timelineDock");
+    timelineDock->setWidget(timeline_);
+    splitDockWidget(plotsDock, timelineDock, Qt::Vertical);
+    connect(timeline_, &TimelineDock::statusMessage, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
 }
 
 void MainWindow::createMenus() {
@@ -141,6 +157,7 @@ void MainWindow::createMenus() {
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAsDialog(); });
     file->addSeparator();
     file->addAction(tr("Export &Animation…"), this, [this] { exportAnimationDialog(); });
+    file->addAction(timeline_->exportCacheAction());
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -162,6 +179,7 @@ void MainWindow::createMenus() {
                                           [&controller] { controller.stepOnce(); });
     QAction* reset = simulation->addAction(tr("&Reset"), QKeySequence(Qt::Key_R), this,
                                            [&controller] { controller.reset(); });
+    simulation->addAction(timeline_->bakeAction());
     simulation->addSeparator();
     simulation->addAction(tr("Release &Pins"), QKeySequence(Qt::Key_P), this,
                           [this] { viewport_->releaseAllPins(); });
@@ -230,7 +248,8 @@ void MainWindow::updateStatus() {
             .arg(s.particles)
             .arg(s.springs)
             .arg(s.tornSprings)
-            .arg(100.0 * s.maxStrain, 0, 'f', 2));
+            .arg(100.0 * s.maxStrain, 0, 'f', 2) +
+        "   " + document_->controller().cache().describe());
 }
 
 bool MainWindow::openFile(const QString& path, bool quiet) {

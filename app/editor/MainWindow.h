@@ -24,8 +24,10 @@ class EditorDocument;
 class ParameterPanel;
 class PluginsDialog;
 class PluginWatcher;
+class PlotsDock;
 struct PluginReloadReport;
 class SceneTreePanel;
+class TimelineDock;
 class Viewport;
 
 class MainWindow : public QMainWindow {
@@ -37,6 +39,8 @@ public:
     EditorDocument& document() { return *document_; }
     PluginWatcher& pluginWatcher() { return *watcher_; }
     Viewport& viewport() { return *viewport_; }
+    TimelineDock& timeline() { return *timeline_; }
+    PlotsDock& plots() { return *plots_; }
 
     // Opens a scene file; on failure shows the message in a dialog (unless quiet) and keeps
     // the current scene. Returns whether it opened.
@@ -85,6 +89,8 @@ private:
     Viewport* viewport_ = nullptr;
     SceneTreePanel* sceneTree_ = nullptr;
     ParameterPanel* parameterPanel_ = nullptr;
+    TimelineDock* timeline_ = nullptr;
+    PlotsDock* plots_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* playAction_ = nullptr;
     QLabel* statusLabel_ = nullptr;

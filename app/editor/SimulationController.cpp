@@ -1,5 +1,6 @@
 #include "SimulationController.h"
 
+#include <weft/FrameStats.h>
 #include <weft/Stats.h>
 
 #include <algorithm>
@@ -51,6 +52,7 @@ void SimulationController::setScene(std::shared_ptr<Scene> scene) {
         scene_ = std::move(scene);
         drag_.reset();
         ++topologyVersion_;
+        restartCacheLocked();
         publishLocked();
     }
     Q_EMIT frameReady();
@@ -90,6 +92,7 @@ void SimulationController::reset() {
         simulation_->reset();
         drag_.reset();
         ++topologyVersion_;
+        restartCacheLocked();
         publishLocked();
     }
     Q_EMIT frameReady();
@@ -102,6 +105,7 @@ void SimulationController::rebuild() {
         simulation_->rebuild();
         drag_.reset();
         ++topologyVersion_;
+        restartCacheLocked();
         publishLocked();
     }
     Q_EMIT frameReady();
@@ -131,6 +135,8 @@ void SimulationController::beginDrag(Index particle) {
     if (!simulation_ || particle < 0 ||
         std::size_t(particle) >= simulation_->cloth().particleCount())
         return;
+    // A drag changes the state: what followed this frame is another future.
+    if (cursor_ >= 0) cache_.truncateAfter(cursor_);
     Cloth& cloth = simulation_->cloth();
     drag_ = Drag{particle, cloth.x[particle], cloth.invMass[particle]};
     cloth.invMass[particle] = 0;
@@ -180,8 +186,131 @@ void SimulationController::applyDragLocked() {
 }
 
 void SimulationController::stepLocked() {
+    // Before the last frame, the next one is already known: the step it took.
+    if (cursor_ >= 0 && cursor_ + 1 < cache_.size()) {
+        if (const auto next = cache_.at(cursor_ + 1)) {
+            restoreLocked(*next, cursor_ + 1);
+            return;
+        }
+    }
     applyDragLocked();
     simulation_->step();
+    double rate;
+    {
+        std::lock_guard<std::mutex> frameLock(frameMutex_);
+        rate = stats_.stepsPerSecond;
+    }
+    recordLocked(rate);
+}
+
+void SimulationController::recordLocked(double stepsPerSecond) {
+    if (cursor_ < 0) return;  // past a cache that stopped taking frames
+    const auto last = cache_.last();
+    auto snapshot =
+        std::make_shared<const SimulationSnapshot>(simulation_->snapshot(last ? last->snapshot.get()
+                                                                              : nullptr));
+    if (cache_.append(std::move(snapshot), measureFrame(*simulation_), stepsPerSecond))
+        cursor_ = cache_.size() - 1;
+    else
+        cursor_ = -1;
+}
+
+void SimulationController::restartCacheLocked() {
+    cache_.clear();
+    cursor_ = 0;
+    restoredShape_.reset();
+    auto snapshot = std::make_shared<const SimulationSnapshot>(simulation_->snapshot());
+    cache_.append(std::move(snapshot), measureFrame(*simulation_), 0.0);
+}
+
+void SimulationController::restoreLocked(const CachedFrame& frame, int index) {
+    simulation_->restore(*frame.snapshot);
+    cursor_ = index;
+    // Another shape (springs before tearing): the renderers take the new topology.
+    if (frame.snapshot->shape != restoredShape_) ++topologyVersion_;
+    restoredShape_ = frame.snapshot->shape;
+}
+
+int SimulationController::cursor() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cursor_;
+}
+
+bool SimulationController::seek(int index) {
+    setPlaying(false);
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto frame = cache_.at(index);
+        if (!simulation_ || !frame) return false;
+        drag_.reset();
+        restoreLocked(*frame, index);
+        ++topologyVersion_;
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+    return true;
+}
+
+void SimulationController::stepBack() {
+    const int at = cursor();
+    seek(at < 0 ? cache_.size() - 1 : std::max(0, at - 1));
+}
+
+void SimulationController::discardFuture() {
+    {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!simulation_ || cursor_ < 0) return;
+        cache_.truncateAfter(cursor_);
+        const auto before = cursor_ > 0 ? cache_.at(cursor_ - 1) : std::nullopt;
+        auto snapshot = std::make_shared<const SimulationSnapshot>(
+            simulation_->snapshot(before ? before->snapshot.get() : nullptr));
+        cache_.replaceLast(std::move(snapshot), measureFrame(*simulation_));
+        cursor_ = cache_.size() - 1;
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+}
+
+SimulationController::BakeStatus SimulationController::bakeBatch(double endTime,
+                                                                 std::chrono::milliseconds budget,
+                                                                 QString* failure) {
+    BakeStatus status = BakeStatus::Running;
+    {
+        // Announced like locked(): the worker lets go at once.
+        waiters_.fetch_add(1);
+        std::lock_guard<std::mutex> lock(mutex_);
+        waiters_.fetch_sub(1);
+        if (!simulation_) return BakeStatus::Done;
+        if (cursor_ < 0) return BakeStatus::CacheFull;
+        // From the last frame: the frames before it stay as they are.
+        if (cursor_ + 1 < cache_.size())
+            if (const auto last = cache_.last()) restoreLocked(*last, cache_.size() - 1);
+        const double dt = simulation_->timeStep();
+        const auto start = Clock::now();
+        int taken = 0;
+        while (status == BakeStatus::Running) {
+            if (!(dt > 0) || simulation_->time() + 0.5 * dt >= endTime) {
+                status = BakeStatus::Done;
+                break;
+            }
+            try {
+                applyDragLocked();
+                simulation_->step();
+            } catch (const SimulationError& e) {
+                if (failure) *failure = QString::fromStdString(e.what());
+                status = BakeStatus::Failed;
+                break;
+            }
+            ++taken;
+            const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+            recordLocked(elapsed > 0 ? taken / elapsed : 0.0);
+            if (cursor_ < 0) status = BakeStatus::CacheFull;
+            if (Clock::now() - start > budget || waiters_.load() > 0) break;
+        }
+        publishLocked();
+    }
+    Q_EMIT frameReady();
+    return status;
 }
 
 void SimulationController::publishLocked() {

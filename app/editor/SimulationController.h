@@ -6,8 +6,15 @@
 // commands, picking — touches the scene, its components or the cloth only inside locked(),
 // that is between two steps. So edits reach the simulation between steps and the interface
 // never waits longer than one batch.
+//
+// Every step is kept in the frame cache (FrameCache.h), the timeline's memory. The
+// simulation is always at the frame the timeline shows: seek() restores a cached frame,
+// playing from a frame before the last replays the cached frames that follow (they are what
+// the simulation would compute again), and an edit there (discardFuture()) drops the later
+// frames, so that the simulation goes on from that frame with the edit.
 
 #include "ClothFrame.h"
+#include "FrameCache.h"
 #include "SceneDrawing.h"
 
 #include <weft/Scene.h>
@@ -16,6 +23,7 @@
 #include <QObject>
 #include <QString>
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -85,6 +93,26 @@ public:
 
     void setThreads(int threads);
 
+    // The timeline. Frame indices are the cache's (FrameCache::at).
+    FrameCache& cache() { return cache_; }
+    const FrameCache& cache() const { return cache_; }
+    // The cache frame the simulation is at, or -1 when it runs on past a cache that stopped
+    // taking frames.
+    int cursor() const;
+    // Takes the simulation to that frame of the cache (pausing first); false when there is
+    // no such frame.
+    bool seek(int index);
+    void stepBack();  // one frame back (pauses)
+    // An edit was made at the cursor: the frames after it go, and the cursor's frame becomes
+    // the state as it is now (an action may have changed it), which the simulation goes on
+    // from. EditorDocument calls it after every edit.
+    void discardFuture();
+
+    // Baking: steps as fast as the machine allows from the last cached frame towards
+    // `endTime` for at most `budget` of wall time, every step into the cache.
+    enum class BakeStatus { Running, Done, CacheFull, Failed };
+    BakeStatus bakeBatch(double endTime, std::chrono::milliseconds budget, QString* failure);
+
 Q_SIGNALS:
     void frameReady();  // queued to the receiver's thread
     void playingChanged(bool playing);
@@ -97,6 +125,11 @@ private:
     void stepLocked();     // one step with the drag applied; mutex held
     void publishLocked();  // copies the cloth into frame_; mutex held
     void applyDragLocked();
+    // Keeps the state just stepped to as the next frame of the cache; mutex held.
+    void recordLocked(double stepsPerSecond);
+    // Starts the cache over with the current state as its frame 0; mutex held.
+    void restartCacheLocked();
+    void restoreLocked(const CachedFrame& frame, int index);
 
     mutable std::mutex mutex_;
     mutable std::atomic<int> waiters_{0};  // threads waiting in locked()
@@ -116,6 +149,10 @@ private:
         Real previousInvMass = 0;
     };
     std::optional<Drag> drag_;
+
+    FrameCache cache_;
+    int cursor_ = -1;  // guarded by mutex_
+    std::shared_ptr<const Cloth> restoredShape_;
 
     std::atomic<bool> playing_{false};
     std::atomic<bool> quit_{false};
