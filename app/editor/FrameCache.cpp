@@ -163,18 +163,18 @@ QString FrameCache::describe() const {
     std::lock_guard<std::mutex> lock(mutex_);
     if (frames_.empty()) return QStringLiteral("cache empty");
     const double from = frames_.front().stats.time, to = frames_.back().stats.time;
-    QString text = QString("cache %1 frames (%2–%3 s), %4 of %5")
+    QString text = QString("cache %1 frames, %2–%3 s, %4 / %5")
                        .arg(frames_.size())
                        .arg(from, 0, 'f', 2)
                        .arg(to, 0, 'f', 2)
                        .arg(formatBytes(bytes_), formatBytes(limit_));
     if (stopped_)
-        text += QString(": full, recording stopped at %1 s").arg(to, 0, 'f', 2);
+        text += QString(", full: recording stopped at %1 s").arg(to, 0, 'f', 2);
     else if (dropped_ > 0)
-        text += QString(": full, dropping the oldest frames (%1 dropped)").arg(dropped_);
+        text += QString(", full: dropping the oldest (%1 dropped)").arg(dropped_);
     else
-        text += whenFull_ == WhenFull::Stop ? QString(", stops when full")
-                                            : QString(", drops the oldest when full");
+        text += whenFull_ == WhenFull::Stop ? QString(" (stops when full)")
+                                            : QString(" (drops the oldest when full)");
     return text;
 }
 

@@ -133,6 +133,7 @@ void MainWindow::createDocks() {
     timelineDock->setObjectName("timelineDock");
     timelineDock->setWidget(timeline_);
     splitDockWidget(plotsDock, timelineDock, Qt::Vertical);
+    resizeDocks({plotsDock}, {200}, Qt::Vertical);
     connect(timeline_, &TimelineDock::statusMessage, this,
             [this](const QString& message) { statusBar()->showMessage(message, 10000); });
 }

@@ -20,6 +20,17 @@ QString PlotData::name(Quantity q) {
     return {};
 }
 
+QString PlotData::shortName(Quantity q) {
+    switch (q) {
+    case Kinetic: return QStringLiteral("kinetic");
+    case Potential: return QStringLiteral("potential");
+    case Total: return QStringLiteral("total");
+    case MaxStrain: return QStringLiteral("max");
+    case MeanStrain: return QStringLiteral("mean");
+    default: return name(q);
+    }
+}
+
 QString PlotData::unit(Quantity q) {
     switch (q) {
     case Kinetic:

@@ -26,8 +26,9 @@ public:
         StepsPerSecond,
         QuantityCount
     };
-    static QString name(Quantity q);  // "kinetic energy", ...
-    static QString unit(Quantity q);  // "J", "%", "", "steps/s"
+    static QString name(Quantity q);       // "kinetic energy", ...
+    static QString shortName(Quantity q);  // "kinetic", ... (a chart's legend)
+    static QString unit(Quantity q);       // "J", "%", "", "steps/s"
 
     // Reads the cache's frames: all of them when the cache dropped or discarded frames since
     // the last update, else only those added. Returns whether anything changed.

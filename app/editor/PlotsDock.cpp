@@ -69,19 +69,29 @@ void PlotsDock::addChart(const QString& title, std::vector<PlotData::Quantity> q
     c.quantities = quantities;
     c.chart = new QChart;
     c.chart->setTitle(title);
-    c.chart->setMargins(QMargins(2, 2, 2, 2));
+    c.chart->setMargins(QMargins(0, 0, 0, 0));
+    QFont small = c.chart->font();
+    small.setPointSizeF(std::max(6.0, small.pointSizeF() - 2));
+    QFont titleFont = small;
+    titleFont.setBold(true);
+    c.chart->setTitleFont(titleFont);
+    c.chart->legend()->setFont(small);
     c.chart->legend()->setVisible(quantities.size() > 1);
-    c.chart->legend()->setAlignment(Qt::AlignBottom);
+    c.chart->legend()->setAlignment(Qt::AlignTop);
     c.x = new QValueAxis;
-    c.x->setTitleText(tr("t (s)"));
-    c.x->setLabelFormat("%.3g");
+    c.x->setLabelFormat("%.3g s");
+    c.x->setLabelsFont(small);
+    c.x->setTitleFont(small);
+    c.x->setTickCount(5);
     c.y = new QValueAxis;
     c.y->setLabelFormat("%.3g");
+    c.y->setLabelsFont(small);
+    c.y->setTickCount(4);
     c.chart->addAxis(c.x, Qt::AlignBottom);
     c.chart->addAxis(c.y, Qt::AlignLeft);
     for (PlotData::Quantity q : quantities) {
         auto* series = new QLineSeries;
-        series->setName(PlotData::name(q));
+        series->setName(PlotData::shortName(q));
         c.chart->addSeries(series);
         series->attachAxis(c.x);
         series->attachAxis(c.y);
@@ -96,7 +106,7 @@ void PlotsDock::addChart(const QString& title, std::vector<PlotData::Quantity> q
     c.chart->legend()->markers(c.cursor).value(0)->setVisible(false);
     c.view = new QChartView(c.chart, grid_);
     c.view->setRenderHint(QPainter::Antialiasing);
-    c.view->setMinimumSize(160, 120);
+    c.view->setMinimumSize(160, 150);
     charts_.push_back(c);
 }
 
@@ -127,8 +137,9 @@ void PlotsDock::redrawSeries() {
             series_[q]->replace(points);
         }
         if (!(lo <= hi)) lo = 0, hi = 1;
+        if (lo >= 0) lo = 0;  // counts, rates and strains from zero
         const double pad = hi > lo ? 0.05 * (hi - lo) : std::max(1e-9, 0.05 * std::abs(hi) + 0.5);
-        c.y->setRange(lo - pad, hi + pad);
+        c.y->setRange(lo == 0 ? 0 : lo - pad, hi + pad);
         const double t0 = n ? data_.time(0) : 0, t1 = n ? data_.time(n - 1) : 1;
         c.x->setRange(t0, t1 > t0 ? t1 : t0 + 1e-3);
     }

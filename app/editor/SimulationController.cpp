@@ -259,13 +259,16 @@ void SimulationController::stepBack() {
 void SimulationController::discardFuture() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (!simulation_ || cursor_ < 0) return;
-        cache_.truncateAfter(cursor_);
-        const auto before = cursor_ > 0 ? cache_.at(cursor_ - 1) : std::nullopt;
-        auto snapshot = std::make_shared<const SimulationSnapshot>(
-            simulation_->snapshot(before ? before->snapshot.get() : nullptr));
-        cache_.replaceLast(std::move(snapshot), measureFrame(*simulation_));
-        cursor_ = cache_.size() - 1;
+        if (!simulation_) return;
+        // Past a cache that stopped taking frames nothing recorded follows the state.
+        if (cursor_ >= 0) {
+            cache_.truncateAfter(cursor_);
+            const auto before = cursor_ > 0 ? cache_.at(cursor_ - 1) : std::nullopt;
+            auto snapshot = std::make_shared<const SimulationSnapshot>(
+                simulation_->snapshot(before ? before->snapshot.get() : nullptr));
+            cache_.replaceLast(std::move(snapshot), measureFrame(*simulation_));
+            cursor_ = cache_.size() - 1;
+        }
         publishLocked();
     }
     Q_EMIT frameReady();

@@ -22,6 +22,7 @@
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStyle>
 #include <QToolButton>
 
 namespace weft::editor {
@@ -59,13 +60,17 @@ TimelineDock::TimelineDock(EditorDocument& document, QWidget* parent)
 
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(4, 2, 4, 2);
-    QToolButton* start = button(QStringLiteral("⏮"), tr("Jump to start"), "timelineStart");
-    QToolButton* back = button(QStringLiteral("◀❚"), tr("Step back one frame"), "timelineBack");
-    play_ = button(QStringLiteral("▶"), tr("Play / pause (Space)"), "timelinePlay");
+    QToolButton* start = button(tr("Start"), tr("Jump to start"), "timelineStart");
+    start->setIcon(style()->standardIcon(QStyle::SP_MediaSkipBackward));
+    QToolButton* back = button(tr("Back"), tr("Step back one frame"), "timelineBack");
+    back->setIcon(style()->standardIcon(QStyle::SP_MediaSeekBackward));
+    play_ = button(tr("Play"), tr("Play / pause (Space)"), "timelinePlay");
+    play_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
     play_->setCheckable(true);
-    QToolButton* forward =
-        button(QStringLiteral("❚▶"), tr("Step forward one frame"), "timelineForward");
-    QToolButton* end = button(QStringLiteral("⏭"), tr("Jump to the last frame"), "timelineEnd");
+    QToolButton* forward = button(tr("Forward"), tr("Step forward one frame"), "timelineForward");
+    forward->setIcon(style()->standardIcon(QStyle::SP_MediaSeekForward));
+    QToolButton* end = button(tr("End"), tr("Jump to the last frame"), "timelineEnd");
+    end->setIcon(style()->standardIcon(QStyle::SP_MediaSkipForward));
     for (QToolButton* b : {start, back, play_, forward, end}) layout->addWidget(b);
 
     slider_ = new QSlider(Qt::Horizontal, this);
@@ -135,7 +140,7 @@ TimelineDock::TimelineDock(EditorDocument& document, QWidget* parent)
     connect(&controller, &SimulationController::playingChanged, this, [this](bool on) {
         const QSignalBlocker blocker(play_);
         play_->setChecked(on);
-        play_->setText(on ? QStringLiteral("❚❚") : QStringLiteral("▶"));
+        play_->setIcon(style()->standardIcon(on ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     });
     connect(slider_, &QSlider::valueChanged, this, [this](int value) {
         if (value != document_.controller().cursor()) document_.controller().seek(value);

@@ -296,9 +296,11 @@ struct SelfCollider::State final : ComponentState {
     bool nearValid = false;
 
     std::size_t candidateBytes() const {
-        // The lists' own arrays are private: counted by the pairs and boxes they hold at
-        // most, a particle's reference position and a few boxes each.
-        return candidates ? sizeof(CandidatePairs) + candidates->particleCount() * 64 : 0;
+        // The pairs, and an estimate of the rest: each particle's reference position, the
+        // boxes of its share of triangles and edges and their entries in the hashes.
+        if (!candidates) return 0;
+        return sizeof(CandidatePairs) + candidates->vertexFace().size() * sizeof(VertexFacePair) +
+               candidates->edgeEdge().size() * sizeof(EdgePair) + candidates->particleCount() * 256;
     }
     std::size_t meshBytes() const {
         return mesh ? sizeof(Lists) + mesh->topology.triangles().size() * 48 : 0;
