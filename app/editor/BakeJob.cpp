@@ -18,6 +18,10 @@ BakeJob::~BakeJob() {
     if (thread_.joinable()) thread_.join();
 }
 
+void BakeJob::wait() {
+    if (thread_.joinable()) thread_.join();
+}
+
 void BakeJob::start() {
     controller_.setPlaying(false);
     thread_ = std::thread([this] { run(); });

@@ -23,6 +23,8 @@ public:
 
     void start();
     void cancel() { cancelled_ = true; }
+    // Waits for the thread to end (after cancel(): at the end of its batch).
+    void wait();
     double endTime() const { return endTime_; }
 
 Q_SIGNALS:

@@ -84,7 +84,9 @@ MainWindow::MainWindow(Registry& registry, QWidget* parent)
     updateRecentMenu();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    timeline_->stopBake();  // its thread steps the document's simulation
+}
 
 QString MainWindow::presetDirectory() {
     const QString installed = QCoreApplication::applicationDirPath() + "/../share/weft/scenes";

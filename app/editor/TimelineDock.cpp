@@ -192,8 +192,15 @@ BakeJob* TimelineDock::startBake(double endTime, bool quiet) {
         Q_EMIT statusMessage(message);
     });
     busy_ = true;
+    bakeJob_ = job;
     job->start();
     return job;
+}
+
+void TimelineDock::stopBake() {
+    if (!bakeJob_) return;
+    bakeJob_->cancel();
+    bakeJob_->wait();
 }
 
 void TimelineDock::bakeDialog() {

@@ -7,7 +7,9 @@
 // menu sets the memory bound and what happens when it is reached (kept in the settings).
 
 #include "AnimationExportJob.h"
+#include "BakeJob.h"
 
+#include <QPointer>
 #include <QWidget>
 
 class QLabel;
@@ -16,7 +18,6 @@ class QToolButton;
 
 namespace weft::editor {
 
-class BakeJob;
 class CacheExportJob;
 class EditorDocument;
 
@@ -31,6 +32,9 @@ public:
     // Export Cache without the dialog; null (and a message unless quiet) when the path
     // cannot take the export or the cache is empty.
     CacheExportJob* startCacheExport(const AnimationExportSettings& settings, bool quiet = false);
+
+    // Cancels a bake under way and waits for it: before the document goes.
+    void stopBake();
 
     QSlider* slider() const { return slider_; }
     QAction* bakeAction() const { return bake_; }
@@ -56,6 +60,7 @@ private:
     QAction* bake_ = nullptr;
     QAction* exportCache_ = nullptr;
     bool busy_ = false;  // a bake runs
+    QPointer<BakeJob> bakeJob_;
 };
 
 }  // namespace weft::editor

@@ -236,6 +236,14 @@ private Q_SLOTS:
         QVERIFY(!window.document().controller().isPlaying());
     }
 
+    void closingTheWindowStopsABake() {
+        auto window = std::make_unique<MainWindow>(test::plugins());
+        QVERIFY(window->openFile(tearingScene(), true));
+        QVERIFY(window->timeline().startBake(1000.0, true));
+        QTRY_VERIFY_WITH_TIMEOUT(window->document().controller().cache().size() > 3, 30000);
+        window.reset();  // the bake's thread ends before the document goes
+    }
+
     void thePlotsAreWhatWeftRunStatsWrites() {
         QTemporaryDir dir;
         const QString csv = dir.filePath("stats.csv");
