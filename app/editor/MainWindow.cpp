@@ -6,9 +6,11 @@
 #include "MeshGroupsDialog.h"
 #include "ClothPanel.h"
 #include "ParameterPanel.h"
+#include "PlotsDock.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
 #include "SceneTreePanel.h"
+#include "TimelineDock.h"
 #include "Viewport.h"
 
 #include <weft/AnimationRecording.h>
@@ -84,7 +86,9 @@ MainWindow::MainWindow(Registry& registry, QWidget* parent)
     updateRecentMenu();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    timeline_->stopBake();  // its thread steps the document's simulation
+}
 
 QString MainWindow::presetDirectory() {
     const QString installed = QCoreApplication::applicationDirPath() + "/../share/weft/scenes";
@@ -129,6 +133,21 @@ void MainWindow::createDocks() {
     connect(sceneTree_, &SceneTreePanel::clothSelected, panels, [=](bool cloth) {
         panels->setCurrentWidget(cloth ? static_cast<QWidget*>(clothPanel_) : parameterPanel_);
     });
+
+    // The plots above the time bar, both across the bottom.
+    plots_ = new PlotsDock(document_->controller(), this);
+    auto* plotsDock = new QDockWidget(tr("Plots"), this);
+    plotsDock->setObjectName("plotsDock");
+    plotsDock->setWidget(plots_);
+    addDockWidget(Qt::BottomDockWidgetArea, plotsDock);
+    timeline_ = new TimelineDock(*document_, this);
+    auto* timelineDock = new QDockWidget(tr("Timeline"), this);
+    timelineDock->setObjectName("timelineDock");
+    timelineDock->setWidget(timeline_);
+    splitDockWidget(plotsDock, timelineDock, Qt::Vertical);
+    resizeDocks({plotsDock}, {200}, Qt::Vertical);
+    connect(timeline_, &TimelineDock::statusMessage, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
 }
 
 void MainWindow::createMenus() {
@@ -151,6 +170,7 @@ void MainWindow::createMenus() {
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAsDialog(); });
     file->addSeparator();
     file->addAction(tr("Export &Animation…"), this, [this] { exportAnimationDialog(); });
+    file->addAction(timeline_->exportCacheAction());
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -172,6 +192,7 @@ void MainWindow::createMenus() {
                                           [&controller] { controller.stepOnce(); });
     QAction* reset = simulation->addAction(tr("&Reset"), QKeySequence(Qt::Key_R), this,
                                            [&controller] { controller.reset(); });
+    simulation->addAction(timeline_->bakeAction());
     simulation->addSeparator();
     simulation->addAction(tr("Release &Pins"), QKeySequence(Qt::Key_P), this,
                           [this] { viewport_->releaseAllPins(); });
@@ -240,7 +261,8 @@ void MainWindow::updateStatus() {
             .arg(s.particles)
             .arg(s.springs)
             .arg(s.tornSprings)
-            .arg(100.0 * s.maxStrain, 0, 'f', 2));
+            .arg(100.0 * s.maxStrain, 0, 'f', 2) +
+        "   " + document_->controller().cache().describe());
 }
 
 bool MainWindow::openFile(const QString& path, bool quiet) {

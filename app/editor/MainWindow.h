@@ -25,8 +25,10 @@ class ClothPanel;
 class ParameterPanel;
 class PluginsDialog;
 class PluginWatcher;
+class PlotsDock;
 struct PluginReloadReport;
 class SceneTreePanel;
+class TimelineDock;
 class Viewport;
 
 class MainWindow : public QMainWindow {
@@ -39,6 +41,8 @@ public:
     PluginWatcher& pluginWatcher() { return *watcher_; }
     Viewport& viewport() { return *viewport_; }
     ClothPanel& clothPanel() { return *clothPanel_; }
+    TimelineDock& timeline() { return *timeline_; }
+    PlotsDock& plots() { return *plots_; }
 
     // Opens a scene file; on failure shows the message in a dialog (unless quiet) and keeps
     // the current scene. Returns whether it opened.
@@ -88,6 +92,8 @@ private:
     SceneTreePanel* sceneTree_ = nullptr;
     ParameterPanel* parameterPanel_ = nullptr;
     ClothPanel* clothPanel_ = nullptr;
+    TimelineDock* timeline_ = nullptr;
+    PlotsDock* plots_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* playAction_ = nullptr;
     QLabel* statusLabel_ = nullptr;
