@@ -4,6 +4,7 @@
 # viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Curtain in the wind
+description: The curtain in a light breeze, released at 3 s onto a sphere and the ground
 cloth:
   grid: {rows: 32, cols: 32, width: 2.0, height: 2.0, origin: [-1, 0, 0], plane: xy}
   mass: 1.0

@@ -5,6 +5,7 @@
 # 0.9998 per step of 0.25 ms.
 weft: 1
 name: Falling curtain
+description: The curtain hangs, is released at 1 s and falls onto the ground
 cloth:
   grid: {rows: 32, cols: 32, width: 2.0, height: 2.0, origin: [-1, 0, 0], plane: xy}
   mass: 1.0

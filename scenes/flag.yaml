@@ -6,6 +6,7 @@
 # arrows around the flag.
 weft: 1
 name: Flag on a pole
+description: A flag on a pole streaming out in a turbulent 8 m/s wind (aerodynamics)
 cloth:
   grid: {rows: 16, cols: 24, width: 1.5, height: 1.0, origin: [0, 2.1, 0], plane: xy}
   density: 0.2

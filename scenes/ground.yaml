@@ -4,6 +4,7 @@
 # viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Cloth on the ground
+description: A cloth let go just above the ground, landing on its edge and folding over
 cloth:
   grid: {rows: 32, cols: 32, width: 1.5, height: 1.5, origin: [-0.75, 1.6, 0], plane: xy}
   mass: 0.5

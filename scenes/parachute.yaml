@@ -6,6 +6,7 @@
 # from the cloth's own motion.
 weft: 1
 name: Parachute
+description: A parachute canopy on eight lines opening as it falls through still air
 cloth:
   mesh: meshes/parachute.obj
   # The canopy's 225 vertices share 0.15 kg; the payload's 4 are 0.2 kg each.

@@ -4,6 +4,7 @@
 # `--set self_collision.enabled=false` to see the folds go through each other.
 weft: 1
 name: Pile on a ball
+description: A sheet dropped on a ball on the ground, folding onto itself (self-collision)
 cloth:
   grid: {rows: 48, cols: 48, width: 2.0, height: 2.0, origin: [-1, 1, -1], plane: xz}
   mass: 0.8

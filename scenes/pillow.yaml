@@ -6,6 +6,7 @@
 # spreads that tension slowly (at 10 substeps its seams stretch by 17 %, at 20 by 7 %).
 weft: 1
 name: Pillow
+description: A closed pillow inflated by an overpressure, dropped onto the ground
 cloth:
   mesh: meshes/pillow.obj
   mass: 0.3

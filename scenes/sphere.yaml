@@ -3,6 +3,7 @@
 # viscosity, 0.9998 per step of 0.2 ms.
 weft: 1
 name: Drape over a sphere
+description: A square cloth dropped onto a sphere, draping into folds
 cloth:
   grid: {rows: 40, cols: 40, width: 2.0, height: 2.0, origin: [-1, 0.3, -1], plane: xz}
   mass: 0.8

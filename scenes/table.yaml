@@ -4,6 +4,7 @@
 # and its overhang falls into folds at the corners. Stiff cloth on xpbd at 60 Hz.
 weft: 1
 name: Tablecloth on a table
+description: A tablecloth dropped onto a table, falling into folds at the corners
 cloth:
   grid: {rows: 40, cols: 40, width: 1.6, height: 1.6, origin: [-0.8, 0.85, -0.8], plane: xz}
   mass: 0.4

@@ -5,6 +5,7 @@
 # and split the cloth at once, where the springs should stretch and rip from the top.
 weft: 1
 name: Tearing
+description: A curtain pulled apart at its top until it tears from the top down
 cloth:
   grid: {rows: 24, cols: 24, width: 2.0, height: 2.0, origin: [-1, 0, 0], plane: xy}
   mass: 1.0

@@ -4,6 +4,7 @@
 # run here in real time). Stiff cloth on xpbd at 60 Hz.
 weft: 1
 name: Cloth on a turning ball
+description: A cloth carried round and twisted by a turning ball through friction
 cloth:
   grid: {rows: 40, cols: 40, width: 1.6, height: 1.6, origin: [-0.8, 0.6, -0.8], plane: xz}
   mass: 0.5

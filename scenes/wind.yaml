@@ -3,6 +3,7 @@
 # viscosity, 0.9998 per step of 0.25 ms.
 weft: 1
 name: Flag in gusty wind
+description: A flag pinned along its left edge in a gusty wind
 cloth:
   grid: {rows: 16, cols: 24, width: 1.5, height: 1.0, origin: [0, 2.0, 0], plane: xy}
   mass: 0.3

@@ -1,6 +1,7 @@
 #include "EditorDocument.h"
 
 #include "ComponentListCommands.h"
+#include "DefaultScene.h"
 #include "PinVertexCommand.h"
 #include "ReloadComponentsCommand.h"
 #include "SetParameterCommand.h"
@@ -110,6 +111,20 @@ bool EditorDocument::newFromPreset(const QString& path, QString* error) {
     // Untitled, but relative mesh and texture paths still resolve against the preset's folder
     // (scene->file) until the scene is saved somewhere.
     return scene && replaceScene(std::move(scene), QString(), error);
+}
+
+bool EditorDocument::newScene(QString* error) {
+    std::shared_ptr<Scene> scene;
+    try {
+        scene = std::make_shared<Scene>(parseScene(defaultSceneYaml(), "untitled.yaml", registry_));
+    } catch (const SceneError& e) {  // a standard plugin it needs is not loaded
+        if (error) *error = diagnosticsText(e);
+        return false;
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    return replaceScene(std::move(scene), QString(), error);
 }
 
 bool EditorDocument::save(QString* error) {

@@ -48,6 +48,8 @@ public:
     bool open(const QString& path, QString* error);
     // A preset from scenes/ as a new, untitled scene.
     bool newFromPreset(const QString& path, QString* error);
+    // File > New: the default scene (DefaultScene.h), untitled.
+    bool newScene(QString* error);
     bool save(QString* error);  // to filePath(); false with an error when untitled
     bool saveAs(const QString& path, QString* error);
     QString filePath() const { return filePath_; }  // empty while untitled

@@ -1,13 +1,19 @@
 #include "MainWindow.h"
 
 #include "AnimationExportJob.h"
+#include "DragSpringDialog.h"
 #include "EditorDocument.h"
 #include "ExportAnimationDialog.h"
+#include "FrameExport.h"
+#include "LoaderNotes.h"
 #include "MeshGroupsDialog.h"
 #include "ParameterPanel.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
 #include "SceneTreePanel.h"
+#include "ShortcutFilter.h"
+#include "ShortcutsDialog.h"
+#include "VideoRecorder.h"
 #include "Viewport.h"
 
 #include <weft/AnimationRecording.h>
@@ -27,6 +33,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QSignalBlocker>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTimer>
@@ -46,9 +53,18 @@ MainWindow::MainWindow(Registry& registry, QWidget* parent)
     : QMainWindow(parent), registry_(registry), document_(new EditorDocument(registry, this)) {
     viewport_ = new Viewport(*document_, this);
     setCentralWidget(viewport_);
+    recorder_ = new VideoRecorder(*viewport_, document_->controller(), this);
+    document_->controller().setDragSpring(loadDragSpringSettings());
     createDocks();
     createMenus();
+    new ShortcutFilter(this, viewport_);
 
+    notes_ = new LoaderNotes(this);
+    statusBar()->addPermanentWidget(notes_);
+    connect(document_, &EditorDocument::sceneReplaced, this, [this] {
+        notes_->setNotes(document_->buildNotes());
+        if (!notes_->notes().isEmpty()) statusBar()->showMessage(notes_->notes().front(), 10000);
+    });
     statusLabel_ = new QLabel(this);
     statusBar()->addPermanentWidget(statusLabel_);
     auto* statusTimer = new QTimer(this);
@@ -125,13 +141,25 @@ void MainWindow::createMenus() {
     SimulationController& controller = document_->controller();
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+           if (maybeSave()) newScene();
+       })->setObjectName("newScene");
     QMenu* presets = file->addMenu(tr("&New from Preset"));
+    presets->setObjectName("presetMenu");
+    presets->setToolTipsVisible(true);
     const QDir presetDir(presetDirectory());
     for (const QString& name : presetDir.entryList({"*.yaml"}, QDir::Files, QDir::Name)) {
         const QString path = presetDir.filePath(name);
-        presets->addAction(QFileInfo(name).completeBaseName(), this, [this, path] {
-            if (maybeSave()) newFromPreset(path);
-        });
+        // Each preset with its scene's one-line description.
+        const QString description = QString::fromStdString(sceneDescription(path.toStdString()));
+        const QString base = QFileInfo(name).completeBaseName();
+        QAction* preset = presets->addAction(
+            description.isEmpty() ? base : base + QStringLiteral(" — ") + description, this,
+            [this, path] {
+                if (maybeSave()) newFromPreset(path);
+            });
+        preset->setData(path);
+        preset->setStatusTip(description);
     }
     file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
         if (maybeSave()) openDialog();
@@ -141,6 +169,7 @@ void MainWindow::createMenus() {
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAsDialog(); });
     file->addSeparator();
     file->addAction(tr("Export &Animation…"), this, [this] { exportAnimationDialog(); });
+    createExtraMenus(file);
     file->addSeparator();
     file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -200,9 +229,31 @@ void MainWindow::createMenus() {
     toggle(tr("&Keep Pinned After Drag"), options.keepPinnedAfterDrag, QKeySequence(Qt::Key_K));
     view->addAction(tr("&Frame Cloth"), QKeySequence(Qt::Key_F), this,
                     [this] { viewport_->frameCloth(); });
+    view->addAction(tr("&Reset View"), QKeySequence(Qt::Key_Home), this,
+                    [this] { viewport_->resetView(); });
+    toggle(tr("F&ollow Cloth"), options.followCloth, QKeySequence());
+    view->addAction(tr("&Drag Spring…"), this, [this] {
+        DragSpringDialog dialog(document_->controller().dragSpring(), this);
+        if (dialog.exec() != QDialog::Accepted) return;
+        document_->controller().setDragSpring(dialog.settings());
+        saveDragSpringSettings(dialog.settings());
+    });
 
     QMenu* plugins = menuBar()->addMenu(tr("&Plugins"));
     plugins->addAction(tr("&Plugins…"), this, &MainWindow::showPlugins);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard Shortcuts"), QKeySequence::HelpContents, this, [this] {
+            ShortcutsDialog(*this).exec();
+        })->setObjectName("keyboardShortcuts");
+    help->addAction(tr("&About Weft"), this, [this] {
+        QMessageBox::about(
+            this, tr("About Weft"),
+            tr("<p><b>Weft</b> %1</p><p>A plugin-based cloth simulation framework: a "
+               "mass-spring cloth whose forces, integrators, colliders and constraints are "
+               "plugins loaded at run time.</p><p>Qt %2</p>")
+                .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion())));
+    })->setObjectName("about");
 
     QToolBar* toolbar = addToolBar(tr("Simulation"));
     toolbar->setObjectName("simulationToolbar");
@@ -250,6 +301,83 @@ bool MainWindow::newFromPreset(const QString& path, bool quiet) {
         return false;
     }
     return true;
+}
+
+bool MainWindow::newScene(bool quiet) {
+    QString error;
+    if (!document_->newScene(&error)) {
+        if (!quiet) showError(tr("Cannot make a new scene"), error);
+        return false;
+    }
+    return true;
+}
+
+bool MainWindow::exportFrame(const QString& path, bool quiet) {
+    QString error;
+    if (!exportFrameAsObj(*document_, path, &error)) {
+        if (!quiet) showError(tr("Export Frame"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Exported the frame to %1").arg(path), 6000);
+    return true;
+}
+
+bool MainWindow::saveScreenshot(const QString& path, bool quiet) {
+    QString error;
+    if (!editor::saveScreenshot(*viewport_, path, &error)) {
+        if (!quiet) showError(tr("Screenshot"), error);
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved the screenshot to %1").arg(path), 6000);
+    return true;
+}
+
+void MainWindow::createExtraMenus(QMenu* file) {
+    file->addAction(tr("Export &Frame as OBJ…"), this, [this] {
+        QString path = QFileDialog::getSaveFileName(this, tr("Export Frame as OBJ"),
+                                                    QDir::home().filePath("frame.obj"),
+                                                    tr("Wavefront OBJ (*.obj)"));
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += ".obj";
+        exportFrame(path);
+    });
+    file->addAction(tr("Scree&nshot…"), this, [this] {
+        QString path = QFileDialog::getSaveFileName(this, tr("Screenshot"),
+                                                    QDir::home().filePath("weft.png"),
+                                                    tr("PNG images (*.png)"));
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += ".png";
+        saveScreenshot(path);
+    });
+    recordAction_ = file->addAction(tr("Record &Video"));
+    recordAction_->setCheckable(true);
+    recordAction_->setToolTip(tr("Record the viewport while simulating: PNG frames, and an MP4 "
+                                 "where ffmpeg is installed"));
+    connect(recordAction_, &QAction::toggled, this, &MainWindow::toggleRecording);
+    connect(recorder_, &VideoRecorder::finished, this,
+            [this](const QString& message, bool) { statusBar()->showMessage(message, 20000); });
+}
+
+void MainWindow::toggleRecording(bool on) {
+    if (!on) {
+        recorder_->stop();
+        return;
+    }
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Record Video into Folder"), QDir::homePath());
+    QString error;
+    if (folder.isEmpty() || !recorder_->start(folder, 30.0, &error)) {
+        if (!error.isEmpty()) showError(tr("Record Video"), error);
+        const QSignalBlocker block(recordAction_);
+        recordAction_->setChecked(false);
+        return;
+    }
+    statusBar()->showMessage(
+        tr("Recording into %1 while the simulation runs%2")
+            .arg(folder, VideoRecorder::ffmpegProgram().isEmpty()
+                             ? tr(" (PNG frames only: ffmpeg is not installed)")
+                             : tr(" (an MP4 is made when the recording stops)")),
+        10000);
 }
 
 bool MainWindow::saveFile(bool quiet) {

@@ -21,6 +21,8 @@ namespace weft::editor {
 class AnimationExportJob;
 struct AnimationExportSettings;
 class EditorDocument;
+class LoaderNotes;
+class VideoRecorder;
 class ParameterPanel;
 class PluginsDialog;
 class PluginWatcher;
@@ -42,6 +44,13 @@ public:
     // the current scene. Returns whether it opened.
     bool openFile(const QString& path, bool quiet = false);
     bool newFromPreset(const QString& path, bool quiet = false);
+    // File > New: the default scene (DefaultScene.h).
+    bool newScene(bool quiet = false);
+    // File > Export Frame as OBJ and File > Screenshot without their dialogs (FrameExport.h).
+    bool exportFrame(const QString& path, bool quiet = false);
+    bool saveScreenshot(const QString& path, bool quiet = false);
+    VideoRecorder& videoRecorder() { return *recorder_; }
+    LoaderNotes& loaderNotes() { return *notes_; }
     bool saveFile(bool quiet = false);
     bool saveFileAs(const QString& path, bool quiet = false);
 
@@ -76,6 +85,8 @@ private:
     bool saveAsDialog();
     void showPlugins();
     void exportAnimationDialog();
+    void createExtraMenus(QMenu* file);  // frame export, screenshot, video
+    void toggleRecording(bool on);
     // The outcome of a reload (the Plugins window's or the watcher's) in the status bar; a
     // refused build that the Plugins window does not show gets a message box as well.
     void onPluginReloaded(const QString& file, const PluginReloadReport& report);
@@ -92,6 +103,9 @@ private:
     PluginsDialog* pluginsDialog_ = nullptr;  // while it is open
     QMessageBox* reloadFailure_ = nullptr;
     Component* reselect_ = nullptr;  // the new instance of the selected component
+    LoaderNotes* notes_ = nullptr;
+    VideoRecorder* recorder_ = nullptr;
+    QAction* recordAction_ = nullptr;
 };
 
 }  // namespace weft::editor

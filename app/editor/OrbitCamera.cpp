@@ -13,16 +13,41 @@ float radians(float degrees) { return degrees * kPi / 180.0f; }
 
 }  // namespace
 
+void OrbitCamera::setTarget(const Vec3& target) {
+    target_ = target;
+    keepAboveGround();
+}
+
 void OrbitCamera::setDistance(float distance) {
     if (!std::isfinite(distance)) return;
     distance_ = std::clamp(distance, kMinDistance, kMaxDistance);
+    keepAboveGround();
 }
 
 void OrbitCamera::setAngles(float yaw, float pitch) {
     // Keep the yaw in (-pi, pi] so that endless orbiting never loses float precision.
     yaw_ = std::remainder(yaw, 2.0f * kPi);
-    pitch_ = std::clamp(pitch, -kMaxPitch, kMaxPitch);
+    pitch_ = std::clamp(pitch, kMinPitch, kMaxPitch);
+    keepAboveGround();
 }
+
+void OrbitCamera::setGround(std::optional<float> height) {
+    if (height && !std::isfinite(*height)) height.reset();
+    ground_ = height;
+    keepAboveGround();
+}
+
+float OrbitCamera::minimumPitch() const {
+    if (!ground_) return kMinPitch;
+    // The eye's height is target.y + distance sin(pitch); it must stay a clearance above the
+    // ground. A target under the ground cannot be seen from above it: the highest pitch.
+    const float clearance = std::max(kGroundClearance * distance_, 0.01f);
+    const float s = (*ground_ + clearance - target_.y()) / distance_;
+    if (s >= std::sin(kMaxPitch)) return kMaxPitch;
+    return std::clamp(std::asin(std::max(s, -1.0f)), kMinPitch, kMaxPitch);
+}
+
+void OrbitCamera::keepAboveGround() { pitch_ = std::max(pitch_, minimumPitch()); }
 
 void OrbitCamera::setFieldOfView(float degrees) { fovY_ = std::clamp(degrees, 5.0f, 150.0f); }
 
@@ -40,6 +65,7 @@ void OrbitCamera::pan(float dxPixels, float dyPixels, float viewportHeight) {
     const float worldPerPixel = 2.0f * distance_ * std::tan(radians(fovY_) / 2.0f) / viewportHeight;
     // The scene follows the cursor, so the target moves the other way; widget y points down.
     target_ += (-dxPixels * right() + dyPixels * up()) * worldPerPixel;
+    keepAboveGround();
 }
 
 void OrbitCamera::zoom(float factor) {
@@ -55,6 +81,7 @@ void OrbitCamera::frame(const Vec3& min, const Vec3& max) {
     // A sphere of radius r seen from distance d fills a half-angle asin(r / d).
     const float margin = 1.05f;
     setDistance(margin * radius / std::sin(std::min(halfX, halfY)));
+    keepAboveGround();
 }
 
 Vec3 OrbitCamera::eye() const {

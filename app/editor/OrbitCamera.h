@@ -3,10 +3,14 @@
 // world's y axis and a pitch above the horizon, with a perspective projection.
 //
 // Yaw 0 and pitch 0 put the eye on the target's +z side looking along -z, so a cloth in the
-// xy plane is seen from its front. The clip planes follow the distance, keeping the depth
+// xy plane is seen from its front. The pitch stays within [kMinPitch, kMaxPitch]: a little
+// below the horizon at most, never upside down. With a ground (setGround) the eye also stays
+// above it whenever the target is: the pitch is raised as far as that needs. The clip planes follow the distance, keeping the depth
 // precision the same however far one zooms.
 
 #include <weft/Types.h>
+
+#include <optional>
 
 namespace weft::editor {
 
@@ -21,15 +25,26 @@ struct CameraMatrices {
 
 class OrbitCamera {
 public:
-    static constexpr float kMaxPitch = 1.5533430f;  // 89 degrees: never straight up or down
+    static constexpr float kMaxPitch = 1.5533430f;   // 89 degrees: never straight up or down
+    static constexpr float kMinPitch = -0.3490659f;  // 20 degrees below the horizon
+    // The eye keeps this far above the ground, as a fraction of the distance (at least 1 cm).
+    static constexpr float kGroundClearance = 0.02f;
+    // Yaw and pitch of a fresh camera: a little above the horizon, facing the xy plane.
+    static constexpr float kDefaultYaw = 0.0f;
+    static constexpr float kDefaultPitch = 0.25f;
 
     const Vec3& target() const { return target_; }
-    void setTarget(const Vec3& target) { target_ = target; }
+    void setTarget(const Vec3& target);
     float distance() const { return distance_; }
     void setDistance(float distance);            // clamped to [kMinDistance, kMaxDistance]
     float yaw() const { return yaw_; }           // radians
     float pitch() const { return pitch_; }       // radians, positive looks down at the target
-    void setAngles(float yaw, float pitch);      // pitch clamped to +-kMaxPitch
+    void setAngles(float yaw, float pitch);      // pitch clamped (see above)
+    // The height of a horizontal ground (y up) the eye stays above; nullopt for none.
+    void setGround(std::optional<float> height);
+    std::optional<float> ground() const { return ground_; }
+    // The lowest pitch allowed now: kMinPitch, raised to keep the eye above the ground.
+    float minimumPitch() const;
     float fieldOfView() const { return fovY_; }  // vertical, degrees
     void setFieldOfView(float degrees);
     float aspect() const { return aspect_; }  // width / height
@@ -63,6 +78,9 @@ public:
     static constexpr float kMaxDistance = 1e5f;
 
 private:
+    void keepAboveGround();  // raises the pitch to minimumPitch() when below it
+
+    std::optional<float> ground_;
     Vec3 target_ = Vec3::Zero();
     float distance_ = 3.0f;
     float yaw_ = 0.0f;

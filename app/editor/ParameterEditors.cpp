@@ -145,6 +145,24 @@ QString RealSpinBox::textFromValue(double value) const {
     return text;
 }
 
+QSize RealSpinBox::sizeHint() const {
+    const QSize full = QDoubleSpinBox::sizeHint();
+    const QFontMetrics metrics = fontMetrics();
+    // The frame and the arrows: what the base hint adds to its widest text.
+    const QString widest = prefix() + textFromValue(maximum()) + suffix();
+    const int chrome = std::max(0, full.width() - metrics.horizontalAdvance(widest));
+    const QString shown = prefix() + textFromValue(value()) + suffix();
+    const int text = std::max(metrics.horizontalAdvance(shown),
+                              metrics.horizontalAdvance(prefix() + QStringLiteral("-0.0000")));
+    return {std::min(full.width(), chrome + text + metrics.horizontalAdvance(QLatin1Char('0'))),
+            full.height()};
+}
+
+QSize RealSpinBox::minimumSizeHint() const {
+    const QSize full = QDoubleSpinBox::minimumSizeHint();
+    return {std::min(full.width(), sizeHint().width()), full.height()};
+}
+
 // --- RealEditor --------------------------------------------------------------------------
 
 RealEditor::RealEditor(const ParamSpec& spec, QWidget* parent) : ParameterEditor(spec, parent) {

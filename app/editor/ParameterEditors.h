@@ -60,6 +60,10 @@ class RealSpinBox : public QDoubleSpinBox {
 public:
     explicit RealSpinBox(QWidget* parent = nullptr);
     QString textFromValue(double value) const override;
+    // Wide enough for the value shown and a few more digits, not for the widest value of
+    // the range (a bound of 1e9 with 6 decimals would make every field 20 digits wide).
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
 };
 
 // Real: a spin box, and a slider when the range has both ends (logarithmic when the range

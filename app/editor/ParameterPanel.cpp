@@ -4,6 +4,7 @@
 
 #include <QDialog>
 #include <QDialogButtonBox>
+#include <QFont>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -96,7 +97,10 @@ ParameterPanel::ParameterPanel(EditorDocument& document, QWidget* parent)
     title_->setTextFormat(Qt::RichText);
     description_ = new QLabel(this);
     description_->setWordWrap(true);
-    description_->setStyleSheet(QStringLiteral("color: palette(mid);"));
+    // The palette's own text colour, in italics: readable on any theme.
+    QFont italic = description_->font();
+    italic.setItalic(true);
+    description_->setFont(italic);
     scroll_ = new QScrollArea(this);
     scroll_->setWidgetResizable(true);
     scroll_->setFrameShape(QFrame::NoFrame);
@@ -227,6 +231,10 @@ void ParameterPanel::build() {
         }
         auto* form = new QFormLayout(section);
         if (group.empty()) form->setContentsMargins(0, 0, 0, 0);
+        // A label too wide for its row goes above its editor rather than pushing the editor
+        // out of the panel.
+        form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+        form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
         for (const ParamSpec& spec : specs_) {
             if (spec.group != group) continue;
             ParameterEditor* editor = createParameterEditor(spec, section);
@@ -237,7 +245,13 @@ void ParameterPanel::build() {
             label->setToolTip(parameterToolTip(spec));
             label->setBuddy(editor);
             if (tracked_.count(spec.name)) showAsAnimated(*label, *editor);
-            form->addRow(label, editor);
+            if (spec.type == ParamType::Vec3) {
+                // A vector's three fields on a row of their own, the full width of the panel.
+                form->addRow(label);
+                form->addRow(editor);
+            } else {
+                form->addRow(label, editor);
+            }
             editors_.insert(QString::fromStdString(spec.name), editor);
             const ParamSpec specCopy = spec;
             connect(editor, &ParameterEditor::valueEdited, this,

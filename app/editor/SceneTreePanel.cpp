@@ -12,6 +12,9 @@
 #include <QToolButton>
 #include <QTreeView>
 #include <QVBoxLayout>
+#include <algorithm>
+#include <iterator>
+#include <vector>
 
 namespace weft::editor {
 
@@ -35,7 +38,7 @@ SceneTreePanel::SceneTreePanel(EditorDocument& document, QWidget* parent)
     addMenu_->setToolTipsVisible(true);
     addButton_ = new QToolButton(this);
     addButton_->setText(tr("Add"));
-    addButton_->setToolTip(tr("Add a component of the selected kind"));
+    addButton_->setToolTip(tr("Add an integrator, a force, a collider or a constraint"));
     addButton_->setPopupMode(QToolButton::InstantPopup);
     addButton_->setMenu(addMenu_);
 
@@ -195,16 +198,16 @@ void SceneTreePanel::rebuildAddMenu() {
         }
     };
 
-    if (kind) {
-        addMenu_->setTitle(tr("Add %1").arg(QString::fromLatin1(componentKindName(*kind))));
-        addTypes(addMenu_, *kind);
-        return;
-    }
+    // Every kind, whatever row is selected: a collider is added without first selecting the
+    // Colliders group. The selected row's kind comes first.
     addMenu_->setTitle(tr("Add"));
-    for (ComponentKind kind : SceneTreeModel::kGroupKinds) {
-        QMenu* sub = addMenu_->addMenu(SceneTreeModel::groupTitle(kind));
+    std::vector<ComponentKind> kinds(std::begin(SceneTreeModel::kGroupKinds),
+                                     std::end(SceneTreeModel::kGroupKinds));
+    if (kind) std::stable_partition(kinds.begin(), kinds.end(), [&](ComponentKind k) { return k == *kind; });
+    for (ComponentKind k : kinds) {
+        QMenu* sub = addMenu_->addMenu(SceneTreeModel::groupTitle(k));
         sub->setToolTipsVisible(true);
-        addTypes(sub, kind);
+        addTypes(sub, k);
     }
 }
 

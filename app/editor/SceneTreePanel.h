@@ -1,6 +1,6 @@
 #pragma once
-// The scene tree with its edit buttons: add a component of the selected group's kind (from
-// the registry's list, each type with its description), remove, move up, move down. The
+// The scene tree with its edit buttons: add a component of any kind (a submenu per kind, the
+// selected row's first; the registry's types, each with its description), remove, move up, move down. The
 // check box of a row enables or disables the component. Every edit goes through the
 // document, so each one is undoable.
 
@@ -26,8 +26,8 @@ public:
 
     QTreeView* view() const { return view_; }
     SceneTreeModel* model() const { return model_; }
-    // The types that Add offers for the current selection (every kind, in submenus, when
-    // nothing is selected), rebuilt by this call. Each action's data() is the type name.
+    // The types that Add offers: a submenu per kind (the selected row's kind first), rebuilt
+    // by this call. Each type's action's data() is the type name.
     QMenu* addMenu();
     QAction* removeAction() const { return remove_; }
     QAction* moveUpAction() const { return moveUp_; }

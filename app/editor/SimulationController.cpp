@@ -132,9 +132,8 @@ void SimulationController::beginDrag(Index particle) {
         std::size_t(particle) >= simulation_->cloth().particleCount())
         return;
     Cloth& cloth = simulation_->cloth();
-    drag_ = Drag{particle, cloth.x[particle], cloth.invMass[particle]};
-    cloth.invMass[particle] = 0;
-    cloth.v[particle].setZero();
+    drag_ = Drag{particle, cloth.x[particle], cloth.invMass[particle], Vec3::Zero(),
+                 dragPatch(cloth, particle, dragSpring_.maxForce, simulation_->timeStep())};
 }
 
 void SimulationController::dragTo(const Vec3& target) {
@@ -142,8 +141,9 @@ void SimulationController::dragTo(const Vec3& target) {
         std::lock_guard<std::mutex> lock(mutex_);
         if (!drag_ || !target.allFinite()) return;
         drag_->target = target;
-        // While paused the particle follows at once, so the user sees the pull.
-        if (!playing_) {
+        // While paused a pin follows at once, so the user sees it move; a free particle
+        // waits for the simulation to pull it.
+        if (!playing_ && drag_->previousInvMass == 0) {
             applyDragLocked();
             publishLocked();
         }
@@ -153,14 +153,6 @@ void SimulationController::dragTo(const Vec3& target) {
 
 void SimulationController::endDrag() {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!drag_ || !simulation_) return;
-    Cloth& cloth = simulation_->cloth();
-    // A pin edit made during the drag (keep pinned) wins over the state before it.
-    if (!cloth.isPinned(drag_->particle) || drag_->previousInvMass == 0) {
-        drag_.reset();
-        return;
-    }
-    cloth.invMass[drag_->particle] = drag_->previousInvMass;
     drag_.reset();
 }
 
@@ -170,13 +162,56 @@ std::optional<Index> SimulationController::draggedParticle() const {
     return drag_->particle;
 }
 
+std::optional<Vec3> SimulationController::dragTarget() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!drag_) return std::nullopt;
+    return drag_->target;
+}
+
+Vec3 SimulationController::dragForce() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return drag_ ? drag_->force : Vec3(Vec3::Zero());
+}
+
+void SimulationController::setDragSpring(const DragSpringSettings& settings) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    dragSpring_ = settings.clamped();
+}
+
+DragSpringSettings SimulationController::dragSpring() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return dragSpring_;
+}
+
 void SimulationController::applyDragLocked() {
     if (!drag_ || !simulation_) return;
     Cloth& cloth = simulation_->cloth();
     const Index p = drag_->particle;
-    cloth.invMass[p] = 0;
-    cloth.x[p] = drag_->target;
-    cloth.v[p].setZero();
+    if (std::size_t(p) >= cloth.particleCount()) return;
+    if (cloth.invMass[p] == 0) {
+        // A pin (held before the grab, or pinned since): moved as the pin keys move one.
+        cloth.x[p] = drag_->target;
+        cloth.v[p].setZero();
+        drag_->force.setZero();
+        return;
+    }
+    // The patch moves as one under the spring: its mass and mean velocity.
+    double mass = 0;
+    Vec3 momentum = Vec3::Zero();
+    for (Index j : drag_->patch) {
+        if (std::size_t(j) >= cloth.particleCount() || cloth.invMass[j] == 0) continue;
+        mass += cloth.mass[j];
+        momentum += cloth.mass[j] * cloth.v[j];
+    }
+    if (!(mass > 0)) return;
+    const Real h = static_cast<Real>(simulation_->timeStep());
+    const Vec3 velocity = momentum / static_cast<Real>(mass);
+    const Vec3 force = dragSpringForce(cloth.x[p], velocity, drag_->target,
+                                       static_cast<Real>(mass), h, dragSpring_);
+    const Vec3 dv = (h / static_cast<Real>(mass)) * force;
+    for (Index j : drag_->patch)
+        if (std::size_t(j) < cloth.particleCount() && cloth.invMass[j] != 0) cloth.v[j] += dv;
+    drag_->force = force;
 }
 
 void SimulationController::stepLocked() {

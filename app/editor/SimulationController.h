@@ -8,6 +8,7 @@
 // never waits longer than one batch.
 
 #include "ClothFrame.h"
+#include "DragSpring.h"
 #include "SceneDrawing.h"
 
 #include <weft/Scene.h>
@@ -72,12 +73,19 @@ public:
     // action), so that a paused view shows it.
     void refresh();
 
-    // Grabbing a particle with the mouse: it is held at the target (inverse mass 0, velocity
-    // from its motion) until endDrag(), which gives back its previous pinned state.
+    // Grabbing a particle with the mouse until endDrag(). A free particle is pulled towards
+    // the target by the drag spring (DragSpring.h) at every step, together with the patch of
+    // cloth around it, and nothing moves while paused; a pinned particle is moved to the
+    // target as a pin is (it stays pinned).
     void beginDrag(Index particle);
     void dragTo(const Vec3& target);
     void endDrag();
     std::optional<Index> draggedParticle() const;
+    std::optional<Vec3> dragTarget() const;
+    // The drag spring's force at the last step (zero without a drag or for a pinned particle).
+    Vec3 dragForce() const;
+    void setDragSpring(const DragSpringSettings& settings);
+    DragSpringSettings dragSpring() const;
 
     // The latest frame (a copy) and figures; safe from any thread.
     ClothFrame frame() const;
@@ -114,8 +122,11 @@ private:
         Index particle = -1;
         Vec3 target = Vec3::Zero();
         Real previousInvMass = 0;
+        Vec3 force = Vec3::Zero();  // at the last step
+        std::vector<Index> patch;   // the particles the spring pulls together (DragSpring.h)
     };
     std::optional<Drag> drag_;
+    DragSpringSettings dragSpring_;
 
     std::atomic<bool> playing_{false};
     std::atomic<bool> quit_{false};

@@ -169,6 +169,11 @@ void SurfaceRenderer::draw(const std::vector<std::shared_ptr<const RenderMesh>>&
     setMatrixUniform(gl_, program_, "uProjection", camera.projection.data());
     program_.setUniformValue("uBackground", background.x(), background.y(), background.z());
     const float size = std::max(extent, 1e-3f);
+    // Pushed back in depth, by more where a surface is seen at a slant: a cloth lying on the
+    // ground or on a solid, in the same plane to the last bit, is drawn over it rather than in
+    // flickering stripes with it (depth fighting).
+    gl_.glEnable(GL_POLYGON_OFFSET_FILL);
+    gl_.glPolygonOffset(kDepthOffsetFactor, kDepthOffsetUnits);
     for (const auto& gpu : uploaded_) {
         if (gpu->source->surface == RenderMesh::Surface::Ground) {
             drawGround(*gpu->source, focus, size);
@@ -180,6 +185,8 @@ void SurfaceRenderer::draw(const std::vector<std::shared_ptr<const RenderMesh>>&
         gl_.glDrawElements(GL_TRIANGLES, gpu->indexCount, GL_UNSIGNED_INT, nullptr);
         gpu->vao.release();
     }
+    gl_.glPolygonOffset(0.0f, 0.0f);
+    gl_.glDisable(GL_POLYGON_OFFSET_FILL);
     program_.setUniformValue("uGrid", 0);
     program_.release();
 }

@@ -33,6 +33,10 @@ public:
     // ten nearest to it (0.25 m for a cloth of 1 to 3 m).
     static float gridStep(float extent);
 
+    // The polygon offset the surfaces are drawn with (glPolygonOffset), behind the cloth.
+    static constexpr float kDepthOffsetFactor = 2.0f;
+    static constexpr float kDepthOffsetUnits = 8.0f;
+
 private:
     struct Uploaded {
         std::shared_ptr<const RenderMesh> source;  // held: its address is the key

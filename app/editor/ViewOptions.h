@@ -16,6 +16,8 @@ struct ViewOptions {
     // A dragged particle stays pinned where it was let go (undoable), instead of getting its
     // previous state back.
     bool keepPinnedAfterDrag = false;
+    // The camera's target follows the cloth's centre at every frame.
+    bool followCloth = false;
 
     // The strain (l - L0) / L0 shown at the hot end of the heat map; larger strains saturate.
     double strainRange = 0.1;

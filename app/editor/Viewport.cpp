@@ -1,10 +1,14 @@
 #include "Viewport.h"
 
+#include "CameraFraming.h"
 #include "ClothRenderer.h"
 #include "EditorDocument.h"
+#include "HeatMapLegend.h"
 #include "OverlayRenderer.h"
+#include "ShortcutFilter.h"
 #include "SurfaceRenderer.h"
 
+#include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -27,22 +31,6 @@ constexpr double kPinMoveSeconds = 0.1;
 
 Vec2 toVec2(const QPointF& p) { return Vec2(static_cast<Real>(p.x()), static_cast<Real>(p.y())); }
 
-struct Bounds {
-    Vec3 min = Vec3::Constant(std::numeric_limits<Real>::infinity());
-    Vec3 max = Vec3::Constant(-std::numeric_limits<Real>::infinity());
-    bool valid() const { return min.x() <= max.x(); }
-};
-
-Bounds boundsOf(const std::vector<Vec3>& positions) {
-    Bounds b;
-    for (const Vec3& p : positions) {
-        if (!p.allFinite()) continue;
-        b.min = b.min.cwiseMin(p);
-        b.max = b.max.cwiseMax(p);
-    }
-    return b;
-}
-
 }  // namespace
 
 Viewport::Viewport(EditorDocument& document, QWidget* parent)
@@ -57,7 +45,9 @@ Viewport::Viewport(EditorDocument& document, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
 
     // Pitched a little above the horizon, so that a ground under the cloth is seen.
-    camera_.setAngles(0.0f, 0.25f);
+    camera_.setAngles(OrbitCamera::kDefaultYaw, OrbitCamera::kDefaultPitch);
+    legend_ = new HeatMapLegend(this);
+    legend_->hide();
 
     connect(
         &document_.controller(), &SimulationController::frameReady, this, [this] { update(); },
@@ -149,11 +139,11 @@ void Viewport::paintGL() {
         textureDirty_ = false;
     }
     updateAspect();
-    const Bounds bounds = boundsOf(frame.positions);
-    if (frameOnNextPaint_ && bounds.valid()) {
-        camera_.frame(bounds.min, bounds.max);
-        frameOnNextPaint_ = false;
-    }
+    const Bounds bounds = clothBounds(frame);
+    if (frameOnNextPaint_ && frameScene(camera_, frame)) frameOnNextPaint_ = false;
+    camera_.setGround(groundHeight(frame));
+    if (options_.followCloth && gesture_ != Gesture::Pan) followCloth(camera_, frame);
+    updateLegend();
     // A pin released, unpinned or torn away behind the selection's back.
     if (selectedPin_ && (static_cast<std::size_t>(*selectedPin_) >= frame.pinned.size() ||
                          !frame.pinned[*selectedPin_])) {
@@ -175,19 +165,34 @@ void Viewport::paintGL() {
     highlights.dragged = draggedParticle();
     clothRenderer_->draw(frame, options_, matrices, highlights,
                          static_cast<float>(devicePixelRatioF()));
-    if (options_.overlays)
-        overlayRenderer_->draw(frame.overlay, matrices, static_cast<float>(devicePixelRatioF()));
+    OverlayShapes overlay = options_.overlays ? frame.overlay : OverlayShapes{};
+    // The drag spring, from the particle to the point it is pulled towards.
+    if (gesture_ == Gesture::Drag && std::size_t(dragged_) < frame.positions.size())
+        overlay.lines.push_back({frame.positions[dragged_], dragTarget_, Vec3(0.2f, 0.8f, 1.0f)});
+    if (!overlay.empty())
+        overlayRenderer_->draw(overlay, matrices, static_cast<float>(devicePixelRatioF()));
+}
+
+void Viewport::updateLegend() {
+    legend_->setRange(options_.strainRange);
+    legend_->setVisible(options_.strainHeatMap);
+    if (options_.strainHeatMap) legend_->place(size());
+}
+
+void Viewport::resetView() {
+    updateAspect();
+    frameOnNextPaint_ = !frameScene(camera_, document_.controller().frame());
+    update();
 }
 
 void Viewport::frameCloth() {
     updateAspect();
-    const Bounds bounds = boundsOf(document_.controller().frame().positions);
+    const Bounds bounds = clothBounds(document_.controller().frame());
     if (!bounds.valid()) {
         frameOnNextPaint_ = true;
         return;
     }
     camera_.frame(bounds.min, bounds.max);
-    frameOnNextPaint_ = false;
     update();
 }
 
@@ -221,7 +226,10 @@ void Viewport::onSceneReplaced() {
     if (gesture_ == Gesture::Drag) gesture_ = Gesture::None;
     dragged_ = -1;
     selectedPin_.reset();
-    // At the next paint, when the widget has its final size and the new frame is out.
+    // A fresh camera, framing the new scene at the next paint, when the widget has its final
+    // size and the new frame is out.
+    camera_ = OrbitCamera();
+    camera_.setAngles(OrbitCamera::kDefaultYaw, OrbitCamera::kDefaultPitch);
     frameOnNextPaint_ = true;
     reloadTexture();
 }
@@ -234,6 +242,9 @@ std::optional<Index> Viewport::particleAt(const QPointF& position, const ClothFr
 // ---- Mouse -------------------------------------------------------------------------------
 
 void Viewport::mousePressEvent(QMouseEvent* event) {
+    // A click that takes the focus from a text field being edited only takes the focus (and
+    // may orbit): it never grabs or pins a particle by accident.
+    const bool focusClick = !hasFocus() && isTextField(QApplication::focusWidget());
     setFocus(Qt::MouseFocusReason);
     if (gesture_ != Gesture::None) {
         // One gesture at a time, unless the button of the current one is up already: its
@@ -257,6 +268,10 @@ void Viewport::mousePressEvent(QMouseEvent* event) {
         return;
     }
     if (!left) return;
+    if (focusClick) {
+        gesture_ = Gesture::Orbit;
+        return;
+    }
 
     const ClothFrame frame = document_.controller().frame();
     const std::optional<Index> particle = particleAt(event->position(), frame);
@@ -326,6 +341,7 @@ void Viewport::grab(Index particle, const QPointF& position, const ClothFrame& f
     draggedWasPinned_ =
         static_cast<std::size_t>(particle) < frame.pinned.size() && frame.pinned[particle];
     dragged_ = particle;
+    dragTarget_ = x;
     gesture_ = Gesture::Drag;
     document_.controller().beginDrag(particle);
     Q_EMIT statusMessage(tr("Grabbed particle %1").arg(particle));
@@ -334,7 +350,8 @@ void Viewport::grab(Index particle, const QPointF& position, const ClothFrame& f
 void Viewport::dragTo(const QPointF& position) {
     const Ray ray = rayThroughPixel(camera_.viewProjection(), viewportSize(), toVec2(position));
     if (const std::optional<Vec3> hit = intersect(ray, dragPlane_)) {
-        document_.controller().dragTo(*hit + grabOffset_);
+        dragTarget_ = *hit + grabOffset_;
+        document_.controller().dragTo(dragTarget_);
     }
 }
 
@@ -377,6 +394,10 @@ void Viewport::keyPressEvent(QKeyEvent* event) {
     case Qt::Key_F:
         frameCloth();
         Q_EMIT statusMessage(tr("Framed the cloth"));
+        break;
+    case Qt::Key_Home:
+        resetView();
+        Q_EMIT statusMessage(tr("View reset"));
         break;
     case Qt::Key_P: releaseAllPins(); break;
     case Qt::Key_M: selectNextPin(); break;

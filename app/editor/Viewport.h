@@ -4,8 +4,10 @@
 // It draws the controller's latest ClothFrame — never the live cloth — whenever a frame is
 // published and at 60 Hz. Mouse: left-drag orbits, middle-drag or Shift+left-drag pans, the
 // wheel zooms; a left press on a particle grabs it and drags it on the plane through it
-// that faces the camera; Ctrl+click pins or unpins a particle (undoable). Keys: F frames the
-// cloth, P releases every pin, M selects the next pin, then the arrows move it in the
+// that faces the camera (pulled by the drag spring, DragSpring.h); Ctrl+click pins or unpins
+// a particle (undoable). A click that takes the focus from a text field only takes the focus.
+// The camera frames the cloth and the colliders for each new scene. Keys: F frames the
+// cloth, Home resets the view, P releases every pin, M selects the next pin, then the arrows move it in the
 // camera's right/up plane and Page Up/Down towards or away from the viewer.
 
 #include "ClothFrame.h"
@@ -29,6 +31,7 @@ class Component;
 namespace weft::editor {
 
 class ClothRenderer;
+class HeatMapLegend;
 class OverlayRenderer;
 class SurfaceRenderer;
 class EditorDocument;
@@ -45,6 +48,14 @@ public:
     // Aims the camera at the cloth's current bounding box (at the next frame while the
     // scene has none yet).
     void frameCloth();
+    // A fresh camera: the default angles, framing the cloth and the colliders' solids (as for
+    // a new scene). Home; View > Reset View.
+    void resetView();
+    // The point the dragged particle is pulled towards, while one is dragged.
+    std::optional<Vec3> dragTarget() const {
+        return gesture_ == Gesture::Drag ? std::optional<Vec3>(dragTarget_) : std::nullopt;
+    }
+    HeatMapLegend* heatMapLegend() const { return legend_; }
     // Reads the scene's cloth texture again, after the cloth's description changed. Done by
     // itself for every new scene.
     void reloadTexture();
@@ -82,6 +93,7 @@ private:
     enum class Gesture { None, Orbit, Pan, Drag };
 
     void releaseGl();
+    void updateLegend();
     void onSceneReplaced();
     void updateAspect();
     Vec2 viewportSize() const;
@@ -117,6 +129,8 @@ private:
     bool draggedWasPinned_ = false;
     Plane dragPlane_;
     Vec3 grabOffset_ = Vec3::Zero();  // particle minus the point under the cursor
+    Vec3 dragTarget_ = Vec3::Zero();
+    HeatMapLegend* legend_ = nullptr;
 
     std::optional<Index> selectedPin_;
 };

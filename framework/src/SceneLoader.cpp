@@ -29,9 +29,9 @@ namespace {
 
 using namespace detail;
 
-const std::vector<std::string> kTopLevelKeys = {"weft",        "name",   "cloth",
-                                                "integrator",  "forces", "colliders",
-                                                "constraints", "events", "tracks"};
+const std::vector<std::string> kTopLevelKeys = {
+    "weft",   "name",      "description", "cloth",  "integrator",
+    "forces", "colliders", "constraints", "events", "tracks"};
 
 void readVersion(SceneReader& reader, const Fields& root, Where rootWhere) {
     const Field* f = root.find("weft");
@@ -107,6 +107,8 @@ Scene readScene(const std::string& text, const std::string& file, const Registry
     readVersion(reader, *fields, places.root);
     if (const Field* f = fields->find("name"))
         if (const auto name = reader.text(*f, "name")) scene.name = *name;
+    if (const Field* f = fields->find("description"))
+        if (const auto text = reader.text(*f, "description")) scene.description = *text;
 
     if (const Field* f = fields->find("cloth"))
         readCloth(reader, *f, scene.cloth, places.cloth);
@@ -164,6 +166,24 @@ Scene loadScene(const std::filesystem::path& file, const Registry& registry) {
     if (in.bad())
         throw SceneError({{file.string(), 0, 0, "cannot read the scene file: read failed"}});
     return parseScene(text.str(), file.string(), registry);
+}
+
+}  // namespace weft
+
+namespace weft {
+
+std::string sceneDescription(const std::filesystem::path& file) {
+    try {
+        std::ifstream in(file, std::ios::binary);
+        if (!in) return {};
+        const YAML::Node root = YAML::Load(in);
+        if (!root.IsMap()) return {};
+        const YAML::Node description = root["description"];
+        return description && description.IsScalar() ? description.as<std::string>()
+                                                     : std::string();
+    } catch (...) {
+        return {};
+    }
 }
 
 }  // namespace weft

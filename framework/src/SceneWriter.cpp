@@ -360,6 +360,7 @@ std::string sceneToYaml(const Scene& scene) {
     Out root = Out::newMap(true);
     root.add("weft", std::to_string(kSceneFormatVersion));
     root.add("name", stringText(scene.name));
+    if (!scene.description.empty()) root.add("description", stringText(scene.description));
     root.add("cloth", clothOut(scene.cloth));
     if (scene.integrator) root.add("integrator", componentOut(*scene.integrator));
     if (!scene.forces.empty()) root.add("forces", componentListOut(scene.forces));

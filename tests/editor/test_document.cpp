@@ -386,15 +386,22 @@ private Q_SLOTS:
         QVERIFY(doc.controller().frame().positions == initial);
     }
 
-    void draggingHoldsAParticleAndGivesItBack() {
+    void draggingPullsAParticleAndLetsItGo() {
         EditorDocument doc(test::plugins());
         QString error;
         QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
         SimulationController& controller = doc.controller();
+        const Vec3 target(0.3f, 0.2f, 0.1f);
+        const float before = (controller.frame().positions[12] - target).norm();
+        DragSpringSettings strong;  // well beyond the 200 N/m springs of this 0.1 kg cloth
+        strong.maxForce = 20;
+        controller.setDragSpring(strong);
         controller.beginDrag(12);
-        controller.dragTo(Vec3(0.3f, 0.2f, 0.1f));
-        for (int k = 0; k < 20; ++k) controller.stepOnce();
-        QVERIFY(controller.frame().positions[12].isApprox(Vec3(0.3f, 0.2f, 0.1f)));
+        controller.dragTo(target);
+        // Pulled by the drag spring (DragSpring.h), not held: it stays free while it comes.
+        for (int k = 0; k < 300; ++k) controller.stepOnce();
+        QVERIFY(controller.locked([&] { return !controller.simulation().cloth().isPinned(12); }));
+        QVERIFY((controller.frame().positions[12] - target).norm() < before / 2);
         controller.endDrag();
         const bool free =
             controller.locked([&] { return !controller.simulation().cloth().isPinned(12); });

@@ -420,6 +420,9 @@ private Q_SLOTS:
         Fixture f;
         QVERIFY(f.open(sceneWithPins(dir, pins)));
         f.grab("before-drag");
+        DragSpringSettings strong;  // well beyond the 200 N/m springs of this 0.1 kg cloth
+        strong.maxForce = 20;
+        f.document.controller().setDragSpring(strong);
         QSignalSpy status(f.view.get(), &Viewport::statusMessage);
         const Index p = 27;  // bottom row, middle
         const Vec3 start = f.position(p);
@@ -430,14 +433,18 @@ private Q_SLOTS:
         QCOMPARE(status.last().at(0).toString(), QString("Grabbed particle 27"));
         const QPointF to = at + QPointF(40, -25);
         send(*f.view, QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton);
-        // Paused, the particle is put at the target at once: under the cursor, at the depth
-        // it was grabbed at.
-        const Vec3 moved = f.position(p);
-        const QPointF seen = f.pixelOf(moved);
+        // The particle is pulled towards the point under the cursor, at the depth it was
+        // grabbed at; paused, it waits for the simulation to pull it.
+        QCOMPARE(f.position(p), start);
+        QVERIFY(f.view->dragTarget());
+        const Vec3 target = *f.view->dragTarget();
+        const QPointF seen = f.pixelOf(target);
         QVERIFY2(std::abs(seen.x() - to.x()) < 0.5 && std::abs(seen.y() - to.y()) < 0.5,
                  QByteArray::number(seen.x()) + ", " + QByteArray::number(seen.y()));
-        QVERIFY(std::abs((moved - start).dot(f.view->camera().forward())) < 1e-4f);
-        QVERIFY((moved - start).norm() > 0.1f);
+        QVERIFY(std::abs((target - start).dot(f.view->camera().forward())) < 1e-4f);
+        for (int step = 0; step < 300; ++step) f.document.controller().stepOnce();
+        const Vec3 moved = f.position(p);
+        QVERIFY((moved - target).norm() < (start - target).norm() / 2);
         f.grab("dragging");
         send(*f.view, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
         QCOMPARE(f.view->draggedParticle(), std::nullopt);

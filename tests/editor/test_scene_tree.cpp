@@ -67,14 +67,23 @@ QStringList childNames(const SceneTreeModel& model, ComponentKind kind) {
     return names;
 }
 
+// A type's action anywhere in the Add menu (a submenu per kind).
 QAction* menuAction(QMenu* menu, const QString& type) {
-    for (QAction* action : menu->actions())
-        if (action->data().toString() == type) return action;
+    for (QAction* action : menu->actions()) {
+        if (QMenu* sub = action->menu()) {
+            if (QAction* found = menuAction(sub, type)) return found;
+        } else if (action->data().toString() == type) {
+            return action;
+        }
+    }
     return nullptr;
 }
 
+// The types of the Add menu's first submenu: the selected row's kind.
 QStringList menuTypes(QMenu* menu) {
     QStringList types;
+    if (!menu->actions().isEmpty() && menu->actions().front()->menu())
+        menu = menu->actions().front()->menu();
     for (QAction* action : menu->actions())
         if (!action->data().toString().isEmpty()) types << action->data().toString();
     return types;
@@ -193,7 +202,10 @@ private Q_SLOTS:
         QCOMPARE(forces().size(), std::size_t(3));
         QCOMPARE(forces()[2], added);  // the same object comes back
 
-        // Nothing selected: every kind in a submenu.
+        // Every kind in a submenu, whatever is selected (the selected kind first).
+        QCOMPARE(tree_->addMenu()->actions().size(), 4);
+        QCOMPARE(tree_->addMenu()->actions().front()->text(),
+                 SceneTreeModel::groupTitle(ComponentKind::Force));
         tree_->view()->clearSelection();
         QCOMPARE(tree_->addMenu()->actions().size(), 4);
     }

@@ -69,6 +69,7 @@ struct SourceLocation {
 class Scene {
 public:
     std::string name = "Untitled";
+    std::string description;  // one line for a list of scenes (the editor's presets); may be empty
     ClothSpec cloth;
     std::filesystem::path file;  // the YAML it came from; relative paths resolve against it
 

@@ -55,6 +55,10 @@ Scene parseScene(const std::string& text, const std::string& file, const Registr
 // Reads and parses a file. Throws SceneError (an unreadable file is a diagnostic too).
 Scene loadScene(const std::filesystem::path& file, const Registry& registry);
 
+// The `description:` of a scene file, read without building anything (no registry): for a
+// list of scenes. Empty when the file has none or cannot be read; never throws.
+std::string sceneDescription(const std::filesystem::path& file);
+
 // The YAML text of a scene: the cloth description, every component with all its
 // parameters, and the events.
 std::string sceneToYaml(const Scene& scene);
