@@ -46,8 +46,7 @@ DragSpringDialog::DragSpringDialog(const DragSpringSettings& settings, QWidget* 
     stiffness_->setValue(settings.stiffness);
     maxForce_ = new QDoubleSpinBox(this);
     maxForce_->setObjectName(QStringLiteral("maxForce"));
-    maxForce_->setRange(DragSpringSettings::kMinForce,
-                        DragSpringSettings::kMaxForce);
+    maxForce_->setRange(DragSpringSettings::kMinForce, DragSpringSettings::kMaxForce);
     maxForce_->setDecimals(4);
     maxForce_->setSuffix(QStringLiteral(" N"));
     maxForce_->setValue(settings.maxForce);

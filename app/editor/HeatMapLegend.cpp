@@ -48,9 +48,10 @@ QStringList HeatMapLegend::labels() const {
 QSize HeatMapLegend::sizeHint() const {
     const QFontMetrics metrics = fontMetrics();
     int widest = metrics.horizontalAdvance(tr("strain"));
-    for (const QString& label : labels()) widest = std::max(widest, metrics.horizontalAdvance(label));
-    return {3 * kMargin + kBarWidth + widest, 2 * kMargin + metrics.height() + kBarHeight +
-                                                  metrics.height() / 2 + kMargin / 2};
+    for (const QString& label : labels())
+        widest = std::max(widest, metrics.horizontalAdvance(label));
+    return {3 * kMargin + kBarWidth + widest,
+            2 * kMargin + metrics.height() + kBarHeight + metrics.height() / 2 + kMargin / 2};
 }
 
 void HeatMapLegend::place(const QSize& parentSize) {

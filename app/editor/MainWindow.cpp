@@ -33,8 +33,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
-#include <QSignalBlocker>
 #include <QSettings>
+#include <QSignalBlocker>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
@@ -141,9 +141,11 @@ void MainWindow::createMenus() {
     SimulationController& controller = document_->controller();
 
     QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&New"), QKeySequence::New, this, [this] {
-           if (maybeSave()) newScene();
-       })->setObjectName("newScene");
+    file->addAction(tr("&New"), QKeySequence::New, this,
+                    [this] {
+                        if (maybeSave()) newScene();
+                    })
+        ->setObjectName("newScene");
     QMenu* presets = file->addMenu(tr("&New from Preset"));
     presets->setObjectName("presetMenu");
     presets->setToolTipsVisible(true);
@@ -153,11 +155,12 @@ void MainWindow::createMenus() {
         // Each preset with its scene's one-line description.
         const QString description = QString::fromStdString(sceneDescription(path.toStdString()));
         const QString base = QFileInfo(name).completeBaseName();
-        QAction* preset = presets->addAction(
-            description.isEmpty() ? base : base + QStringLiteral(" — ") + description, this,
-            [this, path] {
-                if (maybeSave()) newFromPreset(path);
-            });
+        QAction* preset =
+            presets->addAction(description.isEmpty() ? base
+                                                     : base + QStringLiteral(" — ") + description,
+                               this, [this, path] {
+                                   if (maybeSave()) newFromPreset(path);
+                               });
         preset->setData(path);
         preset->setStatusTip(description);
     }
@@ -243,17 +246,21 @@ void MainWindow::createMenus() {
     plugins->addAction(tr("&Plugins…"), this, &MainWindow::showPlugins);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&Keyboard Shortcuts"), QKeySequence::HelpContents, this, [this] {
-            ShortcutsDialog(*this).exec();
-        })->setObjectName("keyboardShortcuts");
-    help->addAction(tr("&About Weft"), this, [this] {
-        QMessageBox::about(
-            this, tr("About Weft"),
-            tr("<p><b>Weft</b> %1</p><p>A plugin-based cloth simulation framework: a "
-               "mass-spring cloth whose forces, integrators, colliders and constraints are "
-               "plugins loaded at run time.</p><p>Qt %2</p>")
-                .arg(QCoreApplication::applicationVersion(), QString::fromLatin1(qVersion())));
-    })->setObjectName("about");
+    help->addAction(tr("&Keyboard Shortcuts"), QKeySequence::HelpContents, this,
+                    [this] { ShortcutsDialog(*this).exec(); })
+        ->setObjectName("keyboardShortcuts");
+    help->addAction(
+            tr("&About Weft"), this,
+            [this] {
+                QMessageBox::about(
+                    this, tr("About Weft"),
+                    tr("<p><b>Weft</b> %1</p><p>A plugin-based cloth simulation framework: a "
+                       "mass-spring cloth whose forces, integrators, colliders and constraints are "
+                       "plugins loaded at run time.</p><p>Qt %2</p>")
+                        .arg(QCoreApplication::applicationVersion(),
+                             QString::fromLatin1(qVersion())));
+            })
+        ->setObjectName("about");
 
     QToolBar* toolbar = addToolBar(tr("Simulation"));
     toolbar->setObjectName("simulationToolbar");
@@ -342,9 +349,9 @@ void MainWindow::createExtraMenus(QMenu* file) {
         exportFrame(path);
     });
     file->addAction(tr("Scree&nshot…"), this, [this] {
-        QString path = QFileDialog::getSaveFileName(this, tr("Screenshot"),
-                                                    QDir::home().filePath("weft.png"),
-                                                    tr("PNG images (*.png)"));
+        QString path =
+            QFileDialog::getSaveFileName(this, tr("Screenshot"), QDir::home().filePath("weft.png"),
+                                         tr("PNG images (*.png)"));
         if (path.isEmpty()) return;
         if (QFileInfo(path).suffix().isEmpty()) path += ".png";
         saveScreenshot(path);
@@ -363,8 +370,8 @@ void MainWindow::toggleRecording(bool on) {
         recorder_->stop();
         return;
     }
-    const QString folder = QFileDialog::getExistingDirectory(
-        this, tr("Record Video into Folder"), QDir::homePath());
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Record Video into Folder"), QDir::homePath());
     QString error;
     if (folder.isEmpty() || !recorder_->start(folder, 30.0, &error)) {
         if (!error.isEmpty()) showError(tr("Record Video"), error);
@@ -372,12 +379,12 @@ void MainWindow::toggleRecording(bool on) {
         recordAction_->setChecked(false);
         return;
     }
-    statusBar()->showMessage(
-        tr("Recording into %1 while the simulation runs%2")
-            .arg(folder, VideoRecorder::ffmpegProgram().isEmpty()
-                             ? tr(" (PNG frames only: ffmpeg is not installed)")
-                             : tr(" (an MP4 is made when the recording stops)")),
-        10000);
+    statusBar()->showMessage(tr("Recording into %1 while the simulation runs%2")
+                                 .arg(folder,
+                                      VideoRecorder::ffmpegProgram().isEmpty()
+                                          ? tr(" (PNG frames only: ffmpeg is not installed)")
+                                          : tr(" (an MP4 is made when the recording stops)")),
+                             10000);
 }
 
 bool MainWindow::saveFile(bool quiet) {

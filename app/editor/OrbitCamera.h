@@ -5,8 +5,8 @@
 // Yaw 0 and pitch 0 put the eye on the target's +z side looking along -z, so a cloth in the
 // xy plane is seen from its front. The pitch stays within [kMinPitch, kMaxPitch]: a little
 // below the horizon at most, never upside down. With a ground (setGround) the eye also stays
-// above it whenever the target is: the pitch is raised as far as that needs. The clip planes follow the distance, keeping the depth
-// precision the same however far one zooms.
+// above it whenever the target is: the pitch is raised as far as that needs. The clip planes follow
+// the distance, keeping the depth precision the same however far one zooms.
 
 #include <weft/Types.h>
 
@@ -36,10 +36,10 @@ public:
     const Vec3& target() const { return target_; }
     void setTarget(const Vec3& target);
     float distance() const { return distance_; }
-    void setDistance(float distance);            // clamped to [kMinDistance, kMaxDistance]
-    float yaw() const { return yaw_; }           // radians
-    float pitch() const { return pitch_; }       // radians, positive looks down at the target
-    void setAngles(float yaw, float pitch);      // pitch clamped (see above)
+    void setDistance(float distance);        // clamped to [kMinDistance, kMaxDistance]
+    float yaw() const { return yaw_; }       // radians
+    float pitch() const { return pitch_; }   // radians, positive looks down at the target
+    void setAngles(float yaw, float pitch);  // pitch clamped (see above)
     // The height of a horizontal ground (y up) the eye stays above; nullopt for none.
     void setGround(std::optional<float> height);
     std::optional<float> ground() const { return ground_; }

@@ -301,6 +301,8 @@ Vec3Editor::Vec3Editor(const ParamSpec& spec, QWidget* parent) : ParameterEditor
         spin->setRange(-kOpenBound, kOpenBound);
         spin->setSingleStep(0.1);
         spin->setPrefix(QStringLiteral("%1 ").arg(QLatin1String(axes[axis])));
+        // Narrow enough that the three fit a panel's default width; the text scrolls within.
+        spin->setMinimumWidth(spin->fontMetrics().horizontalAdvance(QStringLiteral("x -0.0")) + 18);
         row->addWidget(spin, 1);
         connect(spin, &QDoubleSpinBox::valueChanged, this,
                 [this](double) { Q_EMIT valueEdited(value()); });

@@ -203,7 +203,9 @@ void SceneTreePanel::rebuildAddMenu() {
     addMenu_->setTitle(tr("Add"));
     std::vector<ComponentKind> kinds(std::begin(SceneTreeModel::kGroupKinds),
                                      std::end(SceneTreeModel::kGroupKinds));
-    if (kind) std::stable_partition(kinds.begin(), kinds.end(), [&](ComponentKind k) { return k == *kind; });
+    if (kind)
+        std::stable_partition(kinds.begin(), kinds.end(),
+                              [&](ComponentKind k) { return k == *kind; });
     for (ComponentKind k : kinds) {
         QMenu* sub = addMenu_->addMenu(SceneTreeModel::groupTitle(k));
         sub->setToolTipsVisible(true);

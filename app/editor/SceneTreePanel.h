@@ -1,7 +1,7 @@
 #pragma once
 // The scene tree with its edit buttons: add a component of any kind (a submenu per kind, the
-// selected row's first; the registry's types, each with its description), remove, move up, move down. The
-// check box of a row enables or disables the component. Every edit goes through the
+// selected row's first; the registry's types, each with its description), remove, move up, move
+// down. The check box of a row enables or disables the component. Every edit goes through the
 // document, so each one is undoable.
 
 #include <weft/Component.h>

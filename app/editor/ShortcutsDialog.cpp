@@ -36,7 +36,8 @@ QList<ShortcutsDialog::Entry> ShortcutsDialog::entries(const QMainWindow& window
         if (QMenu* menu = action->menu()) collect(*menu, action->text().remove('&'), list);
     const QString viewport = tr("Viewport");
     const QList<Entry> own = {
-        {tr("Left drag"), tr("Orbit (on the background); pull a particle (on the cloth)"), viewport},
+        {tr("Left drag"), tr("Orbit (on the background); pull a particle (on the cloth)"),
+         viewport},
         {tr("Middle drag, Shift+left drag"), tr("Pan"), viewport},
         {tr("Wheel"), tr("Zoom"), viewport},
         {tr("Ctrl+click"), tr("Pin or unpin a particle"), viewport},

@@ -206,8 +206,8 @@ void SimulationController::applyDragLocked() {
     if (!(mass > 0)) return;
     const Real h = static_cast<Real>(simulation_->timeStep());
     const Vec3 velocity = momentum / static_cast<Real>(mass);
-    const Vec3 force = dragSpringForce(cloth.x[p], velocity, drag_->target,
-                                       static_cast<Real>(mass), h, dragSpring_);
+    const Vec3 force = dragSpringForce(cloth.x[p], velocity, drag_->target, static_cast<Real>(mass),
+                                       h, dragSpring_);
     const Vec3 dv = (h / static_cast<Real>(mass)) * force;
     for (Index j : drag_->patch)
         if (std::size_t(j) < cloth.particleCount() && cloth.invMass[j] != 0) cloth.v[j] += dv;

@@ -50,7 +50,8 @@ void VideoRecorder::onFrame() {
     if (time + 1e-9 < nextTime_) return;
     const QImage image = viewport_.grabFramebuffer();
     if (image.isNull()) return;
-    const QString file = QDir(folder_).filePath(QStringLiteral("frame_%1.png").arg(frames_, 5, 10, QLatin1Char('0')));
+    const QString file = QDir(folder_).filePath(
+        QStringLiteral("frame_%1.png").arg(frames_, 5, 10, QLatin1Char('0')));
     if (!image.save(file, "png")) return;
     ++frames_;
     // Whole periods past this frame: a slow frame drops frames rather than lagging behind.
@@ -68,31 +69,32 @@ void VideoRecorder::stop() {
     }
     const QString program = useFfmpeg_ ? ffmpegProgram() : QString();
     if (program.isEmpty()) {
-        Q_EMIT finished(
-            tr("Recorded %1 as PNG files. No MP4 was made: ffmpeg is not installed. "
-               "With ffmpeg, `ffmpeg -framerate %2 -i frame_%05d.png -pix_fmt yuv420p "
-               "video.mp4` in that folder makes one.")
-                .arg(frames)
-                .arg(fps_),
-            false);
+        Q_EMIT finished(tr("Recorded %1 as PNG files. No MP4 was made: ffmpeg is not installed. "
+                           "With ffmpeg, `ffmpeg -framerate %2 -i frame_%05d.png -pix_fmt yuv420p "
+                           "video.mp4` in that folder makes one.")
+                            .arg(frames)
+                            .arg(fps_),
+                        false);
         return;
     }
     const QString video = QDir(folder_).filePath(QStringLiteral("video.mp4"));
     ffmpeg_ = new QProcess(this);
     ffmpeg_->setWorkingDirectory(folder_);
     ffmpeg_->setProcessChannelMode(QProcess::MergedChannels);
-    connect(ffmpeg_, &QProcess::finished, this, [this, frames, video](int code, QProcess::ExitStatus status) {
-        const QString output = QString::fromLocal8Bit(ffmpeg_->readAll()).trimmed();
-        ffmpeg_->deleteLater();
-        ffmpeg_ = nullptr;
-        if (status == QProcess::NormalExit && code == 0) {
-            Q_EMIT finished(tr("Recorded %1 and %2").arg(frames, video), true);
-        } else {
-            Q_EMIT finished(tr("Recorded %1 as PNG files; ffmpeg failed to make the MP4: %2")
-                                .arg(frames, output.section('\n', -3)),
-                            false);
-        }
-    });
+    connect(ffmpeg_, &QProcess::finished, this,
+            [this, frames, video](int code, QProcess::ExitStatus status) {
+                const QString output = QString::fromLocal8Bit(ffmpeg_->readAll()).trimmed();
+                ffmpeg_->deleteLater();
+                ffmpeg_ = nullptr;
+                if (status == QProcess::NormalExit && code == 0) {
+                    Q_EMIT finished(tr("Recorded %1 and %2").arg(frames, video), true);
+                } else {
+                    Q_EMIT finished(
+                        tr("Recorded %1 as PNG files; ffmpeg failed to make the MP4: %2")
+                            .arg(frames, output.section('\n', -3)),
+                        false);
+                }
+            });
     connect(ffmpeg_, &QProcess::errorOccurred, this, [this, frames](QProcess::ProcessError e) {
         if (e != QProcess::FailedToStart) return;
         ffmpeg_->deleteLater();
@@ -101,12 +103,13 @@ void VideoRecorder::stop() {
                         false);
     });
     // Even sizes, as H.264 in yuv420p needs.
-    ffmpeg_->start(program, {QStringLiteral("-y"), QStringLiteral("-loglevel"), QStringLiteral("error"),
-                             QStringLiteral("-framerate"), QString::number(fps_),
-                             QStringLiteral("-i"), QStringLiteral("frame_%05d.png"),
-                             QStringLiteral("-vf"), QStringLiteral("pad=ceil(iw/2)*2:ceil(ih/2)*2"),
-                             QStringLiteral("-c:v"), QStringLiteral("libx264"),
-                             QStringLiteral("-pix_fmt"), QStringLiteral("yuv420p"), video});
+    ffmpeg_->start(program,
+                   {QStringLiteral("-y"), QStringLiteral("-loglevel"), QStringLiteral("error"),
+                    QStringLiteral("-framerate"), QString::number(fps_), QStringLiteral("-i"),
+                    QStringLiteral("frame_%05d.png"), QStringLiteral("-vf"),
+                    QStringLiteral("pad=ceil(iw/2)*2:ceil(ih/2)*2"), QStringLiteral("-c:v"),
+                    QStringLiteral("libx264"), QStringLiteral("-pix_fmt"),
+                    QStringLiteral("yuv420p"), video});
 }
 
 }  // namespace weft::editor

@@ -7,8 +7,8 @@
 // that faces the camera (pulled by the drag spring, DragSpring.h); Ctrl+click pins or unpins
 // a particle (undoable). A click that takes the focus from a text field only takes the focus.
 // The camera frames the cloth and the colliders for each new scene. Keys: F frames the
-// cloth, Home resets the view, P releases every pin, M selects the next pin, then the arrows move it in the
-// camera's right/up plane and Page Up/Down towards or away from the viewer.
+// cloth, Home resets the view, P releases every pin, M selects the next pin, then the arrows move
+// it in the camera's right/up plane and Page Up/Down towards or away from the viewer.
 
 #include "ClothFrame.h"
 #include "GlShaders.h"

@@ -43,10 +43,11 @@ private Q_SLOTS:
             QVERIFY(camera.pitch() >= OrbitCamera::kMinPitch);
             QVERIFY(camera.pitch() >= camera.minimumPitch() - 1e-6f);
             if (camera.target().y() > -10)
-                QVERIFY2(camera.eye().y() > -10, qPrintable(QString("step %1: eye at %2, target at %3")
-                                                                 .arg(k)
-                                                                 .arg(camera.eye().y())
-                                                                 .arg(camera.target().y())));
+                QVERIFY2(camera.eye().y() > -10,
+                         qPrintable(QString("step %1: eye at %2, target at %3")
+                                        .arg(k)
+                                        .arg(camera.eye().y())
+                                        .arg(camera.target().y())));
         }
         // A target just over the ground, looked at from a little below the horizon: the
         // pitch is raised until the eye is above the ground.
@@ -63,10 +64,10 @@ private Q_SLOTS:
         ClothFrame frame;
         for (int r = 0; r < 5; ++r)
             for (int c = 0; c < 5; ++c) frame.positions.emplace_back(-1 + c / 2.0f, -r / 2.0f, 0);
+        frame.surfaces.push_back(std::make_shared<RenderMesh>(sphereRenderMesh(Vec3(0, -4, 0.2f),
+                                                                               1.0f)));
         frame.surfaces.push_back(
-            std::make_shared<RenderMesh>(sphereRenderMesh(Vec3(0, -4, 0.2f), 1.0f)));
-        frame.surfaces.push_back(std::make_shared<RenderMesh>(
-            planeRenderMesh(Vec3(0, -10, 0), Vec3(0, 1, 0), 100.0f)));
+            std::make_shared<RenderMesh>(planeRenderMesh(Vec3(0, -10, 0), Vec3(0, 1, 0), 100.0f)));
         QCOMPARE(groundHeight(frame), std::optional<float>(-10.0f));
         const Bounds bounds = sceneBounds(frame);
         QVERIFY(bounds.min.y() < -4.9f && bounds.max.y() > -0.01f);

@@ -93,7 +93,8 @@ private Q_SLOTS:
             r.start = controller.frame().positions[p];
             if (drag) controller.beginDrag(p);
             for (int k = 1; k <= moving + holding; ++k) {
-                if (drag) controller.dragTo(r.start + pull * float(std::min(k, moving)) / float(moving));
+                if (drag)
+                    controller.dragTo(r.start + pull * float(std::min(k, moving)) / float(moving));
                 controller.stepOnce();
                 r.maxForce = std::max(r.maxForce, double(controller.dragForce().norm()));
                 r.maxStrain = std::max(r.maxStrain, controller.stats().maxStrain);
@@ -104,7 +105,8 @@ private Q_SLOTS:
         };
         const Run free = run(false), dragged = run(true);
         const Vec3 target = free.start + pull;
-        const float freeMiss = (free.end - target).norm(), draggedMiss = (dragged.end - target).norm();
+        const float freeMiss = (free.end - target).norm(),
+                    draggedMiss = (dragged.end - target).norm();
         qInfo("max drag force %.4g N (limit %.4g N); max strain %.4g dragged, %.4g free; "
               "%.3g m from the target dragged, %.3g m free",
               dragged.maxForce, dragged.limit, dragged.maxStrain, free.maxStrain,

@@ -32,8 +32,8 @@
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
-#include <QTableWidget>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTreeView>
 #include <QtTest>
@@ -82,8 +82,9 @@ struct Window {
     ParameterPanel* panel() { return window.findChild<ParameterPanel*>(); }
     QAction* action(const QString& objectName) { return window.findChild<QAction*>(objectName); }
     Component* component(const std::string& name) {
-        return window.document().controller().locked(
-            [&] { return window.document().scene().find(name); });
+        return window.document().controller().locked([&] {
+            return window.document().scene().find(name);
+        });
     }
 };
 
@@ -109,7 +110,9 @@ private Q_SLOTS:
         // The curtain has fallen onto the sphere, some 4 m below where it hung: still in view,
         // a sizeable part of the picture.
         QVERIFY2(cloth > image.width() * image.height() / 200,
-                 qPrintable(QString("%1 cloth pixels of %2").arg(cloth).arg(image.width() * image.height())));
+                 qPrintable(QString("%1 cloth pixels of %2")
+                                .arg(cloth)
+                                .arg(image.width() * image.height())));
     }
 
     void shortcutsWorkAfterTypingInAField() {
@@ -133,7 +136,8 @@ private Q_SLOTS:
         QTest::keyClicks(y, "-5");
         QTest::keyClick(y, Qt::Key_Return);
         QTRY_COMPARE(QApplication::focusWidget(), &w.window.viewport());
-        const Vec3d value = controller.locked([&] { return w.component("gravity")->params().getVec3("g"); });
+        Component* gravity = w.component("gravity");
+        const Vec3d value = controller.locked([&] { return gravity->params().getVec3("g"); });
         QCOMPARE(value.y(), -5.0);
         QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
         QTRY_VERIFY(controller.isPlaying());
@@ -157,8 +161,9 @@ private Q_SLOTS:
         for (const char* scene : {"default.yaml", "flag.yaml", "turning_ball.yaml"}) {
             Window w;
             QVERIFY(w.open(preset(scene)));
-            const std::vector<Component*> all = w.window.document().controller().locked(
-                [&] { return w.window.document().scene().components(); });
+            const std::vector<Component*> all = w.window.document().controller().locked([&] {
+                return w.window.document().scene().components();
+            });
             QScrollArea* scroll = w.panel()->findChild<QScrollArea*>();
             QVERIFY(scroll);
             for (Component* c : all) {
@@ -210,7 +215,8 @@ private Q_SLOTS:
         send(view, QEvent::MouseButtonPress, corner, Qt::LeftButton, Qt::LeftButton);
         for (int k = 1; k <= 20; ++k) {
             QMouseEvent move(QEvent::MouseMove, corner - QPointF(-10 * k, 40 * k),
-                             view.mapToGlobal(corner), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+                             view.mapToGlobal(corner), Qt::NoButton, Qt::LeftButton,
+                             Qt::NoModifier);
             QCoreApplication::sendEvent(&view, &move);
             QVERIFY(view.camera().pitch() >= OrbitCamera::kMinPitch);
             QVERIFY(view.camera().eye().y() > -10);  // the ground of the default scene
@@ -266,8 +272,8 @@ private Q_SLOTS:
         // The OBJ's vertices are the cloth's positions, value for value.
         const QString obj = dir.filePath("frame.obj");
         QVERIFY(w.window.exportFrame(obj, true));
-        const std::vector<Vec3> positions = controller.locked(
-            [&] { return controller.simulation().cloth().x; });
+        const std::vector<Vec3> positions =
+            controller.locked([&] { return controller.simulation().cloth().x; });
         QFile file(obj);
         QVERIFY(file.open(QIODevice::ReadOnly));
         std::vector<Vec3> read;
@@ -335,7 +341,8 @@ private Q_SLOTS:
 
         // A mesh with triangles of no area: the notes say so in the window.
         QVERIFY(!w.window.loaderNotes().isVisible());
-        QVERIFY(w.window.openFile(QString::fromStdString(test::dataPath("bad/mesh_zero_area_triangles.yaml")), true));
+        QVERIFY(w.window.openFile(
+            QString::fromStdString(test::dataPath("bad/mesh_zero_area_triangles.yaml")), true));
         QVERIFY(!w.window.loaderNotes().notes().isEmpty());
         QVERIFY(w.window.loaderNotes().isVisible());
         QVERIFY2(w.window.loaderNotes().detailsText().contains("mesh_zero_area_triangles.yaml:"),
@@ -367,7 +374,8 @@ private Q_SLOTS:
         spring.show();
         QVERIFY(QTest::qWaitForWindowExposed(&spring));
         dump(spring.grab().toImage(), "drag-spring");
-        QCOMPARE(spring.settings().maxForce, w.window.document().controller().dragSpring().maxForce);
+        QCOMPARE(spring.settings().maxForce,
+                 w.window.document().controller().dragSpring().maxForce);
         // The panel of a component with vectors: each vector on a row of its own.
         w.tree()->selectComponent(w.component("wind"));
         QTest::qWait(100);

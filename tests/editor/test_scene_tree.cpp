@@ -203,6 +203,7 @@ private Q_SLOTS:
         QCOMPARE(forces()[2], added);  // the same object comes back
 
         // Every kind in a submenu, whatever is selected (the selected kind first).
+        select(tree_->model()->groupIndex(ComponentKind::Force));
         QCOMPARE(tree_->addMenu()->actions().size(), 4);
         QCOMPARE(tree_->addMenu()->actions().front()->text(),
                  SceneTreeModel::groupTitle(ComponentKind::Force));
