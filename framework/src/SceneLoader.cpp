@@ -29,10 +29,10 @@ namespace {
 
 using namespace detail;
 
-const std::vector<std::string> kTopLevelKeys = {"weft",      "name",        "description",
-                                                "cloth",     "integrator",  "forces",
-                                                "colliders", "constraints", "events",
-                                                "tracks"};
+const std::vector<std::string> kTopLevelKeys = {"weft",        "name",   "cloth",
+                                                "integrator",  "forces", "colliders",
+                                                "constraints", "events", "tracks",
+                                                "description"};
 
 void readVersion(SceneReader& reader, const Fields& root, Where rootWhere) {
     const Field* f = root.find("weft");
