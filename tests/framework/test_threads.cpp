@@ -20,7 +20,12 @@ using namespace weft;
 namespace {
 
 constexpr int kSize = 64;
-constexpr int kSteps = 200;
+// 200 steps, or THREADS_STEPS: the sanitizer presets run fewer, since a race shows within a
+// few steps and their builds step ten times slower.
+int steps() {
+    const int set = qEnvironmentVariableIntValue("THREADS_STEPS");
+    return set > 0 ? set : 200;
+}
 // The bench presets' step with the bench presets' springs: stable for the explicit methods
 // (see scenes/bench/README.md).
 constexpr double kDt = 2.5e-5;
@@ -55,7 +60,7 @@ Cloth run(const std::string& integrator, int threads) {
     Scene scene = drapeScene(integrator);
     Simulation simulation(scene);
     simulation.setThreads(threads);
-    for (int s = 0; s < kSteps; ++s) simulation.step();
+    for (int s = 0; s < steps(); ++s) simulation.step();
     return simulation.cloth();
 }
 
@@ -108,11 +113,13 @@ private slots:
         const Cloth one = run(type, 1);
         // The run did something: after 200 steps of 25 us a free particle has fallen
         // g t^2 / 2 = 9.81 * (0.005 s)^2 / 2 = 0.12 mm, so a comparison of unmoved cloths
-        // cannot pass by accident.
+        // cannot pass by accident. Asked: at least 40 % of that fall, whatever the steps.
+        const double t = steps() * kDt;
         double moved = 0;
         for (std::size_t p = 0; p < one.particleCount(); ++p)
             moved = std::max(moved, double((one.x[p] - one.restX[p]).norm()));
-        QVERIFY2(moved > 5e-5, qPrintable(QString("largest displacement %1 m").arg(moved)));
+        QVERIFY2(moved > 0.4 * 9.81 * t * t / 2,
+                 qPrintable(QString("largest displacement %1 m").arg(moved)));
         for (int threads : {2, 3}) {
             const Cloth other = run(type, threads);
             QVERIFY2(sameBytes(one.x, other.x),
