@@ -1,5 +1,6 @@
 #include "BenchTimer.h"
 
+#include <weft/FrameStats.h>
 #include <weft/Stats.h>
 #include <weft/TriangleIntersections.h>
 
@@ -14,12 +15,7 @@ namespace {
 
 // Kinetic energy plus every force's potential energy (springs, gravity), J.
 double mechanicalEnergy(const Simulation& simulation) {
-    double energy = measure(simulation.cloth()).kineticEnergy;
-    for (const auto& force : simulation.scene().forces)
-        if (force->enabled())
-            if (const auto potential = force->potentialEnergy(simulation.cloth()))
-                energy += *potential;
-    return energy;
+    return measure(simulation.cloth()).kineticEnergy + potentialEnergy(simulation);
 }
 
 // The work of the cloth's uniform acceleration (gravity) on its free particles from `start` to

@@ -4,6 +4,7 @@
 #include "StatsTable.h"
 
 #include <weft/AnimationRecording.h>
+#include <weft/FrameStats.h>
 #include <weft/Simulation.h>
 #include <weft/StepFailureText.h>
 

@@ -26,9 +26,11 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QLineEdit>
 #include <QMenu>
 #include <QMouseEvent>
+#include <QProcess>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSignalSpy>
@@ -313,6 +315,31 @@ private Q_SLOTS:
         const QStringList written = QDir(frames).entryList({"frame_*.png"}, QDir::Files);
         QCOMPARE(written.size(), recorder.frameCount());
         QCOMPARE(QImage(QDir(frames).filePath(written.front())).size(), shot.size());
+
+        // With ffmpeg, the same recording ends in an MP4 of every frame, as ffprobe counts them.
+        const QString ffprobe = QStandardPaths::findExecutable("ffprobe");
+        if (VideoRecorder::ffmpegProgram().isEmpty() || ffprobe.isEmpty()) {
+            qInfo("ffmpeg or ffprobe is not installed: the MP4 is not checked");
+            return;
+        }
+        recorder.setUseFfmpeg(true);
+        const QString video = dir.filePath("video_mp4");
+        QVERIFY(recorder.start(video, 30));
+        QSignalSpy done(&recorder, &VideoRecorder::finished);
+        controller.setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(recorder.frameCount() >= 5, 10000);
+        controller.setPlaying(false);
+        recorder.stop();
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 30000);
+        QVERIFY2(done.first().at(1).toBool(), qPrintable(done.first().at(0).toString()));
+        const QString mp4 = QDir(video).filePath("video.mp4");
+        QVERIFY2(QFileInfo(mp4).size() > 0, qPrintable(mp4));
+        QProcess probe;
+        probe.start(ffprobe, {"-v", "error", "-count_frames", "-select_streams", "v:0",
+                              "-show_entries", "stream=nb_read_frames", "-of", "csv=p=0", mp4});
+        QVERIFY(probe.waitForFinished(30000));
+        QCOMPARE(QString::fromLatin1(probe.readAllStandardOutput()).trimmed().toInt(),
+                 recorder.frameCount());
     }
 
     void theLegendPresetsAndNotes() {
