@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <variant>
 
 namespace weft::cli {
 
@@ -98,6 +99,27 @@ void JsonWriter::value(bool flag) {
 void JsonWriter::null() {
     separate();
     out_ += "null";
+}
+
+void JsonWriter::value(const ParamValue& parameter) {
+    struct Visitor {
+        JsonWriter& json;
+        void operator()(bool b) const { json.value(b); }
+        void operator()(std::int64_t i) const { json.value(static_cast<long long>(i)); }
+        void operator()(double d) const { json.value(d); }
+        void operator()(const Vec3d& v) const {
+            json.beginArray();
+            for (int k = 0; k < 3; ++k) json.value(v[k]);
+            json.endArray();
+        }
+        void operator()(const std::string& s) const { json.value(s); }
+        void operator()(const IntList& list) const {
+            json.beginArray();
+            for (std::int64_t i : list) json.value(static_cast<long long>(i));
+            json.endArray();
+        }
+    };
+    std::visit(Visitor{*this}, parameter);
 }
 
 }  // namespace weft::cli

@@ -2,6 +2,8 @@
 // A minimal streaming JSON writer for `weft plugins --json` and the manifests of `weft sweep`
 // (it only ever writes).
 
+#include <weft/Parameter.h>
+
 #include <string>
 #include <vector>
 
@@ -23,6 +25,8 @@ public:
     void value(double number);
     void value(long long number);
     void value(bool flag);
+    // A parameter's value: a number, a boolean, a string, or an array for a vec3 or a list.
+    void value(const ParamValue& parameter);
     void null();
 
     const std::string& text() const { return out_; }

@@ -14,26 +14,6 @@ namespace weft::cli {
 
 namespace {
 
-void writeValueJson(JsonWriter& json, const ParamValue& value) {
-    struct Visitor {
-        JsonWriter& json;
-        void operator()(bool b) const { json.value(b); }
-        void operator()(std::int64_t i) const { json.value(static_cast<long long>(i)); }
-        void operator()(double d) const { json.value(d); }
-        void operator()(const Vec3d& v) const {
-            json.beginArray();
-            for (int c = 0; c < 3; ++c) json.value(v[c]);
-            json.endArray();
-        }
-        void operator()(const std::string& s) const { json.value(s); }
-        void operator()(const IntList& list) const {
-            json.beginArray();
-            for (std::int64_t i : list) json.value(static_cast<long long>(i));
-            json.endArray();
-        }
-    };
-    std::visit(Visitor{json}, value);
-}
 
 void writeSpecJson(JsonWriter& json, const ParamSpec& spec) {
     json.beginObject();
@@ -42,7 +22,7 @@ void writeSpecJson(JsonWriter& json, const ParamSpec& spec) {
     json.key("type");
     json.value(paramTypeName(spec.type));
     json.key("default");
-    writeValueJson(json, spec.defaultValue);
+    json.value(spec.defaultValue);
     json.key("min");
     spec.min ? json.value(*spec.min) : json.null();
     json.key("max");

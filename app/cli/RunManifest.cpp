@@ -11,31 +11,6 @@
 
 namespace weft::cli {
 
-namespace {
-
-void writeValue(JsonWriter& json, const ParamValue& value) {
-    struct Visitor {
-        JsonWriter& json;
-        void operator()(bool b) const { json.value(b); }
-        void operator()(std::int64_t i) const { json.value(static_cast<long long>(i)); }
-        void operator()(double d) const { json.value(d); }
-        void operator()(const Vec3d& v) const {
-            json.beginArray();
-            for (int k = 0; k < 3; ++k) json.value(v[k]);
-            json.endArray();
-        }
-        void operator()(const std::string& s) const { json.value(s); }
-        void operator()(const IntList& list) const {
-            json.beginArray();
-            for (std::int64_t i : list) json.value(static_cast<long long>(i));
-            json.endArray();
-        }
-    };
-    std::visit(Visitor{json}, value);
-}
-
-}  // namespace
-
 std::string utcNow() {
     const auto now = std::chrono::system_clock::now();
     const std::time_t seconds = std::chrono::system_clock::to_time_t(now);
@@ -72,7 +47,7 @@ std::string manifestJson(const RunManifest& m) {
     json.beginObject();
     for (const SweepAssignment& a : m.run.assignments) {
         json.key(a.parameter);
-        writeValue(json, a.value);
+        json.value(a.value);
     }
     json.endObject();
     // The types, so that a reader tells a vec3 (a summary's three columns) from an int list.

@@ -201,6 +201,20 @@ ClothSpec EditorDocument::cloth() const {
 
 namespace {
 
+// Runs something that builds a cloth; false with *error saying why when it throws.
+template <class Build>
+bool clothBuilds(Build&& build, QString* error) {
+    try {
+        build();
+        return true;
+    } catch (const std::bad_alloc&) {
+        if (error) *error = "cloth: not enough memory to build the cloth";
+    } catch (const std::exception& e) {
+        if (error) *error = QString::fromStdString(e.what());
+    }
+    return false;
+}
+
 QString vertexList(const std::vector<Index>& vertices) {
     QStringList words;
     for (Index v : vertices) words << QString::number(v);
@@ -214,16 +228,9 @@ bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringLis
     // Built once beforehand, outside the lock, for its vertex count: the pins to drop are
     // known before the scene changes. A description that does not build stops here.
     std::size_t particles = 0;
-    try {
-        const auto directory = controller_.locked([&] { return scene_->baseDirectory(); });
-        particles = buildCloth(cloth, directory).particleCount();
-    } catch (const std::bad_alloc&) {
-        if (error) *error = "cloth: not enough memory to build the cloth";
+    const auto directory = controller_.locked([&] { return scene_->baseDirectory(); });
+    if (!clothBuilds([&] { particles = buildCloth(cloth, directory).particleCount(); }, error))
         return false;
-    } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
-        return false;
-    }
 
     ClothState before, after;
     QStringList dropped;
@@ -250,16 +257,11 @@ bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringLis
                            what.arg(vertexList(gone)).arg(particles);
         }
     });
-    try {
+    const auto rebuild = [&] {
         controller_.rebuildCloth([&](Scene& scene) { after.applyTo(scene); },
                                  [&](Scene& scene) { before.applyTo(scene); });
-    } catch (const std::bad_alloc&) {
-        if (error) *error = "cloth: not enough memory to build the cloth";
-        return false;
-    } catch (const std::exception& e) {
-        if (error) *error = QString::fromStdString(e.what());
-        return false;
-    }
+    };
+    if (!clothBuilds(rebuild, error)) return false;
     if (notes) *notes = dropped;
     undoStack_.push(new SetClothCommand(*this, std::move(before), std::move(after),
                                         QStringLiteral("Change the cloth")));
