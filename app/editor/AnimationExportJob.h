@@ -3,17 +3,25 @@
 // written through the framework's exporters (AnimationRecording.h), the same code as
 // `weft run --export`, while the editor's own simulation and window go on. The copy is made
 // from the scene's YAML text, so that nothing the job does touches the open scene.
+//
+// Export Cache… is the same job given the timeline's frames: they are written
+// (writeSnapshots) without simulating them again, each restored into the copy so that the
+// colliders' surfaces are those of that frame. A cache kept from time 0 gives the file
+// `weft run --export` writes for the scene at the same frame rate.
 
 #include <weft/AnimationExport.h>
 #include <weft/Registry.h>
+#include <weft/SimulationSnapshot.h>
 
 #include <QObject>
 #include <QString>
 
 #include <atomic>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace weft::editor {
 
@@ -31,6 +39,11 @@ public:
     // the scene's relative paths: its mesh, its texture).
     AnimationExportJob(const Registry& registry, std::string sceneYaml, std::string sceneFile,
                        AnimationExportSettings settings, QObject* parent = nullptr);
+    // Export Cache…: `frames` are consecutive steps of the scene's simulation; the settings'
+    // range picks those between startTime and endTime, one every 1 / (frame rate · dt) steps.
+    AnimationExportJob(const Registry& registry, std::string sceneYaml, std::string sceneFile,
+                       std::vector<std::shared_ptr<const SimulationSnapshot>> frames,
+                       AnimationExportSettings settings, QObject* parent = nullptr);
     ~AnimationExportJob() override;  // cancels and waits for the thread
 
     // Checks the path (throws ExportError, nothing started) and starts the thread.
@@ -46,11 +59,15 @@ Q_SIGNALS:
 
 private:
     void run();
+    void simulateAndWrite();
+    void writeCachedFrames();
 
     const Registry& registry_;
     std::string sceneYaml_;
     std::string sceneFile_;
     AnimationExportSettings settings_;
+    std::vector<std::shared_ptr<const SimulationSnapshot>> frames_;
+    bool fromCache_ = false;
     std::unique_ptr<AnimationWriter> writer_;
     std::atomic<bool> cancelled_{false};
     std::thread thread_;

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "AnimationExportJob.h"
+#include "ExportProgress.h"
 #include "DragSpringDialog.h"
 #include "EditorDocument.h"
 #include "ExportAnimationDialog.h"
@@ -36,7 +37,6 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressDialog>
 #include <QSettings>
 #include <QSignalBlocker>
 #include <QStatusBar>
@@ -146,7 +146,7 @@ void MainWindow::createDocks() {
 
     connect(sceneTree_, &SceneTreePanel::componentSelected, parameterPanel_,
             &ParameterPanel::setComponent);
-    connect(sceneTree_, &SceneTreePanel::clothSelected, panels, [=](bool cloth) {
+    connect(sceneTree_, &SceneTreePanel::clothSelected, panels, [this, panels](bool cloth) {
         panels->setCurrentWidget(cloth ? static_cast<QWidget*>(clothPanel_) : parameterPanel_);
     });
 
@@ -496,25 +496,13 @@ AnimationExportJob* MainWindow::startAnimationExport(const AnimationExportSettin
         if (!quiet) showError(tr("Export Animation"), QString::fromUtf8(e.what()));
         return nullptr;
     }
-    auto* progress = new QProgressDialog(
-        tr("Exporting %1…").arg(QString::fromStdString(settings.path.filename().string())),
-        tr("Cancel"), 0, 1000, this);
-    progress->setWindowTitle(tr("Export Animation"));
-    progress->setWindowModality(Qt::WindowModal);
-    progress->setMinimumDuration(quiet ? 1000000 : 300);
-    progress->setAutoClose(false);
-    progress->setAutoReset(false);
-    connect(job, &AnimationExportJob::progressed, progress,
-            [progress](double fraction) { progress->setValue(int(fraction * 1000)); });
-    connect(progress, &QProgressDialog::canceled, job, &AnimationExportJob::cancel);
-    connect(job, &AnimationExportJob::finished, this,
-            [this, job, progress, quiet](bool written, const QString& message) {
-                const bool cancelled = progress->wasCanceled();
-                progress->deleteLater();
-                job->deleteLater();
-                statusBar()->showMessage(message, 10000);
-                if (!written && !cancelled && !quiet) showError(tr("Export Animation"), message);
-            });
+    followExport(job, this, tr("Export Animation"),
+                 tr("Exporting %1…").arg(QString::fromStdString(settings.path.filename().string())),
+                 quiet, [this, quiet](bool written, bool cancelled, const QString& message) {
+                     statusBar()->showMessage(message, 10000);
+                     if (!written && !cancelled && !quiet)
+                         showError(tr("Export Animation"), message);
+                 });
     return job;
 }
 

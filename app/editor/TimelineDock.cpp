@@ -1,7 +1,8 @@
 #include "TimelineDock.h"
 
 #include "BakeJob.h"
-#include "CacheExportJob.h"
+#include "AnimationExportJob.h"
+#include "ExportProgress.h"
 #include "EditorDocument.h"
 #include "ExportAnimationDialog.h"
 
@@ -213,7 +214,7 @@ void TimelineDock::bakeDialog() {
     if (ok) startBake(end);
 }
 
-CacheExportJob* TimelineDock::startCacheExport(const AnimationExportSettings& settings,
+AnimationExportJob* TimelineDock::startCacheExport(const AnimationExportSettings& settings,
                                                bool quiet) {
     std::vector<std::shared_ptr<const SimulationSnapshot>> frames;
     for (const CachedFrame& frame : document_.controller().cache().frames())
@@ -232,7 +233,7 @@ CacheExportJob* TimelineDock::startCacheExport(const AnimationExportSettings& se
                         ? (document_.scene().baseDirectory() / "untitled.yaml").string()
                         : document_.filePath().toStdString();
     });
-    auto* job = new CacheExportJob(document_.registry(), std::move(yaml), std::move(sceneFile),
+    auto* job = new AnimationExportJob(document_.registry(), std::move(yaml), std::move(sceneFile),
                                    std::move(frames), withTexture, this);
     try {
         job->start();
@@ -240,27 +241,14 @@ CacheExportJob* TimelineDock::startCacheExport(const AnimationExportSettings& se
         delete job;
         return fail(QString::fromUtf8(e.what()));
     }
-    auto* progress =
-        new QProgressDialog(tr("Exporting the cache to %1…")
-                                .arg(QString::fromStdString(settings.path.filename().string())),
-                            tr("Cancel"), 0, 1000, this);
-    progress->setWindowTitle(tr("Export Cache"));
-    progress->setWindowModality(Qt::WindowModal);
-    progress->setMinimumDuration(quiet ? 1000000 : 300);
-    progress->setAutoClose(false);
-    progress->setAutoReset(false);
-    connect(job, &CacheExportJob::progressed, progress,
-            [progress](double fraction) { progress->setValue(int(fraction * 1000)); });
-    connect(progress, &QProgressDialog::canceled, job, &CacheExportJob::cancel);
-    connect(job, &CacheExportJob::finished, this,
-            [this, job, progress, quiet](bool written, const QString& message) {
-                const bool cancelled = progress->wasCanceled();
-                progress->deleteLater();
-                job->deleteLater();
-                Q_EMIT statusMessage(message);
-                if (!written && !cancelled && !quiet)
-                    QMessageBox::warning(this, tr("Export Cache"), message);
-            });
+    followExport(job, this, tr("Export Cache"),
+                 tr("Exporting the cache to %1…")
+                     .arg(QString::fromStdString(settings.path.filename().string())),
+                 quiet, [this, quiet](bool written, bool cancelled, const QString& message) {
+                     Q_EMIT statusMessage(message);
+                     if (!written && !cancelled && !quiet)
+                         QMessageBox::warning(this, tr("Export Cache"), message);
+                 });
     return job;
 }
 

@@ -3,7 +3,7 @@
 // back, play/pause, step forward and jump to the last frame; dragging the bar shows the
 // cached frame there (the simulation is taken to it: an edit made there goes on from it).
 // Bake… simulates up to an end time as fast as possible into the cache (BakeJob.h), Export
-// Cache… writes the cached frames through the exporters (CacheExportJob.h), and the Cache
+// Cache… writes the cached frames through the exporters (AnimationExportJob.h), and the Cache
 // menu sets the memory bound and what happens when it is reached (kept in the settings).
 
 #include "AnimationExportJob.h"
@@ -18,7 +18,7 @@ class QToolButton;
 
 namespace weft::editor {
 
-class CacheExportJob;
+class AnimationExportJob;
 class EditorDocument;
 
 class TimelineDock : public QWidget {
@@ -31,7 +31,7 @@ public:
     BakeJob* startBake(double endTime, bool quiet = false);
     // Export Cache without the dialog; null (and a message unless quiet) when the path
     // cannot take the export or the cache is empty.
-    CacheExportJob* startCacheExport(const AnimationExportSettings& settings, bool quiet = false);
+    AnimationExportJob* startCacheExport(const AnimationExportSettings& settings, bool quiet = false);
 
     // Cancels a bake under way and waits for it: before the document goes.
     void stopBake();

@@ -6,7 +6,7 @@
 // the cache's export against `weft run --export`.
 
 #include "BakeJob.h"
-#include "CacheExportJob.h"
+#include "AnimationExportJob.h"
 #include "EditorDocument.h"
 #include "MainWindow.h"
 #include "PlotData.h"
@@ -329,9 +329,9 @@ private Q_SLOTS:
         settings.startTime = 0;
         settings.endTime = 40 / 60.0;
         settings.options.frameRate = 30;  // every 2 steps at 60 Hz
-        CacheExportJob* job = window.timeline().startCacheExport(settings, true);
+        AnimationExportJob* job = window.timeline().startCacheExport(settings, true);
         QVERIFY(job);
-        test::ReceivedSignals<bool, QString> finished(job, &CacheExportJob::finished);
+        test::ReceivedSignals<bool, QString> finished(job, &AnimationExportJob::finished);
         QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 30000);
         QVERIFY2(std::get<0>(finished.emissions[0]),
                  qPrintable(std::get<1>(finished.emissions[0])));
