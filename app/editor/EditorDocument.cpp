@@ -27,7 +27,11 @@ EditorDocument::EditorDocument(Registry& registry, QObject* parent)
     connect(&undoStack_, &QUndoStack::indexChanged, this, [this] { controller_.discardFuture(); });
 }
 
-EditorDocument::~EditorDocument() = default;
+EditorDocument::~EditorDocument() {
+    // The undo stack, destroyed after this body, says it is clean again as it goes; the views
+    // listening to this document may be half destroyed by then (a window closing).
+    undoStack_.disconnect(this);
+}
 
 QString EditorDocument::displayName() const {
     return filePath_.isEmpty() ? QStringLiteral("Untitled") : QFileInfo(filePath_).fileName();
