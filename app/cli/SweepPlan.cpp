@@ -1,8 +1,8 @@
 #include "SweepPlan.h"
 
 #include <weft/ClothParameters.h>
+#include <weft/NumberText.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -29,18 +29,6 @@ public:
 private:
     std::uint64_t state_;
 };
-
-// The shortest text that reads back as the same double; plain decimals for ordinary
-// magnitudes (0.0001 rather than 1e-04), as scenes are written.
-std::string shortest(double value) {
-    char buffer[512];
-    const double magnitude = std::abs(value);
-    const bool plain = magnitude == 0 || (magnitude >= 1e-4 && magnitude < 1e15);
-    const auto result =
-        plain ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
-              : std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
 
 // A point of a log range, t in [0, 1]. exp and log come from the C library, whose last bit
 // may differ between machines; rounded to 12 significant digits the value does not (and
@@ -69,9 +57,9 @@ std::string valueText(const ParamValue& value) {
     struct Visitor {
         std::string operator()(bool b) const { return b ? "true" : "false"; }
         std::string operator()(std::int64_t i) const { return std::to_string(i); }
-        std::string operator()(double d) const { return shortest(d); }
+        std::string operator()(double d) const { return shortestNumberText(d); }
         std::string operator()(const Vec3d& v) const {
-            return shortest(v.x()) + "," + shortest(v.y()) + "," + shortest(v.z());
+            return shortestNumberText(v.x()) + "," + shortestNumberText(v.y()) + "," + shortestNumberText(v.z());
         }
         std::string operator()(const std::string& s) const { return s; }
         std::string operator()(const IntList& list) const {

@@ -4,9 +4,9 @@
 // scene always gives the same text.
 
 #include <weft/AtomicFile.h>
+#include <weft/NumberText.h>
 #include <weft/SceneIO.h>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -19,24 +19,9 @@ namespace {
 
 constexpr std::size_t kLineLimit = 100;
 
-// The shortest text that reads back as the same double (std::to_chars guarantees it for
-// either notation). Like printf's %g, plain decimals for ordinary magnitudes (0.0008 rather
-// than 8e-04), exponents for the very small and the very large.
-std::string shortest(double value) {
-    if (std::isnan(value)) return ".nan";
-    if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
-    char buffer[512];
-    const double magnitude = std::abs(value);
-    const bool plain = magnitude == 0 || (magnitude >= 1e-4 && magnitude < 1e15);
-    const auto result =
-        plain ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
-              : std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
-
 // A real on its own keeps a decimal point (`mass: 1.0`), so a reader sees it is not a count.
 std::string realText(double value) {
-    std::string text = shortest(value);
+    std::string text = shortestNumberText(value);
     if (text.find_first_not_of("-0123456789") == std::string::npos) text += ".0";
     return text;
 }
@@ -141,7 +126,7 @@ Out::Out() = default;
 
 Out vectorOut(const Vec3d& v) {
     Out o = Out::newSequence();
-    for (int c = 0; c < 3; ++c) o.push(Out::text(shortest(v[c])));
+    for (int c = 0; c < 3; ++c) o.push(Out::text(shortestNumberText(v[c])));
     return o;
 }
 
@@ -284,7 +269,7 @@ Out clothOut(const ClothSpec& cloth) {
             o.add("vertex_mass", realText(cloth.mass.value));
         } else {
             Out list = Out::newSequence();
-            for (double m : cloth.mass.perVertex) list.push(Out::text(shortest(m)));
+            for (double m : cloth.mass.perVertex) list.push(Out::text(shortestNumberText(m)));
             o.add("vertex_mass", std::move(list));
         }
         break;
@@ -302,9 +287,9 @@ Out clothOut(const ClothSpec& cloth) {
             Out spring = Out::newSequence();
             spring.push(Out::text(std::to_string(s.i)))
                 .push(Out::text(std::to_string(s.j)))
-                .push(Out::text(shortest(s.stiffness)))
-                .push(Out::text(shortest(s.restLength)));
-            if (s.damping != 0) spring.push(Out::text(shortest(s.damping)));
+                .push(Out::text(shortestNumberText(s.stiffness)))
+                .push(Out::text(shortestNumberText(s.restLength)));
+            if (s.damping != 0) spring.push(Out::text(shortestNumberText(s.damping)));
             list.push(std::move(spring));
         }
         springs.add("list", std::move(list));
