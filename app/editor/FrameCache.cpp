@@ -1,5 +1,10 @@
 #include "FrameCache.h"
 
+#include <weft/MemoryBudget.h>
+
+#include <algorithm>
+#include <limits>
+
 namespace weft::editor {
 
 QString formatBytes(std::size_t bytes) {
@@ -8,6 +13,13 @@ QString formatBytes(std::size_t bytes) {
     if (b >= double(1ull << 20)) return QString("%1 MiB").arg(b / double(1ull << 20), 0, 'f', 0);
     if (b >= 1024) return QString("%1 KiB").arg(b / 1024, 0, 'f', 1);
     return QString("%1 B").arg(bytes);
+}
+
+std::size_t largestCacheLimit() {
+    const double half = availableMemoryBytes() / 2;
+    return half >= double(std::numeric_limits<std::size_t>::max())
+               ? std::numeric_limits<std::size_t>::max()
+               : std::size_t(half);
 }
 
 void FrameCache::setLimit(std::size_t bytes) {

@@ -90,4 +90,9 @@ private:
 // "1.0 GiB", "256 MiB", "12.3 KiB".
 QString formatBytes(std::size_t bytes);
 
+// The largest bound the cache may take: half of what this process may use
+// (weft::availableMemoryBytes), the other half left to the simulation, the views and Qt. A
+// bound above it is refused up front: a cache that fills it would take the machine down.
+std::size_t largestCacheLimit();
+
 }  // namespace weft::editor

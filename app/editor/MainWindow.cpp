@@ -164,6 +164,10 @@ void MainWindow::createDocks() {
     resizeDocks({plotsDock}, {200}, Qt::Vertical);
     connect(timeline_, &TimelineDock::statusMessage, this,
             [this](const QString& message) { statusBar()->showMessage(message, 10000); });
+    if (!timeline_->limitNote().isEmpty()) {
+        std::fprintf(stderr, "weft-editor: %s\n", qPrintable(timeline_->limitNote()));
+        statusBar()->showMessage(timeline_->limitNote(), 10000);
+    }
 }
 
 void MainWindow::createMenus() {

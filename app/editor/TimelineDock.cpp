@@ -7,7 +7,10 @@
 #include "ExportAnimationDialog.h"
 
 #include <weft/AnimationRecording.h>
+#include <weft/MemoryBudget.h>
 #include <weft/SceneIO.h>
+
+#include <algorithm>
 
 #include <QAction>
 #include <QActionGroup>
@@ -55,7 +58,15 @@ QToolButton* TimelineDock::button(const QString& text, const QString& tip, const
 TimelineDock::TimelineDock(EditorDocument& document, QWidget* parent)
     : QWidget(parent), document_(document) {
     SimulationController& controller = document_.controller();
-    controller.cache().setLimit(savedLimit());
+    // A saved bound the machine cannot give (a smaller machine than the one that saved it,
+    // or a WEFT_MEMORY_LIMIT) is lowered, and limitNote() says so.
+    const std::size_t saved = savedLimit(), largest = largestCacheLimit();
+    controller.cache().setLimit(std::min(saved, largest));
+    if (saved > largest)
+        limitNote_ = tr("Frame cache: the saved bound of %1 is more than half of the memory "
+                        "this machine gives (%2); the bound is %3 instead")
+                         .arg(formatBytes(saved), formatBytes(std::size_t(availableMemoryBytes())),
+                              formatBytes(largest));
     controller.cache().setWhenFull(savedStopWhenFull() ? FrameCache::WhenFull::Stop
                                                        : FrameCache::WhenFull::DropOldest);
 
@@ -101,7 +112,11 @@ TimelineDock::TimelineDock(EditorDocument& document, QWidget* parent)
     auto* menu = new QMenu(cacheButton);
     auto* limits = new QActionGroup(menu);
     for (std::size_t mib : {64, 256, 512, 1024, 2048, 4096, 8192}) {
-        QAction* a = menu->addAction(formatBytes(mib * kMiB));
+        const bool fits = mib * kMiB <= largest;
+        QAction* a = menu->addAction(
+            fits ? formatBytes(mib * kMiB)
+                 : tr("%1 (more than half of this machine's memory)").arg(formatBytes(mib * kMiB)));
+        a->setEnabled(fits);
         a->setCheckable(true);
         a->setChecked(controller.cache().limit() == mib * kMiB);
         limits->addAction(a);

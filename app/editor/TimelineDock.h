@@ -43,6 +43,8 @@ public:
     // The frame cache's settings, read at start and written when changed.
     static std::size_t savedLimit();
     static bool savedStopWhenFull();
+    // Why the cache's bound is not the saved one (empty when it is): for the status bar.
+    const QString& limitNote() const { return limitNote_; }
 
 Q_SIGNALS:
     void statusMessage(const QString& message);
@@ -54,6 +56,7 @@ private:
     QToolButton* button(const QString& text, const QString& tip, const char* name);
 
     EditorDocument& document_;
+    QString limitNote_;
     QSlider* slider_ = nullptr;
     QLabel* label_ = nullptr;
     QToolButton* play_ = nullptr;

@@ -55,15 +55,22 @@ void addAuthoredSprings(Cloth& cloth, const std::vector<AuthoredSpring>& list) {
 // Refused before anything is allocated, with what it would take: a grid of a few billion
 // vertices passes every other check, then takes the machine down while it is filled in.
 void checkGridFits(const GridSpec& grid, const ClothSpec& spec) {
-    const double needed = gridClothBytes(grid, spec);
-    const double available = availableMemoryBytes();
-    if (needed <= available) return;
-    std::ostringstream text;
-    text << "cloth.grid: " << grid.rows << " x " << grid.cols << " = "
-         << std::int64_t(grid.rows) * std::int64_t(grid.cols) << " vertices would need about "
-         << formatBytes(needed) << " of memory (" << std::fixed << std::setprecision(0) << needed
-         << " bytes); this machine has " << formatBytes(available);
-    throw BuildError("cloth.grid", text.str());
+    requireMemory("cloth.grid",
+                  "cloth.grid: " + std::to_string(grid.rows) + " x " + std::to_string(grid.cols) +
+                      " = " + std::to_string(std::int64_t(grid.rows) * std::int64_t(grid.cols)) +
+                      " vertices",
+                  gridClothBytes(grid, spec));
+}
+
+// The mesh is read by then (its size bounded by the file's), but its springs, masses and the
+// simulation's copy are still to come, and they are most of it.
+void checkMeshClothFits(const Cloth& geometry, const std::filesystem::path& file,
+                        const ClothSpec& spec) {
+    requireMemory("cloth.mesh",
+                  "cloth.mesh: the cloth from '" + file.string() + "' (" +
+                      std::to_string(geometry.particleCount()) + " vertices, " +
+                      std::to_string(geometry.triangles.size()) + " triangles)",
+                  meshClothBytes(geometry.particleCount(), geometry.triangles.size(), spec));
 }
 
 std::string pointText(const Vec3& p) {
@@ -133,6 +140,7 @@ Cloth buildCloth(const ClothSpec& spec, const std::filesystem::path& baseDirecto
         std::filesystem::path file(spec.mesh);
         if (file.is_relative()) file = baseDirectory / file;
         cloth = loadMeshGeometry(file, notes);
+        checkMeshClothFits(cloth, file, spec);
         addMeshSprings(cloth, spec);
     }
     addAuthoredSprings(cloth, spec.springList);

@@ -1,18 +1,9 @@
-// How much memory a cloth takes, so that a grid too large for the machine is refused with its
-// size before anything is allocated, rather than ending in std::bad_alloc or the OOM killer
-// halfway through the build.
+// How much memory a cloth takes, so that a grid or a mesh cloth too large for the machine is
+// refused with its size before its springs are allocated (MemoryBudget.h).
 
 #include <weft/ClothBuilder.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <fstream>
-#include <iterator>
-#include <string>
-#include <sys/resource.h>
-#include <unistd.h>
 
 namespace weft {
 
@@ -45,37 +36,26 @@ double gridClothBytes(const GridSpec& grid, const ClothSpec& spec) {
     return 2 * cloth + particles * 2 * sizeof(double);
 }
 
-double availableMemoryBytes() {
-    const long pages = ::sysconf(_SC_PHYS_PAGES);
-    const long pageSize = ::sysconf(_SC_PAGESIZE);
-    double available = pages > 0 && pageSize > 0 ? double(pages) * double(pageSize) : HUGE_VAL;
-    rlimit limit{};
-    if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY)
-        available = std::min(available, double(limit.rlim_cur));
-    // A container's memory limit (cgroup v2): "max" or a number of bytes.
-    std::ifstream cgroup("/sys/fs/cgroup/memory.max");
-    std::string text;
-    if (cgroup >> text && text != "max") {
-        char* end = nullptr;
-        const double bytes = std::strtod(text.c_str(), &end);
-        if (end && *end == '\0' && bytes > 0) available = std::min(available, bytes);
-    }
-    return available;
-}
+double meshClothBytes(std::size_t vertices, std::size_t triangles, const ClothSpec& spec) {
+    const double v = double(vertices), t = double(triangles);
+    // At most three edges per triangle (each a structural spring), and at most one pair of
+    // triangles, so one shear or bend spring, per edge shared by two.
+    const double edges = 3 * t;
+    double springs = double(spec.springList.size());
+    if (generates(spec.structural)) springs += edges;
+    if (generates(spec.shear) || generates(spec.bend)) springs += edges / 2;
 
-std::string formatBytes(double bytes) {
-    static const char* const kUnits[] = {"B", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB", "ZiB"};
-    std::size_t unit = 0;
-    while (bytes >= 1024 && unit + 1 < std::size(kUnits)) {
-        bytes /= 1024;
-        ++unit;
-    }
-    char text[48];
-    if (unit == 0)
-        std::snprintf(text, sizeof text, "%.0f B", bytes);
-    else
-        std::snprintf(text, sizeof text, "%.3g %s", bytes, kUnits[unit]);
-    return text;
+    // The running cloth and its initial copy, as for a grid (Cloth.h), with a mesh's vertex
+    // colours and its corners' own uvs (a texture seam).
+    const double perParticle = 5 * sizeof(Vec3) + sizeof(Vec2) + 2 * sizeof(Real);
+    const double perSpring = 2 * sizeof(Index) + 3 * sizeof(Real) + sizeof(SpringKind);
+    const double perTriangle = 3 * sizeof(Index) + 3 * sizeof(Vec2);
+    const double cloth = v * perParticle + springs * perSpring + t * perTriangle;
+    // MeshSprings.cpp's temporaries: an edge record (two ends, a count, two opposite
+    // vertices and their triangles) and a hash-map entry of about 48 bytes for each edge.
+    const double perEdge = 2 * sizeof(Index) + sizeof(int) + 2 * sizeof(Index) +
+                           2 * sizeof(std::size_t) + 48;
+    return 2 * cloth + v * 2 * sizeof(double) + edges * perEdge;
 }
 
 }  // namespace weft

@@ -4,6 +4,7 @@
 #include "OverlappingParts.h"
 
 #include <weft/ClothBuilder.h>
+#include <weft/MemoryBudget.h>
 
 #include <cmath>
 #include <functional>
@@ -25,6 +26,25 @@ constexpr Real kOnSurface = 1e-7f;
 constexpr Real kOffSurface = 1e-5f;
 // Buried triangles passed over before the nearest surface point is taken as the way out.
 constexpr int kWaysOut = 16;
+
+// What load() builds from a mesh of `vertices` and `triangles`, from above, so that a mesh
+// too large for the machine is refused before it is: the placed copy of the vertices and
+// triangles and the edge map that finds whether it is closed (a tree node of about 64 bytes
+// per directed edge), the hierarchy (its own copies, the order, at most two nodes per
+// triangle with their winding summaries of 56 bytes), the pseudo-normals (a face normal and
+// three edge normals per triangle, one per corner) and the drawn mesh (three corners with a
+// normal each per triangle).
+double meshColliderBytes(std::size_t vertices, std::size_t triangles) {
+    const double v = double(vertices), t = double(triangles);
+    const double vertex = sizeof(Vec3), triangle = sizeof(TriangleBvh::Triangle);
+    const double placed = v * vertex + t * triangle + 3 * t * 64;
+    const double hierarchy =
+        v * vertex + t * (triangle + sizeof(std::uint32_t) + sizeof(Vec3)) +
+        2 * t * (sizeof(TriangleBvh::Node) + 56);
+    const double normals = t * 4 * vertex + v * vertex;
+    const double drawn = t * (3 * 2 * vertex + 3 * sizeof(std::uint32_t));
+    return placed + hierarchy + normals + drawn;
+}
 
 }  // namespace
 
@@ -76,6 +96,11 @@ void MeshCollider::load() const {
     Cloth geometry;
     try {
         geometry = loadMeshGeometry(path, nullptr, RepeatedTriangles::KeepReversed);
+        requireMemory("file",
+                      "the mesh '" + path.string() + "' (" +
+                          std::to_string(geometry.particleCount()) + " vertices, " +
+                          std::to_string(geometry.triangles.size()) + " triangles)",
+                      meshColliderBytes(geometry.particleCount(), geometry.triangles.size()));
     } catch (const BuildError& error) {
         throw ParameterError(name(), "file", error.what());
     }

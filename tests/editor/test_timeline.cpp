@@ -135,6 +135,37 @@ private Q_SLOTS:
         QCOMPARE(doc.controller().cursor(), 3);
     }
 
+    // A bound the machine cannot give is refused up front: the menu does not offer it, and a
+    // saved one (from a larger machine) is lowered to half of what this one gives, said.
+    void aBoundBeyondTheMachineIsRefused() {
+        qputenv("WEFT_MEMORY_LIMIT", "1G");
+        QCOMPARE(largestCacheLimit(), std::size_t(512) << 20);
+        QSettings().setValue("frameCache/limitMiB", 4096);
+        {
+            EditorDocument doc(test::plugins());
+            TimelineDock timeline(doc);
+            QCOMPARE(doc.controller().cache().limit(), std::size_t(512) << 20);
+            QVERIFY2(timeline.limitNote().contains("4.0 GiB") &&
+                         timeline.limitNote().contains("the bound is 512 MiB"),
+                     qPrintable(timeline.limitNote()));
+            int offered = 0, refused = 0;
+            for (QAction* action : timeline.findChildren<QAction*>()) {
+                if (!action->text().contains("iB")) continue;
+                const bool tooLarge = action->text().contains("more than half");
+                QCOMPARE(action->isEnabled(), !tooLarge);
+                (tooLarge ? refused : offered)++;
+            }
+            QCOMPARE(offered, 3);  // 64, 256 and 512 MiB
+            QCOMPARE(refused, 4);  // 1 to 8 GiB
+        }
+        qunsetenv("WEFT_MEMORY_LIMIT");
+        QSettings().clear();
+        EditorDocument doc(test::plugins());
+        TimelineDock timeline(doc);
+        QVERIFY(timeline.limitNote().isEmpty());
+        QCOMPARE(doc.controller().cache().limit(), FrameCache::kDefaultLimit);
+    }
+
     void scrubbingShowsTheStateSimulatedThere() {
         EditorDocument doc(test::plugins());
         open(doc, tearingScene());

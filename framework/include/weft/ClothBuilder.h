@@ -5,6 +5,7 @@
 
 #include <weft/Cloth.h>
 #include <weft/ClothSpec.h>
+#include <weft/MemoryBudget.h>
 
 #include <cstdint>
 #include <filesystem>
@@ -73,9 +74,8 @@ void assignMasses(Cloth& cloth, const MassSpec& mass);
 // arrays, springs and triangles, twice (the running cloth and the one kept for reset), plus
 // the builder's temporaries. Exact arithmetic for any rows and cols (no overflow).
 double gridClothBytes(const GridSpec& grid, const ClothSpec& spec);
-// The memory this process may use: physical memory, or less under an address-space limit.
-double availableMemoryBytes();
-// "512 B", "1.5 KiB", "1.56 PiB".
-std::string formatBytes(double bytes);
+// The same for a cloth from a mesh of `vertices` and `triangles`, from above (every edge
+// counted as if no triangle shared it), with the temporaries of its springs' build.
+double meshClothBytes(std::size_t vertices, std::size_t triangles, const ClothSpec& spec);
 
 }  // namespace weft
