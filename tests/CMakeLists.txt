@@ -81,3 +81,7 @@ target_sources(weft_test_cli_sha256 PRIVATE ${CMAKE_SOURCE_DIR}/app/cli/Sha256.c
 target_include_directories(weft_test_cli_sha256 PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
 # The Slurm test starts a cluster of its own: bounded well under its timeout.
 set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 180)
+# The recovery test runs the real editor as a child, which it kills as a crash would.
+add_dependencies(weft_test_editor_recovery weft_editor)
+target_compile_definitions(weft_test_editor_recovery PRIVATE
+  WEFT_EDITOR_PATH="$<TARGET_FILE:weft_editor>")

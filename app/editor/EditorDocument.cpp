@@ -91,6 +91,7 @@ bool EditorDocument::replaceScene(std::shared_ptr<Scene> scene, const QString& p
     }
     scene_ = std::move(scene);
     filePath_ = path;
+    recovered_ = false;
     undoStack_.clear();
     undoStack_.setClean();
     Q_EMIT sceneReplaced();
@@ -135,6 +136,24 @@ bool EditorDocument::newScene(QString* error) {
     return replaceScene(std::move(scene), QString(), error);
 }
 
+bool EditorDocument::openRecovered(const std::string& sceneYaml, const QString& baseFile,
+                                   const QString& filePath, QString* error) {
+    std::shared_ptr<Scene> scene;
+    try {
+        scene = std::make_shared<Scene>(parseScene(sceneYaml, baseFile.toStdString(), registry_));
+    } catch (const SceneError& e) {
+        if (error) *error = diagnosticsText(e);
+        return false;
+    } catch (const std::exception& e) {  // a plugin's code threw while the scene was read
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    if (!replaceScene(std::move(scene), filePath, error)) return false;
+    recovered_ = true;
+    Q_EMIT fileStateChanged();
+    return true;
+}
+
 bool EditorDocument::save(QString* error) {
     if (filePath_.isEmpty()) {
         if (error) *error = "The scene has no file yet: use Save As.";
@@ -167,6 +186,7 @@ bool EditorDocument::saveAs(const QString& path, QString* error) {
         return false;
     }
     filePath_ = QString::fromStdString(target.string());
+    recovered_ = false;
     undoStack_.setClean();
     Q_EMIT fileStateChanged();
     return true;

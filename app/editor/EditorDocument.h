@@ -50,11 +50,17 @@ public:
     bool newFromPreset(const QString& path, QString* error);
     // File > New: the default scene (DefaultScene.h), untitled.
     bool newScene(QString* error);
+    // A scene recovered from the editor's recovery file (MainWindow::offerRecovery): the
+    // scene's text as Save writes it, the file its relative paths resolve against, and the
+    // scene's own file (empty for an untitled scene), which Save writes to. It opens modified,
+    // since it holds what that file does not.
+    bool openRecovered(const std::string& sceneYaml, const QString& baseFile,
+                       const QString& filePath, QString* error);
     bool save(QString* error);  // to filePath(); false with an error when untitled
     bool saveAs(const QString& path, QString* error);
     QString filePath() const { return filePath_; }  // empty while untitled
     QString displayName() const;                    // file name, or "Untitled"
-    bool isModified() const { return !undoStack_.isClean(); }
+    bool isModified() const { return recovered_ || !undoStack_.isClean(); }
     // Warnings about the current cloth: what the builder worked around (triangles without
     // area dropped, non-manifold edges), each as file:line:column: message. A scene that
     // opens with notes is sound; the window shows them.
@@ -149,6 +155,9 @@ private:
     QUndoStack undoStack_;
     std::shared_ptr<Scene> scene_;
     QString filePath_;
+    // A recovered scene differs from its file (if it has one) until it is saved, whatever
+    // the undo stack says.
+    bool recovered_ = false;
 };
 
 }  // namespace weft::editor

@@ -1,22 +1,25 @@
 #include "MainWindow.h"
 
 #include "AnimationExportJob.h"
-#include "ExportProgress.h"
+#include "ClothPanel.h"
 #include "DragSpringDialog.h"
 #include "EditorDocument.h"
 #include "ExportAnimationDialog.h"
+#include "ExportProgress.h"
 #include "FrameExport.h"
 #include "LoaderNotes.h"
 #include "MeshGroupsDialog.h"
-#include "ClothPanel.h"
 #include "ParameterPanel.h"
 #include "PlotsDock.h"
 #include "PluginWatcher.h"
 #include "PluginsDialog.h"
+#include "RecoveryFile.h"
+#include "RecoverySessions.h"
+#include "SceneAutosave.h"
 #include "SceneTreePanel.h"
-#include "TimelineDock.h"
 #include "ShortcutFilter.h"
 #include "ShortcutsDialog.h"
+#include "TimelineDock.h"
 #include "VideoRecorder.h"
 #include "Viewport.h"
 
@@ -31,17 +34,20 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
-#include <QStackedWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QSignalBlocker>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <cmath>
 #include <cstdio>
 #include <utility>
 
@@ -58,6 +64,12 @@ MainWindow::MainWindow(Registry& registry, QWidget* parent)
     viewport_ = new Viewport(*document_, this);
     setCentralWidget(viewport_);
     recorder_ = new VideoRecorder(*viewport_, document_->controller(), this);
+    autosave_ = new SceneAutosave(*document_, defaultRecoveryFolder(), this);
+    connect(autosave_, &SceneAutosave::failed, this, [this](const QString& message) {
+        // Not a message box: it would come back at every interval.
+        std::fprintf(stderr, "weft-editor: %s\n", qPrintable(message));
+        statusBar()->showMessage(message, 15000);
+    });
     document_->controller().setDragSpring(loadDragSpringSettings());
     createDocks();
     createMenus();
@@ -199,6 +211,8 @@ void MainWindow::createMenus() {
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addAction(tr("&Save"), QKeySequence::Save, this, [this] { saveFile(); });
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] { saveAsDialog(); });
+    file->addAction(tr("Auto&save Interval…"), this, &MainWindow::autosaveIntervalDialog)
+        ->setObjectName("autosaveInterval");
     file->addSeparator();
     file->addAction(tr("Export &Animation…"), this, [this] { exportAnimationDialog(); });
     file->addAction(timeline_->exportCacheAction());
@@ -509,10 +523,84 @@ AnimationExportJob* MainWindow::startAnimationExport(const AnimationExportSettin
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (maybeSave()) {
         document_->controller().setPlaying(false);
+        autosave_->remove();  // a clean exit leaves nothing to recover
         event->accept();
     } else {
         event->ignore();
     }
+}
+
+void MainWindow::autosaveIntervalDialog() {
+    bool ok = false;
+    const int seconds = QInputDialog::getInt(
+        this, tr("Autosave Interval"),
+        tr("Write a recovery copy of the scene every (seconds; also at once after a component, "
+           "cloth or pin edit):"),
+        static_cast<int>(std::lround(autosave_->interval())), 1,
+        static_cast<int>(SceneAutosave::kMaxInterval), 1, &ok);
+    if (!ok) return;
+    autosave_->setInterval(seconds);
+    SceneAutosave::saveInterval(seconds);
+    statusBar()->showMessage(tr("Autosave every %n second(s) to %1", nullptr, seconds)
+                                 .arg(QDir::toNativeSeparators(autosave_->folder())),
+                             6000);
+}
+
+bool MainWindow::offerRecovery(std::optional<RecoveryChoice> answer, bool quiet) {
+    const auto report = [&](const QString& title, const QString& message) {
+        statusBar()->showMessage(title, 15000);
+        if (quiet)
+            std::fprintf(stderr, "weft-editor: %s\n%s\n", qPrintable(title), qPrintable(message));
+        else
+            showError(title, message);
+    };
+    for (OrphanedRecovery& orphan : findOrphanedRecoveries(autosave_->folder())) {
+        QString problem;
+        const std::optional<RecoveryRecord> record = readRecoveryFile(orphan.path(), &problem);
+        RecoveryChoice choice = RecoveryChoice::Later;
+        if (answer) {
+            choice = *answer;
+        } else {
+            RecoveryDialog dialog(orphan.path(), record ? &*record : nullptr, problem, this);
+            dialog.exec();
+            choice = dialog.choice();
+        }
+        if (choice == RecoveryChoice::Later) return false;  // the files stay, unlocked
+        if (choice == RecoveryChoice::Discard) {
+            orphan.discard();
+            statusBar()->showMessage(tr("Discarded the recovery file %1").arg(orphan.path()), 6000);
+            continue;
+        }
+        const QString kept = tr("The recovery file %1 stays; Discard at the next start removes it.")
+                                 .arg(QDir::toNativeSeparators(orphan.path()));
+        if (!record) {
+            report(tr("Cannot recover the scene"), problem + "\n\n" + kept);
+            return false;
+        }
+        const QString name = record->sceneName.isEmpty() ? record->displayName : record->sceneName;
+        QString error;
+        if (!document_->openRecovered(record->sceneYaml, record->baseFile, record->filePath,
+                                      &error)) {
+            report(tr("Cannot recover %1").arg(name),
+                   tr("The recovered scene does not load:\n%1\n\n%2").arg(error, kept));
+            return false;
+        }
+        // This editor's own recovery file holds the scene before the old one goes.
+        autosave_->writeIfChanged();
+        orphan.discard();
+        QString message =
+            tr("Recovered %1 as written at %2")
+                .arg(name, QLocale().toString(record->written.toLocalTime(), QLocale::ShortFormat));
+        if (record->time > 0) {
+            recoveryBake_ = timeline_->startBake(record->time, quiet);
+            message += tr("; simulating it again from 0 s to t = %1 s, where it was")
+                           .arg(record->time, 0, 'f', 3);
+        }
+        std::fprintf(stderr, "weft-editor: %s\n", qPrintable(message));
+        statusBar()->showMessage(message, 15000);
+        return true;
+    }
+    return false;
 }
 
 void MainWindow::addRecentFile(const QString& path) {

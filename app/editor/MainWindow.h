@@ -3,8 +3,13 @@
 // docked beside it, menus for files, editing, the simulation and the view, and a status bar
 // with the simulation's figures.
 
+#include "BakeJob.h"
+#include "RecoveryDialog.h"
+
 #include <QMainWindow>
+#include <QPointer>
 #include <QStringList>
+#include <optional>
 
 class QAction;
 class QLabel;
@@ -29,6 +34,7 @@ class PluginsDialog;
 class PluginWatcher;
 class PlotsDock;
 struct PluginReloadReport;
+class SceneAutosave;
 class SceneTreePanel;
 class TimelineDock;
 class Viewport;
@@ -45,6 +51,7 @@ public:
     ClothPanel& clothPanel() { return *clothPanel_; }
     TimelineDock& timeline() { return *timeline_; }
     PlotsDock& plots() { return *plots_; }
+    SceneAutosave& autosave() { return *autosave_; }
 
     // Opens a scene file; on failure shows the message in a dialog (unless quiet) and keeps
     // the current scene. Returns whether it opened.
@@ -67,6 +74,20 @@ public:
     AnimationExportJob* startAnimationExport(const AnimationExportSettings& settings,
                                              bool quiet = false);
 
+    // At start: offers the recovery files that editors no longer running left behind
+    // (RecoverySessions.h), the most recently written first, in the Recover Scene dialog.
+    // Recover opens the scene, modified, with its own file for Save (EditorDocument::
+    // openRecovered), and simulates it again from 0 s to the time it had (a bake, whose
+    // progress dialog can cancel it); the file goes once this editor's autosave holds the
+    // scene. Discard deletes the file and offers the next; Later keeps it and the others for
+    // the next start. `answer`, when given, stands in for the dialog (--recovery, tests). A
+    // file that cannot be read, or whose scene does not load, is said (in a message box
+    // unless quiet, and on stderr) and stays; nothing else changes. Returns whether a scene
+    // was recovered.
+    bool offerRecovery(std::optional<RecoveryChoice> answer = {}, bool quiet = false);
+    // The bake that takes a recovered scene to its time, while it runs.
+    BakeJob* recoveryBake() const { return recoveryBake_; }
+
     // Says on stderr and in the status bar which plugin files failed to load (the Plugins
     // window has the details).
     void reportPluginProblems();
@@ -85,6 +106,8 @@ private:
     void updateRecentMenu();
     void addRecentFile(const QString& path);
     void showError(const QString& title, const QString& message);
+    // File > Autosave Interval…
+    void autosaveIntervalDialog();
     void onSimulationFailed(const QString& message, const QString& componentType);
     bool maybeSave();  // asks before unsaved changes are lost; false to cancel
     void openDialog();
@@ -115,6 +138,8 @@ private:
     LoaderNotes* notes_ = nullptr;
     VideoRecorder* recorder_ = nullptr;
     QAction* recordAction_ = nullptr;
+    SceneAutosave* autosave_ = nullptr;
+    QPointer<BakeJob> recoveryBake_;
 };
 
 }  // namespace weft::editor
