@@ -7,7 +7,8 @@
 // and is killed with SIGKILL; a window of this process finds its recovery file, shows the
 // Recover Scene dialog, and Recover gives exactly those edits and that time. Discard deletes
 // a file, Later keeps it, a file that does not load changes nothing, the recovery of an
-// editor still running is never offered, and a clean exit leaves no file.
+// editor still running is never offered, a clean exit leaves no file, and --recovery answers
+// for a script.
 
 #include "ChildProcess.h"
 #include "CommandLineEdits.h"
@@ -747,6 +748,49 @@ private Q_SLOTS:
         std::vector<OrphanedRecovery> orphans = findOrphanedRecoveries(folder_);
         QCOMPARE(orphans.size(), std::size_t(1));
         QCOMPARE(QFileInfo(orphans.front().path()).fileName(), othersFiles.front());
+    }
+
+    // weft-editor --recovery answers without the dialog: discard, then recover.
+    void theCommandLineAnswersTheDialog() {
+        const QString discarded = placeOrphan("34-00000004", sampleRecord());
+        {
+            ChildEditor child({scenePath_, "--recovery", "discard", "--autosave-interval", "0.2"});
+            QVERIFY2(child.start() > 0, "the editor did not start (is xvfb-run installed?)");
+            // Discarded, and the editor opened the scene of its command line.
+            const auto own = waitForRecovery(folder_, child.pid(), [&](const RecoveryRecord& r) {
+                return r.filePath == QFileInfo(scenePath_).absoluteFilePath();
+            });
+            QVERIFY(own);
+            QVERIFY(!QFile::exists(discarded));
+            QVERIFY(child.killHard());
+        }
+        clearFolder();
+
+        RecoveryRecord record = sampleRecord();
+        record.filePath = record.baseFile = QFileInfo(scenePath_).absoluteFilePath();
+        Scene scene = parseScene(kScene, scenePath_.toStdString(), test::plugins());
+        scene.find("gravity")->params().set("g", Vec3d(0, -2, 0));
+        record.sceneYaml = sceneToYaml(scene);
+        record.time = 0.1;
+        const QString recovered = placeOrphan("35-00000005", record);
+        ChildEditor child({"--recovery", "recover", "--autosave-interval", "0.2"});
+        QVERIFY2(child.start() > 0, "the editor did not start (is xvfb-run installed?)");
+        // Its own file holds the recovered scene, simulated again to 0.1 s (50 steps).
+        const auto own = waitForRecovery(folder_, child.pid(),
+                                         [](const RecoveryRecord& r) { return r.steps == 50; });
+        QVERIFY2(own, "the editor's own file never reached the recovered time");
+        QVERIFY(!QFile::exists(recovered));
+        QCOMPARE(own->filePath, record.filePath);
+        QVERIFY(std::abs(own->time - 0.1) < 1e-12);
+        const Scene written = parseScene(own->sceneYaml, scenePath_.toStdString(), test::plugins());
+        QCOMPARE(written.find("gravity")->params().getVec3("g"), Vec3d(0, -2, 0));
+        // And it stays there, paused: no step after the bake.
+        QTest::qWait(600);
+        const auto later =
+            readRecoveryFile(QDir(folder_).filePath(recoveryFiles(folder_).front()), nullptr);
+        QVERIFY(later);
+        QCOMPARE(later->steps, std::int64_t(50));
+        QVERIFY(child.killHard());
     }
 
     void aCancelledCloseKeepsTheFile() {
