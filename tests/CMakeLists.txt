@@ -81,3 +81,7 @@ target_sources(weft_test_cli_sha256 PRIVATE ${CMAKE_SOURCE_DIR}/app/cli/Sha256.c
 target_include_directories(weft_test_cli_sha256 PRIVATE ${CMAKE_SOURCE_DIR}/app/cli)
 # The Slurm test starts a cluster of its own: bounded well under its timeout.
 set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 180)
+# The monkey runs for WEFT_MONKEY_SECONDS (the test presets set it: short in the release
+# suite, 2 minutes under the sanitizers), then undoes and redoes its whole last history: a
+# timeout with room for the slowest of them.
+set_tests_properties(editor.render_monkey PROPERTIES TIMEOUT 600)
