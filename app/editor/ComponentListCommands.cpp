@@ -21,6 +21,7 @@ void AddComponentCommand::redo() {
     controller.locked([&] {
         component_->attach(controller.simulation().cloth());
         replaced_ = controller.scene().insert(component_);
+        orphans_ = OrphanedReferences::takeFrom(controller.scene());
     });
     document_.notifyComponentsChanged();
 }
@@ -34,6 +35,7 @@ void AddComponentCommand::undo() {
             controller.scene().insert(replaced_);
             replaced_.reset();
         }
+        orphans_.restoreTo(controller.scene());
     });
     document_.notifyComponentsChanged();
 }
@@ -46,7 +48,9 @@ RemoveComponentCommand::RemoveComponentCommand(EditorDocument& document,
 
 void RemoveComponentCommand::redo() {
     document_.controller().locked([&] {
-        index_ = document_.controller().scene().remove(*component_);
+        Scene& scene = document_.controller().scene();
+        index_ = scene.remove(*component_);
+        orphans_ = OrphanedReferences::takeFrom(scene);
     });
     document_.notifyComponentsChanged();
 }
@@ -57,6 +61,7 @@ void RemoveComponentCommand::undo() {
         // The cloth may have changed since (a reset, a tear): attach to it as it is now.
         component_->attach(controller.simulation().cloth());
         controller.scene().insert(component_, index_);
+        orphans_.restoreTo(controller.scene());
     });
     document_.notifyComponentsChanged();
 }

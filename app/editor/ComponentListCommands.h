@@ -1,6 +1,8 @@
 #pragma once
 // Undo for changes to the scene's component lists: add, remove, move, enable.
 
+#include "OrphanedReferences.h"
+
 #include <weft/Component.h>
 
 #include <QUndoCommand>
@@ -21,6 +23,7 @@ private:
     EditorDocument& document_;
     std::shared_ptr<Component> component_;
     std::shared_ptr<Component> replaced_;  // the integrator it replaced
+    OrphanedReferences orphans_;           // the replaced integrator's events and tracks
 };
 
 class RemoveComponentCommand : public QUndoCommand {
@@ -33,6 +36,7 @@ private:
     EditorDocument& document_;
     std::shared_ptr<Component> component_;
     int index_ = -1;
+    OrphanedReferences orphans_;  // its events and tracks, while it is out
 };
 
 class MoveComponentCommand : public QUndoCommand {

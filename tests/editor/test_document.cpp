@@ -274,6 +274,31 @@ private Q_SLOTS:
         QCOMPARE(type(), std::string("semi_implicit_euler"));
     }
 
+    // Found by the monkey (editor.render_monkey): the pins of the default scene removed, the
+    // scene saved, and the file refused because its event still named them.
+    void removingAComponentTakesItsEventsAlong() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(QString::fromStdString(test::scenePath("default.yaml")), &error),
+                 qPrintable(error));
+        auto yaml = [&] {
+            return doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        };
+        const std::string loaded = yaml();
+        QVERIFY(loaded.find("do: pins.release") != std::string::npos);
+        doc.removeComponent(*findComponent(doc, "pins"));
+        QVERIFY(yaml().find("pins.release") == std::string::npos);
+        QTemporaryDir dir;
+        const QString saved = dir.filePath("without_pins.yaml");
+        QVERIFY2(doc.saveAs(saved, &error), qPrintable(error));
+        EditorDocument again(test::plugins());
+        QVERIFY2(again.open(saved, &error), qPrintable(error));
+        doc.undoStack().undo();
+        QCOMPARE(yaml(), loaded);  // the pins and their event, at its place
+        doc.undoStack().redo();
+        QVERIFY(yaml().find("pins.release") == std::string::npos);
+    }
+
     void pinningThroughThePinsConstraint() {
         EditorDocument doc(test::plugins());
         QString error;
