@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <new>
+#include <tuple>
 
 namespace weft::editor {
 
@@ -153,14 +154,34 @@ bool EditorDocument::saveAs(const QString& path, QString* error) {
             ClothSpec cloth = scene_->cloth;
             cloth.mesh = rebase(cloth.mesh, from, to);
             cloth.texture = rebase(cloth.texture, from, to);
+            // The components' files too (a mesh collider's), each kept to put back.
+            std::vector<std::tuple<Component*, std::string, ParamValue>> files;
+            for (Component* c : scene_->components())
+                for (const Parameter& p : c->params().all())
+                    if (p.spec.type == ParamType::File) {
+                        const ParamValue value = p.get();
+                        const std::string rebased = rebase(std::get<std::string>(value), from, to);
+                        if (rebased != std::get<std::string>(value))
+                            files.emplace_back(c, p.spec.name, value);
+                    }
+            const auto rebaseFiles = [&](bool back) {
+                for (const auto& [component, name, value] : files)
+                    component->params().set(name,
+                                            back ? value
+                                                 : ParamValue(rebase(std::get<std::string>(value),
+                                                                     from, to)));
+            };
             std::swap(scene_->cloth, cloth);
+            rebaseFiles(false);
             try {
                 saveScene(*scene_, target);
             } catch (...) {
                 std::swap(scene_->cloth, cloth);
+                rebaseFiles(true);
                 throw;
             }
             scene_->file = target;
+            for (Component* c : scene_->components()) c->setSceneDirectory(to);
         });
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());

@@ -15,6 +15,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <filesystem>
 
 using namespace weft;
 using namespace weft::editor;
@@ -297,6 +298,28 @@ private Q_SLOTS:
         QCOMPARE(yaml(), loaded);  // the pins and their event, at its place
         doc.undoStack().redo();
         QVERIFY(yaml().find("pins.release") == std::string::npos);
+    }
+
+    // Found by the monkey: the table preset saved elsewhere named its collider's mesh relative
+    // to the preset's folder, and did not open again.
+    void savingElsewhereKeepsTheComponentsFiles() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.newFromPreset(QString::fromStdString(test::scenePath("table.yaml")), &error),
+                 qPrintable(error));
+        QTemporaryDir dir;
+        const QString saved = dir.filePath("elsewhere/table.yaml");
+        QVERIFY(QDir().mkpath(QFileInfo(saved).path()));
+        QVERIFY2(doc.saveAs(saved, &error), qPrintable(error));
+        EditorDocument again(test::plugins());
+        QVERIFY2(again.open(saved, &error), qPrintable(error));
+        Component* table = findComponent(again, "table");
+        QVERIFY(table);
+        const std::string file =
+            again.controller().locked([&] { return table->params().getString("file"); });
+        QVERIFY2(std::filesystem::equivalent(QFileInfo(saved).path().toStdString() + "/" + file,
+                                             test::scenePath("meshes/table.obj")),
+                 file.c_str());
     }
 
     void pinningThroughThePinsConstraint() {
