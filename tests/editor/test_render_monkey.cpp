@@ -812,10 +812,13 @@ private:
         const bool reopen = chance(0.5);
         log(QString("save as %1%2").arg(QFileInfo(path).fileName(), reopen ? ", reopen" : ""));
         const std::string before = yaml();
-        const ClothSpec cloth = doc_.cloth();
+        // Saved into its own folder, the scene's relative paths stay as they are.
+        const bool sameFolder =
+            !doc_.filePath().isEmpty() &&
+            QFileInfo(doc_.filePath()).absolutePath() == QFileInfo(path).absolutePath();
         if (!window_.saveFileAs(path, true)) return fail("cannot save " + path);
         const std::string saved = yaml();
-        if (cloth.mesh.empty() && cloth.texture.empty() && saved != before)
+        if (sameFolder && saved != before)
             return fail("saving changed the scene: " + firstDifference(before, saved));
         if (doc_.isModified()) return fail("the scene is modified right after saving it");
         if (reopen) {
