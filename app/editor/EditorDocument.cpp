@@ -3,6 +3,7 @@
 #include "ComponentListCommands.h"
 #include "DefaultScene.h"
 #include "PinVertexCommand.h"
+#include "RebasePath.h"
 #include "ReloadComponentsCommand.h"
 #include "SetClothCommand.h"
 #include "SetParameterCommand.h"
@@ -56,17 +57,6 @@ std::shared_ptr<Scene> loadSceneFile(const QString& path, const Registry& regist
         if (error) *error = path + ": " + QString::fromStdString(e.what());
     }
     return nullptr;
-}
-
-// A path of the scene written relative to `from` (the old scene folder), rewritten relative to
-// `to`, so that a scene saved elsewhere still finds its mesh and texture.
-std::string rebase(const std::string& path, const std::filesystem::path& from,
-                   const std::filesystem::path& to) {
-    if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
-    const auto absolute = std::filesystem::weakly_canonical(from / path);
-    return std::filesystem::path(absolute)
-        .lexically_relative(std::filesystem::weakly_canonical(to))
-        .string();
 }
 
 }  // namespace
@@ -152,24 +142,25 @@ bool EditorDocument::saveAs(const QString& path, QString* error) {
             const auto from = scene_->baseDirectory();
             const auto to = target.parent_path();
             ClothSpec cloth = scene_->cloth;
-            cloth.mesh = rebase(cloth.mesh, from, to);
-            cloth.texture = rebase(cloth.texture, from, to);
+            cloth.mesh = rebasePath(cloth.mesh, from, to);
+            cloth.texture = rebasePath(cloth.texture, from, to);
             // The components' files too (a mesh collider's), each kept to put back.
             std::vector<std::tuple<Component*, std::string, ParamValue>> files;
             for (Component* c : scene_->components())
                 for (const Parameter& p : c->params().all())
                     if (p.spec.type == ParamType::File) {
                         const ParamValue value = p.get();
-                        const std::string rebased = rebase(std::get<std::string>(value), from, to);
+                        const std::string rebased =
+                            rebasePath(std::get<std::string>(value), from, to);
                         if (rebased != std::get<std::string>(value))
                             files.emplace_back(c, p.spec.name, value);
                     }
             const auto rebaseFiles = [&](bool back) {
                 for (const auto& [component, name, value] : files)
-                    component->params().set(name,
-                                            back ? value
-                                                 : ParamValue(rebase(std::get<std::string>(value),
-                                                                     from, to)));
+                    component->params().set(
+                        name, back
+                                  ? value
+                                  : ParamValue(rebasePath(std::get<std::string>(value), from, to)));
             };
             std::swap(scene_->cloth, cloth);
             rebaseFiles(false);
@@ -262,6 +253,7 @@ bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringLis
     controller_.locked([&] {
         before.cloth = scene_->cloth;
         after.cloth = cloth;
+        before.directory = after.directory = scene_->baseDirectory();
         for (const WithRole<Pinning>& pins : withRole<Pinning>(scene_->components())) {
             before.pins.push_back(ParameterSnapshot::of(*pins.component));
             std::vector<Index> kept, gone;

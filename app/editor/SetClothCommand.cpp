@@ -1,6 +1,7 @@
 #include "SetClothCommand.h"
 
 #include "EditorDocument.h"
+#include "RebasePath.h"
 
 #include <weft/Component.h>
 #include <weft/Scene.h>
@@ -22,6 +23,8 @@ void ParameterSnapshot::restore() const {
 
 void ClothState::applyTo(Scene& scene) const {
     scene.cloth = cloth;
+    scene.cloth.mesh = rebasePath(cloth.mesh, directory, scene.baseDirectory());
+    scene.cloth.texture = rebasePath(cloth.texture, directory, scene.baseDirectory());
     for (const ParameterSnapshot& snapshot : pins) snapshot.restore();
 }
 

@@ -7,6 +7,7 @@
 #include <weft/Parameter.h>
 
 #include <QUndoCommand>
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +33,9 @@ struct ParameterSnapshot {
 // The scene's cloth part that a cloth edit changes.
 struct ClothState {
     ClothSpec cloth;
+    // The scene's folder that the cloth's relative paths are written against: the scene may
+    // have been saved elsewhere since (applyTo rebases them).
+    std::filesystem::path directory;
     std::vector<ParameterSnapshot> pins;
 
     void applyTo(Scene& scene) const;

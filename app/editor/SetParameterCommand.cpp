@@ -1,6 +1,7 @@
 #include "SetParameterCommand.h"
 
 #include "EditorDocument.h"
+#include "RebasePath.h"
 
 namespace weft::editor {
 
@@ -10,7 +11,8 @@ SetParameterCommand::SetParameterCommand(EditorDocument& document, Component& co
       component_(component),
       name_(std::move(name)),
       before_(std::move(before)),
-      after_(std::move(after)) {
+      after_(std::move(after)),
+      directory_(document.controller().locked([&] { return document.scene().baseDirectory(); })) {
     setText(QString("Set %1.%2")
                 .arg(QString::fromStdString(component.name()), QString::fromStdString(name_)));
 }
@@ -18,7 +20,13 @@ SetParameterCommand::SetParameterCommand(EditorDocument& document, Component& co
 void SetParameterCommand::apply(const ParamValue& value) {
     SimulationController& controller = document_.controller();
     controller.locked([&] {
-        component_.params().set(name_, value);
+        const Parameter* parameter = component_.params().find(name_);
+        if (parameter && parameter->spec.type == ParamType::File &&
+            std::holds_alternative<std::string>(value))
+            component_.params().set(name_, rebasePath(std::get<std::string>(value), directory_,
+                                                      controller.scene().baseDirectory()));
+        else
+            component_.params().set(name_, value);
         // Values that attach() reads (pinned vertices, a normal) take effect on the cloth.
         component_.attach(controller.simulation().cloth());
     });
@@ -37,7 +45,9 @@ void SetParameterCommand::redo() {
 
 bool SetParameterCommand::mergeWith(const QUndoCommand* other) {
     const auto* next = dynamic_cast<const SetParameterCommand*>(other);
-    if (!next || &next->component_ != &component_ || next->name_ != name_) return false;
+    if (!next || &next->component_ != &component_ || next->name_ != name_ ||
+        next->directory_ != directory_)
+        return false;
     after_ = next->after_;
     return true;
 }

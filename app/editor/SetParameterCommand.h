@@ -5,6 +5,7 @@
 #include <weft/Parameter.h>
 
 #include <QUndoCommand>
+#include <filesystem>
 #include <string>
 
 namespace weft {
@@ -34,6 +35,9 @@ private:
     Component& component_;
     std::string name_;
     ParamValue before_, after_;
+    // The scene's folder that a file parameter's relative values are written against: the
+    // scene may have been saved elsewhere since (apply rebases them).
+    std::filesystem::path directory_;
     bool applied_ = true;
 };
 

@@ -322,6 +322,39 @@ private Q_SLOTS:
                  file.c_str());
     }
 
+    // An edit made before a save elsewhere, undone after it: its relative paths name the same
+    // files from the new folder (the cloth's mesh built again, the collider's mesh found).
+    void undoAfterSavingElsewhereKeepsThePaths() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.newFromPreset(QString::fromStdString(test::scenePath("table.yaml")), &error),
+                 qPrintable(error));
+        Component* table = findComponent(doc, "table");
+        QVERIFY2(doc.setParameter(*table, "file", std::string("meshes/pole.obj"), &error),
+                 qPrintable(error));
+        ClothSpec cloth = doc.cloth();
+        cloth.mesh = "meshes/pillow.obj";
+        cloth.grid.reset();
+        QVERIFY2(doc.setCloth(cloth, &error), qPrintable(error));
+        QTemporaryDir dir;
+        const QString saved = dir.filePath("elsewhere/table.yaml");
+        QVERIFY(QDir().mkpath(QFileInfo(saved).path()));
+        QVERIFY2(doc.saveAs(saved, &error), qPrintable(error));
+        QSignalSpy refused(&doc, &EditorDocument::clothRefused);
+        doc.undoStack().undo();  // the grid again
+        doc.undoStack().redo();  // the pillow's mesh, from the new folder
+        QCOMPARE(refused.count(), 0);
+        const std::filesystem::path folder = QFileInfo(saved).path().toStdString();
+        QVERIFY(std::filesystem::equivalent(folder / doc.cloth().mesh,
+                                            test::scenePath("meshes/pillow.obj")));
+        doc.undoStack().undo();
+        doc.undoStack().undo();  // the table's own mesh
+        const std::string file =
+            doc.controller().locked([&] { return table->params().getString("file"); });
+        QVERIFY2(std::filesystem::equivalent(folder / file, test::scenePath("meshes/table.obj")),
+                 file.c_str());
+    }
+
     void pinningThroughThePinsConstraint() {
         EditorDocument doc(test::plugins());
         QString error;
