@@ -21,16 +21,21 @@ constexpr double kSmallestGap = 1e-7;
 // clear of the gap, and the next proximity stage takes it to the full thickness.
 constexpr double kImpactSeparation = 0.5;
 
+// The largest thickness: layers kept further apart do not fold.
+constexpr double kMaxThickness = 0.1;
+
 }  // namespace
 
 SelfCollider::SelfCollider() {
     params()
         .real("thickness", thickness_, 0.004)
-        .min(0)
+        // Every pair of the cloth within the thickness is tested at each substep: at 0.5 m a
+        // 48 x 48 sheet took minutes a step, and the editor waited on it.
+        .range(0, kMaxThickness)
         .unit("m")
         .group("Self collision")
         .help("Distance that parts of the cloth which are not neighbours in its mesh keep "
-              "between them; must be positive.");
+              "between them; must be positive, at most 0.1 m.");
     params()
         .real("mu", mu_, 0.2)
         .range(0, 10)

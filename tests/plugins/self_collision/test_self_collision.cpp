@@ -154,6 +154,9 @@ private slots:
         }
         QVERIFY_EXCEPTION_THROWN(collider->params().set("mu", -0.1), ParameterError);
         QVERIFY_EXCEPTION_THROWN(collider->params().set("thickness", -0.1), ParameterError);
+        // Found by the monkey (editor.render_monkey): 0.5 m on the pile scene took minutes a
+        // step, the editor waiting on it.
+        QVERIFY_EXCEPTION_THROWN(collider->params().set("thickness", 0.5), ParameterError);
         // No solid: nothing is ever inside it.
         QVERIFY(collider->signedDistance(Vec3::Zero()) > 0);
     }
