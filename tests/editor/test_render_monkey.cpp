@@ -200,6 +200,8 @@ public:
         int total = 0;
         for (const Choice& c : choices) total += c.weight;
         int roll = pick(total);
+        QElapsedTimer clock;
+        clock.start();
         for (const Choice& c : choices) {
             if (roll < c.weight) {
                 try {
@@ -214,6 +216,8 @@ public:
         QCoreApplication::processEvents();
         noteLoad();
         if (ok() && index_ % kHistoryCheckInterval == 0) checkHistory();
+        // A slow action is worth knowing about when the run is short of actions.
+        if (clock.elapsed() > 1000) log(QString("(%1 ms)").arg(clock.elapsed()));
     }
 
     // Undoes everything back to the last load: the scene must be the one loaded; redoes
@@ -541,6 +545,11 @@ private:
             if (!c) return;
             tree_->selectComponent(c);
             editors = panel_->editors();
+            // In the order of their names, not of the panel's hash: the same seed, the same
+            // choice.
+            std::sort(editors.begin(), editors.end(), [](ParameterEditor* a, ParameterEditor* b) {
+                return a->spec().name < b->spec().name;
+            });
             buttons = panel_->findChildren<QPushButton*>();
         }
         if (!buttons.isEmpty() && chance(0.1)) {
