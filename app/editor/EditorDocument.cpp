@@ -1,5 +1,6 @@
 #include "EditorDocument.h"
 
+#include "ActionParametersCommand.h"
 #include "ComponentListCommands.h"
 #include "DefaultScene.h"
 #include "PinVertexCommand.h"
@@ -426,13 +427,21 @@ bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) 
 
 bool EditorDocument::invokeAction(Component& component, const std::string& action,
                                   const ActionArgs& args, QString* error) {
-    return changeRunningState(
+    ParameterSnapshot before = controller_.locked([&] { return ParameterSnapshot::of(component); });
+    const bool ran = changeRunningState(
         component,
         [&](Cloth& cloth, double time) {
             ActionContext context{cloth, time};
             component.invoke(action, context, args);
         },
         error);
+    // What it changed of the parameters (the scene as saved) is one undo step.
+    ParameterSnapshot after = controller_.locked([&] { return ParameterSnapshot::of(component); });
+    if (after.values != before.values)
+        undoStack_.push(new ActionParametersCommand(*this, std::move(before), std::move(after),
+                                                    QString::fromStdString(component.name() + "." +
+                                                                           action)));
+    return ran;
 }
 
 bool EditorDocument::changeRunningState(

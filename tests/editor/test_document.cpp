@@ -355,6 +355,38 @@ private Q_SLOTS:
                  file.c_str());
     }
 
+    // Found by the monkey: pins.pin run from the panel added its vertex to the scene's pins,
+    // outside the undo history, and a redo after an undo lost it.
+    void whatAnActionChangesOfTheSceneIsUndoable() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        Component* pins = findComponent(doc, "pins");
+        auto vertices = [&] {
+            return doc.controller().locked([&] { return pins->params().getIntList("vertices"); });
+        };
+        auto pinned = [&](Index v) {
+            return doc.controller().locked([&] {
+                return doc.controller().simulation().cloth().isPinned(v);
+            });
+        };
+        const IntList loaded = vertices();
+        QVERIFY2(doc.invokeAction(*pins, "pin", {{"vertex", std::int64_t(7)}}, &error),
+                 qPrintable(error));
+        QVERIFY(vertices() != loaded);
+        QVERIFY(pinned(7));
+        QCOMPARE(doc.undoStack().count(), 1);
+        doc.undoStack().undo();
+        QCOMPARE(vertices(), loaded);
+        QVERIFY(!pinned(7));
+        doc.undoStack().redo();
+        QVERIFY(vertices() != loaded);
+        QVERIFY(pinned(7));
+        // An action that changes no parameter leaves the history as it is.
+        QVERIFY(doc.invokeAction(*pins, "release", {}, &error));
+        QCOMPARE(doc.undoStack().count(), 1);
+    }
+
     void pinningThroughThePinsConstraint() {
         EditorDocument doc(test::plugins());
         QString error;
