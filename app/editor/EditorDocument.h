@@ -102,8 +102,9 @@ public:
     // The cloth's description now.
     ClothSpec cloth() const;
 
-    // Runs an action now (not undoable: actions act on the running state, like the report's
-    // keys). Throws nothing; false with *error when the action refused.
+    // Runs an action now. Its effect on the running state is not undoable (like the report's
+    // keys); what it changed of the component's parameters, which the file saves (pins.pin's
+    // vertex), is one undo step. Throws nothing; false with *error when the action refused.
     bool invokeAction(Component& component, const std::string& action, const ActionArgs& args,
                       QString* error = nullptr);
 

@@ -417,8 +417,10 @@ private Q_SLOTS:
         answerNextDialog([](QDialog* dialog) { dialog->reject(); });
         kick->click();
         QCOMPARE(strength(collider), 4.0);
-        // Actions act on the running state and are not undoable.
-        QCOMPARE(doc_->undoStack().count(), 0);
+        // What the action changed of the parameters (the scene as saved) is one undo step.
+        QCOMPARE(doc_->undoStack().count(), 1);
+        doc_->undoStack().undo();
+        QCOMPARE(strength(collider), 1.5);
     }
 
     void emptiesWhenItsComponentLeavesTheScene() {
