@@ -85,3 +85,7 @@ set_tests_properties(cli.sweep_slurm PROPERTIES TIMEOUT 180)
 add_dependencies(weft_test_editor_recovery weft_editor)
 target_compile_definitions(weft_test_editor_recovery PRIVATE
   WEFT_EDITOR_PATH="$<TARGET_FILE:weft_editor>")
+# The monkey runs for WEFT_MONKEY_SECONDS (the test presets set it: short in the release
+# suite, 2 minutes under the sanitizers), then undoes and redoes its whole last history: a
+# timeout with room for the slowest of them.
+set_tests_properties(editor.render_monkey PROPERTIES TIMEOUT 600)

@@ -1,8 +1,10 @@
 #include "EditorDocument.h"
 
+#include "ActionParametersCommand.h"
 #include "ComponentListCommands.h"
 #include "DefaultScene.h"
 #include "PinVertexCommand.h"
+#include "RebasePath.h"
 #include "ReloadComponentsCommand.h"
 #include "SetClothCommand.h"
 #include "SetParameterCommand.h"
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <new>
+#include <tuple>
 
 namespace weft::editor {
 
@@ -55,17 +58,6 @@ std::shared_ptr<Scene> loadSceneFile(const QString& path, const Registry& regist
         if (error) *error = path + ": " + QString::fromStdString(e.what());
     }
     return nullptr;
-}
-
-// A path of the scene written relative to `from` (the old scene folder), rewritten relative to
-// `to`, so that a scene saved elsewhere still finds its mesh and texture.
-std::string rebase(const std::string& path, const std::filesystem::path& from,
-                   const std::filesystem::path& to) {
-    if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
-    const auto absolute = std::filesystem::weakly_canonical(from / path);
-    return std::filesystem::path(absolute)
-        .lexically_relative(std::filesystem::weakly_canonical(to))
-        .string();
 }
 
 }  // namespace
@@ -170,16 +162,37 @@ bool EditorDocument::saveAs(const QString& path, QString* error) {
             const auto from = scene_->baseDirectory();
             const auto to = target.parent_path();
             ClothSpec cloth = scene_->cloth;
-            cloth.mesh = rebase(cloth.mesh, from, to);
-            cloth.texture = rebase(cloth.texture, from, to);
+            cloth.mesh = rebasePath(cloth.mesh, from, to);
+            cloth.texture = rebasePath(cloth.texture, from, to);
+            // The components' files too (a mesh collider's), each kept to put back.
+            std::vector<std::tuple<Component*, std::string, ParamValue>> files;
+            for (Component* c : scene_->components())
+                for (const Parameter& p : c->params().all())
+                    if (p.spec.type == ParamType::File) {
+                        const ParamValue value = p.get();
+                        const std::string rebased =
+                            rebasePath(std::get<std::string>(value), from, to);
+                        if (rebased != std::get<std::string>(value))
+                            files.emplace_back(c, p.spec.name, value);
+                    }
+            const auto rebaseFiles = [&](bool back) {
+                for (const auto& [component, name, value] : files)
+                    component->params().set(
+                        name, back
+                                  ? value
+                                  : ParamValue(rebasePath(std::get<std::string>(value), from, to)));
+            };
             std::swap(scene_->cloth, cloth);
+            rebaseFiles(false);
             try {
                 saveScene(*scene_, target);
             } catch (...) {
                 std::swap(scene_->cloth, cloth);
+                rebaseFiles(true);
                 throw;
             }
             scene_->file = target;
+            for (Component* c : scene_->components()) c->setSceneDirectory(to);
         });
     } catch (const std::exception& e) {
         if (error) *error = QString::fromStdString(e.what());
@@ -261,6 +274,7 @@ bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringLis
     controller_.locked([&] {
         before.cloth = scene_->cloth;
         after.cloth = cloth;
+        before.directory = after.directory = scene_->baseDirectory();
         for (const WithRole<Pinning>& pins : withRole<Pinning>(scene_->components())) {
             before.pins.push_back(ParameterSnapshot::of(*pins.component));
             std::vector<Index> kept, gone;
@@ -433,13 +447,21 @@ bool EditorDocument::setVertexPinned(Index vertex, bool pinned, QString* error) 
 
 bool EditorDocument::invokeAction(Component& component, const std::string& action,
                                   const ActionArgs& args, QString* error) {
-    return changeRunningState(
+    ParameterSnapshot before = controller_.locked([&] { return ParameterSnapshot::of(component); });
+    const bool ran = changeRunningState(
         component,
         [&](Cloth& cloth, double time) {
             ActionContext context{cloth, time};
             component.invoke(action, context, args);
         },
         error);
+    // What it changed of the parameters (the scene as saved) is one undo step.
+    ParameterSnapshot after = controller_.locked([&] { return ParameterSnapshot::of(component); });
+    if (after.values != before.values)
+        undoStack_.push(new ActionParametersCommand(*this, std::move(before), std::move(after),
+                                                    QString::fromStdString(component.name() + "." +
+                                                                           action)));
+    return ran;
 }
 
 bool EditorDocument::changeRunningState(

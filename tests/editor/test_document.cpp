@@ -15,6 +15,7 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <filesystem>
 
 using namespace weft;
 using namespace weft::editor;
@@ -272,6 +273,118 @@ private Q_SLOTS:
         Component* integrator = findComponent(doc, "integrator");
         doc.removeComponent(*integrator);  // refused: a scene always has an integrator
         QCOMPARE(type(), std::string("semi_implicit_euler"));
+    }
+
+    // Found by the monkey (editor.render_monkey): the pins of the default scene removed, the
+    // scene saved, and the file refused because its event still named them.
+    void removingAComponentTakesItsEventsAlong() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(QString::fromStdString(test::scenePath("default.yaml")), &error),
+                 qPrintable(error));
+        auto yaml = [&] {
+            return doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        };
+        const std::string loaded = yaml();
+        QVERIFY(loaded.find("do: pins.release") != std::string::npos);
+        doc.removeComponent(*findComponent(doc, "pins"));
+        QVERIFY(yaml().find("pins.release") == std::string::npos);
+        QTemporaryDir dir;
+        const QString saved = dir.filePath("without_pins.yaml");
+        QVERIFY2(doc.saveAs(saved, &error), qPrintable(error));
+        EditorDocument again(test::plugins());
+        QVERIFY2(again.open(saved, &error), qPrintable(error));
+        doc.undoStack().undo();
+        QCOMPARE(yaml(), loaded);  // the pins and their event, at its place
+        doc.undoStack().redo();
+        QVERIFY(yaml().find("pins.release") == std::string::npos);
+    }
+
+    // Found by the monkey: the table preset saved elsewhere named its collider's mesh relative
+    // to the preset's folder, and did not open again.
+    void savingElsewhereKeepsTheComponentsFiles() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.newFromPreset(QString::fromStdString(test::scenePath("table.yaml")), &error),
+                 qPrintable(error));
+        QTemporaryDir dir;
+        const QString saved = dir.filePath("elsewhere/table.yaml");
+        QVERIFY(QDir().mkpath(QFileInfo(saved).path()));
+        QVERIFY2(doc.saveAs(saved, &error), qPrintable(error));
+        EditorDocument again(test::plugins());
+        QVERIFY2(again.open(saved, &error), qPrintable(error));
+        Component* table = findComponent(again, "table");
+        QVERIFY(table);
+        const std::string file =
+            again.controller().locked([&] { return table->params().getString("file"); });
+        QVERIFY2(std::filesystem::equivalent(QFileInfo(saved).path().toStdString() + "/" + file,
+                                             test::scenePath("meshes/table.obj")),
+                 file.c_str());
+    }
+
+    // An edit made before a save elsewhere, undone after it: its relative paths name the same
+    // files from the new folder (the cloth's mesh built again, the collider's mesh found).
+    void undoAfterSavingElsewhereKeepsThePaths() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.newFromPreset(QString::fromStdString(test::scenePath("table.yaml")), &error),
+                 qPrintable(error));
+        Component* table = findComponent(doc, "table");
+        QVERIFY2(doc.setParameter(*table, "file", std::string("meshes/pole.obj"), &error),
+                 qPrintable(error));
+        ClothSpec cloth = doc.cloth();
+        cloth.mesh = "meshes/pillow.obj";
+        cloth.grid.reset();
+        QVERIFY2(doc.setCloth(cloth, &error), qPrintable(error));
+        QTemporaryDir dir;
+        const QString saved = dir.filePath("elsewhere/table.yaml");
+        QVERIFY(QDir().mkpath(QFileInfo(saved).path()));
+        QVERIFY2(doc.saveAs(saved, &error), qPrintable(error));
+        QSignalSpy refused(&doc, &EditorDocument::clothRefused);
+        doc.undoStack().undo();  // the grid again
+        doc.undoStack().redo();  // the pillow's mesh, from the new folder
+        QCOMPARE(refused.count(), 0);
+        const std::filesystem::path folder = QFileInfo(saved).path().toStdString();
+        QVERIFY(std::filesystem::equivalent(folder / doc.cloth().mesh,
+                                            test::scenePath("meshes/pillow.obj")));
+        doc.undoStack().undo();
+        doc.undoStack().undo();  // the table's own mesh
+        const std::string file =
+            doc.controller().locked([&] { return table->params().getString("file"); });
+        QVERIFY2(std::filesystem::equivalent(folder / file, test::scenePath("meshes/table.obj")),
+                 file.c_str());
+    }
+
+    // Found by the monkey: pins.pin run from the panel added its vertex to the scene's pins,
+    // outside the undo history, and a redo after an undo lost it.
+    void whatAnActionChangesOfTheSceneIsUndoable() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        Component* pins = findComponent(doc, "pins");
+        auto vertices = [&] {
+            return doc.controller().locked([&] { return pins->params().getIntList("vertices"); });
+        };
+        auto pinned = [&](Index v) {
+            return doc.controller().locked([&] {
+                return doc.controller().simulation().cloth().isPinned(v);
+            });
+        };
+        const IntList loaded = vertices();
+        QVERIFY2(doc.invokeAction(*pins, "pin", {{"vertex", std::int64_t(7)}}, &error),
+                 qPrintable(error));
+        QVERIFY(vertices() != loaded);
+        QVERIFY(pinned(7));
+        QCOMPARE(doc.undoStack().count(), 1);
+        doc.undoStack().undo();
+        QCOMPARE(vertices(), loaded);
+        QVERIFY(!pinned(7));
+        doc.undoStack().redo();
+        QVERIFY(vertices() != loaded);
+        QVERIFY(pinned(7));
+        // An action that changes no parameter leaves the history as it is.
+        QVERIFY(doc.invokeAction(*pins, "release", {}, &error));
+        QCOMPARE(doc.undoStack().count(), 1);
     }
 
     void pinningThroughThePinsConstraint() {
