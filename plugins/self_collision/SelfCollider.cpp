@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 namespace weft::self_collision {
@@ -23,6 +24,12 @@ constexpr double kImpactSeparation = 0.5;
 
 // The largest thickness: layers kept further apart do not fold.
 constexpr double kMaxThickness = 0.1;
+
+// Candidate pairs per vertex and edge of the cloth beyond which it has collapsed onto itself
+// (every particle within the thickness of most of the others: a cloth squashed to a point by
+// out-of-range parameters). A folded pile of cloth has a few tens; past this bound a step
+// would take minutes, so it fails instead, saying why.
+constexpr std::size_t kCollapsedPairsPerPrimitive = 256;
 
 }  // namespace
 
@@ -60,6 +67,19 @@ void SelfCollider::attach(Cloth& cloth) {
 
 Real SelfCollider::signedDistance(const Vec3&) const {
     return std::numeric_limits<Real>::infinity();
+}
+
+void SelfCollider::refuseCollapsedCloth() const {
+    const std::size_t primitives = topology_.vertices().size() + topology_.edges().size();
+    const std::size_t pairs = candidates_.vertexFace().size() + candidates_.edgeEdge().size();
+    if (pairs <= kCollapsedPairsPerPrimitive * std::max<std::size_t>(primitives, 1)) return;
+    throw std::runtime_error(
+        "the cloth has collapsed onto itself: " + std::to_string(pairs) +
+        " pairs of its vertices, triangles and edges are within thickness + skin (" +
+        std::to_string(thickness_ + skin()) + " m) of each other, more than " +
+        std::to_string(kCollapsedPairsPerPrimitive) + " per vertex and edge (" +
+        std::to_string(primitives) +
+        "); a parameter out of range (a huge damping or stiffness, a tiny size) squashed it");
 }
 
 double SelfCollider::skin() const {
@@ -156,6 +176,7 @@ bool SelfCollider::coverPaths(const StepContext& context, std::span<const Vec3> 
         rebuilt = true;
         candidates_.build(topology_, paths ? start : std::span<const Vec3>(), cloth.x, cloth.v,
                           context.dt, thickness_, skin(), context.threads);
+        refuseCollapsedCloth();
         ++candidatesGeneration_;
         builtThisCall_ = true;
         if (paths) {

@@ -87,6 +87,8 @@ private:
     // than its thickness allows (SolidSupport.h); returns whether it put any back.
     bool putBackFromSolids(const PassInput& in, Cloth& cloth);
     void markMoved(const PairContact& contact);
+    // Throws when the candidates just built show a cloth collapsed onto itself.
+    void refuseCollapsedCloth() const;
     double skin() const;
 
     double thickness_ = 0.004;

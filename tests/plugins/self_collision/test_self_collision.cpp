@@ -222,6 +222,43 @@ private slots:
         }
     }
 
+    // A cloth squashed to a point (what out-of-range parameters did in the editor's random
+    // test) puts every primitive within the thickness of every other: the step fails with
+    // the reason at once rather than testing millions of pairs for minutes. The same sheet
+    // flat is no such cloth.
+    void aCollapsedClothIsRefused() {
+        Cloth flat;
+        constexpr int n = 24;
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < n; ++c) flat.addParticle(Vec3(Real(c) / n, 0, Real(r) / n), 1);
+        for (int r = 0; r + 1 < n; ++r)
+            for (int c = 0; c + 1 < n; ++c) {
+                const Index a = r * n + c, b = a + 1, d = a + n, e = a + n + 1;
+                flat.triangles.add(a, d, e);
+                flat.triangles.add(a, e, b);
+            }
+        {
+            auto collider = create<Collider>("self_collision");
+            Cloth cloth = flat;
+            collider->attach(cloth);
+            const std::vector<Vec3> start = cloth.x;
+            resolveAfterMotion(*collider, cloth, start, 0.01f);  // nothing to do, no throw
+        }
+        auto collider = create<Collider>("self_collision");
+        Cloth cloth = flat;
+        collider->attach(cloth);
+        for (std::size_t p = 0; p < cloth.particleCount(); ++p)
+            cloth.x[p] = Vec3(1e-9f * Real(p % 7), 1e-9f * Real(p % 5), 1e-9f * Real(p % 3));
+        const std::vector<Vec3> start = cloth.x;
+        try {
+            resolveAfterMotion(*collider, cloth, start, 0.01f);
+            QFAIL("a cloth squashed to a point was resolved");
+        } catch (const std::exception& error) {
+            QVERIFY2(QString(error.what()).startsWith("the cloth has collapsed onto itself: "),
+                     error.what());
+        }
+    }
+
     // Two fins: A = (0, 1, 2) hangs below the edge 0-1 along z, in the plane x = 0;
     // B = (3, 4, 5) stands above the edge 3-4 along x, in the plane z = 0. B drops 0.2 m in
     // one substep, so that its edge 3-4 passes through A's edge 0-1 and ends inside A; no
