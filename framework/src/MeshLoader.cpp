@@ -1,5 +1,5 @@
-// Mesh loading through assimp: any format it reads (OBJ, PLY, STL, glTF, ...) becomes one
-// welded cloth.
+// Mesh loading: a PLY file through Weft's own reader (PlyReader.h), any other format assimp
+// reads (OBJ, STL, glTF, FBX, ...) through assimp, becomes one welded cloth.
 //
 // Assimp's JoinIdenticalVertices only merges vertices whose every attribute matches, so a
 // texture seam (one position, two uvs) or a file split into several meshes still leaves
@@ -16,7 +16,7 @@
 #include <weft/ClothBuilder.h>
 
 #include "ObjFileVertices.h"
-#include "PlyLayout.h"
+#include "PlyReader.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -65,8 +65,8 @@ PositionKey keyOf(const Vec3& p) {
 // which the node tree is walked.
 using VertexRanks = std::vector<std::vector<std::uint64_t>>;
 
-// Assimp keeps a PLY's, glTF's or STL's vertices in file order, mesh after mesh: the rank is
-// the running count.
+// Assimp keeps a glTF's or STL's vertices in file order, mesh after mesh: the rank is the
+// running count.
 VertexRanks ranksInMeshOrder(const aiScene& scene) {
     VertexRanks ranks(scene.mNumMeshes);
     std::uint64_t next = 0;
@@ -102,8 +102,11 @@ std::optional<VertexRanks> ranksInObjOrder(const aiScene& scene, const std::vect
 // position, in the order of the file's first vertex there.
 class Welder {
 public:
-    Welder(const std::filesystem::path& file, RepeatedTriangles repeats, VertexRanks ranks)
-        : file_(file), repeats_(repeats), ranks_(std::move(ranks)) {}
+    Welder(const std::filesystem::path& file, RepeatedTriangles repeats)
+        : file_(file), repeats_(repeats) {}
+
+    // Where the vertices of assimp's meshes stand in the file, before addMesh.
+    void rankBy(VertexRanks ranks) { ranks_ = std::move(ranks); }
 
     // `groups`: the named nodes above this placement of the mesh.
     void addMesh(const aiScene& scene, unsigned meshIndex, const aiMatrix4x4& transform,
@@ -134,24 +137,28 @@ public:
                 c[k].uv = uvs ? Vec2(uvs[vi].x, uvs[vi].y) : Vec2::Zero();
                 c[k].color = colors ? Vec3(colors[vi].r, colors[vi].g, colors[vi].b) : Vec3::Ones();
                 c[k].rank = ranks_[meshIndex][vi];
+                const aiVector3D& file = mesh.mVertices[vi];
+                c[k].filePosition = Vec3(file.x, file.y, file.z);
             }
-            // A triangle without area (a repeated corner, or three corners in a line) has no
-            // normal and no mass to lump; dropped before its corners become particles.
-            const std::array<Vec3, 3> p{c[0].position, c[1].position, c[2].position};
-            if (isFlat(p)) {
-                if (flat++ == 0) firstFlat = p;
-                continue;
-            }
-            Triangle triangle;
+            addTriangle(c, groups);
+        }
+    }
+
+    // A PLY file's one mesh, read by PlyReader: its vertices ranked in file order, placed by no
+    // transform, in no group.
+    void addPly(const PlyMesh& mesh, const std::vector<std::size_t>& noGroups) {
+        if (!mesh.colors.empty()) hasColors_ = true;
+        for (const auto& face : mesh.triangles) {
+            std::array<Corner, 3> c;
+            ++faces;
             for (int k = 0; k < 3; ++k) {
-                triangle.site[k] = siteFor(c[k]);
-                triangle.uv[k] = c[k].uv;
-                usedRanks_.insert(c[k].rank);
-                const aiVector3D& q = mesh.mVertices[face.mIndices[k]];
-                usedFileKeys_.insert(keyOf(Vec3(q.x, q.y, q.z)));
+                const std::uint32_t vi = face[k];
+                c[k].position = c[k].filePosition = mesh.positions[vi];
+                c[k].uv = mesh.uvs.empty() ? Vec2::Zero() : mesh.uvs[vi];
+                c[k].color = mesh.colors.empty() ? Vec3::Ones() : mesh.colors[vi];
+                c[k].rank = vi;
             }
-            triangle.groups = &groups;
-            triangles_.push_back(triangle);
+            addTriangle(c, noGroups);
         }
     }
 
@@ -235,7 +242,8 @@ public:
 
 private:
     struct Corner {
-        Vec3 position;
+        Vec3 position;      // where the file places it
+        Vec3 filePosition;  // as the file writes it, before any node's transform
         Vec2 uv;
         Vec3 color;
         std::uint64_t rank = 0;
@@ -252,6 +260,25 @@ private:
         std::array<Vec2, 3> uv;
         const std::vector<std::size_t>* groups = nullptr;
     };
+
+    void addTriangle(const std::array<Corner, 3>& c, const std::vector<std::size_t>& groups) {
+        // A triangle without area (a repeated corner, or three corners in a line) has no
+        // normal and no mass to lump; dropped before its corners become particles.
+        const std::array<Vec3, 3> p{c[0].position, c[1].position, c[2].position};
+        if (isFlat(p)) {
+            if (flat++ == 0) firstFlat = p;
+            return;
+        }
+        Triangle triangle;
+        for (int k = 0; k < 3; ++k) {
+            triangle.site[k] = siteFor(c[k]);
+            triangle.uv[k] = c[k].uv;
+            usedRanks_.insert(c[k].rank);
+            usedFileKeys_.insert(keyOf(c[k].filePosition));
+        }
+        triangle.groups = &groups;
+        triangles_.push_back(triangle);
+    }
 
     // Twice the area against the longest edge squared: the height over the base. Below
     // float's resolution the triangle is a line or a point.
@@ -417,6 +444,71 @@ bool hasObjExtension(const std::filesystem::path& file) {
     return extension == ".obj";
 }
 
+// Every vertex of the file with its rank, for the notes on vertices that are no particles.
+struct FileVertices {
+    std::vector<std::pair<std::uint64_t, Vec3>> all;
+    bool objOrderLost = false;  // an OBJ whose `v` lines assimp's positions do not match
+};
+
+// A PLY file, through Weft's own reader: assimp trusts a PLY header, and one that does not
+// match its data made it hang, crash or ask for gigabytes.
+FileVertices weldPly(const std::filesystem::path& file, Welder& welder, NodeGroups& groups) {
+    const PlyMesh mesh = readPly(file);
+    welder.addPly(mesh, groups.none());
+    FileVertices vertices;
+    vertices.all.reserve(mesh.positions.size());
+    for (std::size_t k = 0; k < mesh.positions.size(); ++k)
+        vertices.all.emplace_back(k, mesh.positions[k]);
+    return vertices;
+}
+
+FileVertices weldWithAssimp(const std::filesystem::path& file, Welder& welder, NodeGroups& groups) {
+    const std::string name = file.string();
+    // Read first, checked, then post-processed: assimp's steps index vertices by the faces'
+    // numbers without a check, and a face that names a vertex the file lacks crashes them.
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(name, 0);
+    if (scene) checkImportedMeshes(*scene, name);
+    // No step that joins or sorts vertices: their order in the meshes is the file's (STL,
+    // glTF), or what recovers it (OBJ).
+    if (scene) scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+    if (!scene)
+        throw BuildError("cloth.mesh",
+                         "cannot read mesh file '" + name + "': " + importer.GetErrorString());
+    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
+        throw BuildError("cloth.mesh",
+                         "mesh file '" + name + "' is incomplete (assimp could not read it all)");
+
+    // An OBJ's `v` lines (assimp drops those that no face uses), or the meshes' vertices.
+    FileVertices vertices;
+    std::optional<VertexRanks> ranks;
+    if (hasObjExtension(file)) {
+        const std::vector<Vec3> lines = objFileVertices(file);
+        ranks = ranksInObjOrder(*scene, lines);
+        if (ranks)
+            for (std::size_t k = 0; k < lines.size(); ++k) vertices.all.emplace_back(k, lines[k]);
+    }
+    vertices.objOrderLost = hasObjExtension(file) && !ranks;
+    if (!ranks) {
+        ranks = ranksInMeshOrder(*scene);
+        for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+            for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
+                const aiVector3D& q = scene->mMeshes[m]->mVertices[v];
+                vertices.all.emplace_back((*ranks)[m][v], Vec3(q.x, q.y, q.z));
+            }
+    }
+
+    welder.rankBy(std::move(*ranks));
+    std::vector<bool> used(scene->mNumMeshes, false);
+    if (scene->mRootNode)
+        addNode(welder, groups, groups.none(), *scene, *scene->mRootNode, aiMatrix4x4(), used,
+                true);
+    // A mesh that no node places still belongs to the file.
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
+        if (!used[m]) welder.addMesh(*scene, m, aiMatrix4x4(), groups.none());
+    return vertices;
+}
+
 }  // namespace
 
 Cloth loadMeshGeometry(const std::filesystem::path& file) {
@@ -437,54 +529,11 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
     if (std::filesystem::file_size(file, error) == 0 && !error)
         throw BuildError("cloth.mesh", "mesh file '" + name + "' is empty (0 bytes)");
 
-    // Assimp trusts a PLY header; one that does not match its data hangs or crashes it.
-    if (looksLikePly(file)) checkPlyLayout(file);
-
-    // Read first, checked, then post-processed: assimp's steps index vertices by the faces'
-    // numbers without a check, and a face that names a vertex the file lacks crashes them.
-    Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(name, 0);
-    if (scene) checkImportedMeshes(*scene, name);
-    // No step that joins or sorts vertices: their order in the meshes is the file's (PLY, STL,
-    // glTF), or what recovers it (OBJ).
-    if (scene) scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
-    if (!scene)
-        throw BuildError("cloth.mesh",
-                         "cannot read mesh file '" + name + "': " + importer.GetErrorString());
-    if (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE)
-        throw BuildError("cloth.mesh",
-                         "mesh file '" + name + "' is incomplete (assimp could not read it all)");
-
-    // Every vertex of the file with its rank: an OBJ's `v` lines (assimp drops those that no
-    // face uses), or the meshes' vertices.
-    std::vector<std::pair<std::uint64_t, Vec3>> fileVertices;
-    std::optional<VertexRanks> ranks;
-    if (hasObjExtension(file)) {
-        const std::vector<Vec3> lines = objFileVertices(file);
-        ranks = ranksInObjOrder(*scene, lines);
-        if (ranks)
-            for (std::size_t k = 0; k < lines.size(); ++k) fileVertices.emplace_back(k, lines[k]);
-    }
-    const bool objOrderLost = hasObjExtension(file) && !ranks;
-    if (!ranks) {
-        ranks = ranksInMeshOrder(*scene);
-        for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-            for (unsigned v = 0; v < scene->mMeshes[m]->mNumVertices; ++v) {
-                const aiVector3D& q = scene->mMeshes[m]->mVertices[v];
-                fileVertices.emplace_back((*ranks)[m][v], Vec3(q.x, q.y, q.z));
-            }
-    }
-
     Cloth cloth;
-    Welder welder(file, repeats, std::move(*ranks));
+    Welder welder(file, repeats);
     NodeGroups groups;
-    std::vector<bool> used(scene->mNumMeshes, false);
-    if (scene->mRootNode)
-        addNode(welder, groups, groups.none(), *scene, *scene->mRootNode, aiMatrix4x4(), used,
-                true);
-    // A mesh that no node places still belongs to the file.
-    for (unsigned m = 0; m < scene->mNumMeshes; ++m)
-        if (!used[m]) welder.addMesh(*scene, m, aiMatrix4x4(), groups.none());
+    const FileVertices vertices =
+        looksLikePly(file) ? weldPly(file, welder, groups) : weldWithAssimp(file, welder, groups);
     welder.finish(cloth, groups.names().size(), groups.names());
 
     if (welder.faces == 0)
@@ -512,7 +561,7 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
                                              ? ""
                                              : ", wound the same way round") +
                              " (the first has corners " + cornersText(welder.firstRepeated) + ")");
-        const auto skipped = welder.skippedVertices(fileVertices);
+        const auto skipped = welder.skippedVertices(vertices.all);
         if (skipped.first)
             notes->push_back(prefix +
                              (skipped.count == 1 ? std::string("1 vertex of the file belongs")
@@ -522,7 +571,7 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
                              "file's vertex " +
                              std::to_string(*skipped.first) +
                              " on, particles are numbered without them");
-        if (objOrderLost)
+        if (vertices.objOrderLost)
             notes->push_back(prefix + "the positions assimp read do not match the file's `v` "
                                       "lines: particles are numbered in the order of the face "
                                       "corners, not of the file's vertices");

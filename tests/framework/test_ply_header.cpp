@@ -1,7 +1,7 @@
-// The PLY check before assimp (PlyLayout.cpp) refuses only what would harm and reads the
-// header as assimp does: header lines it does not know are skipped (an old Blender's
-// `Created by Blender3D 247 ...`), and an element's properties end at the first other line,
-// after which assimp drops its `property` lines. Positions are those the files spell out.
+// A PLY header as Weft's reader (PlyHeader.cpp) reads it: header lines it does not know are
+// skipped (an old Blender's `Created by Blender3D 247 ...`), and so are comments, even between
+// an element's properties, which still belong to the element. Positions are those the files
+// spell out.
 
 #include <weft/ClothBuilder.h>
 
@@ -63,28 +63,29 @@ private slots:
         QCOMPARE(cloth.x[2], Vec3(0, 3, 0));
     }
 
-    // A comment between the vertex's properties: assimp keeps x and y and drops z, so each
-    // binary vertex is 8 bytes. Checked with 12, the data would end early; checked as assimp
-    // reads it, it is whole.
-    void propertiesAfterAnotherLineAreDroppedAsAssimpDoes() {
+    // A comment between the vertex's properties: z still belongs to the vertex, so each
+    // binary vertex is 12 bytes. (Assimp ended the properties at the comment and read 8.)
+    void aCommentBetweenPropertiesKeepsThemAll() {
         QTemporaryDir dir;
         const QString file = dir.filePath("comment.ply");
         std::string bytes = "ply\nformat binary_little_endian 1.0\nelement vertex 3\n"
                             "property float x\nproperty float y\ncomment z follows\n"
                             "property float z\nelement face 1\n"
                             "property list uchar int vertex_indices\nend_header\n";
-        for (float v : {0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f}) bytes += littleFloat(v);
+        for (float v : {0.0f, 0.0f, 2.0f, 1.0f, 0.0f, 2.0f, 0.0f, 1.0f, 2.0f})
+            bytes += littleFloat(v);
         bytes += char(3);
         for (char index : {0, 1, 2}) bytes += std::string{index, 0, 0, 0};
         writeBytes(file, bytes);
         const Cloth cloth = loadMeshGeometry(file.toStdString());
         QCOMPARE(cloth.particleCount(), std::size_t(3));
-        QCOMPARE(cloth.x[1], Vec3(1, 0, 0));
-        QCOMPARE(cloth.x[2], Vec3(0, 1, 0));
+        QCOMPARE(cloth.x[0], Vec3(0, 0, 2));
+        QCOMPARE(cloth.x[1], Vec3(1, 0, 2));
+        QCOMPARE(cloth.x[2], Vec3(0, 1, 2));
     }
 
     // The fuzzer's finding: a list in the vertex element, a line that ends (in a space)
-    // before the list's count. Assimp would ask for 32 GiB; refused with the line's vertex.
+    // before the list's count. Assimp asked for 32 GiB; refused with the line and its vertex.
     void aListCountMissingFromItsLineIsRefused() {
         QTemporaryDir dir;
         const QString file = dir.filePath("list.ply");
@@ -94,7 +95,7 @@ private slots:
                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
                          "0 0 0 0\n1 0 0 \n0 1 0 0\n3 0 1 2\n");
         const QString message = refusal(file);
-        QVERIFY2(message.contains("vertex 1: the line ends before the count of its list "
+        QVERIFY2(message.contains("line 12, vertex 1: the line ends before the count of its list "
                                   "'vertex_indices'"),
                  qPrintable(message));
     }

@@ -1,6 +1,7 @@
 # A PLY file (a fuzzer's finding) with a list in its vertex element whose count is missing at
-# the end of a line: assimp would ask for 32 GiB.
-# expect: list_in_vertex_32gib.ply': vertex 2: the line ends before the count of its list
+# the end of a line: assimp asked for 32 GiB. Its third coordinate is named `2`, not `z`: Weft's
+# PLY reader refuses the header before it reads a line.
+# expect: list_in_vertex_32gib.ply': element 'vertex' has no property 'z' (a vertex needs x, y and z)
 # line: 7
 weft: 1
 cloth:
