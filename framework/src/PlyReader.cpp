@@ -45,12 +45,22 @@ VertexRole vertexRole(const std::string& name) {
 
 constexpr std::size_t kRoles = std::size_t(VertexRole::V) + 1;
 
+// A value in single precision: a double beyond float's range becomes an infinity (refused
+// where the value counts) rather than the undefined behaviour of a plain conversion.
+float singlePrecision(double value) {
+    if (std::isnan(value)) return std::numeric_limits<float>::quiet_NaN();
+    const float infinity = std::numeric_limits<float>::infinity();
+    if (value > double(std::numeric_limits<float>::max())) return infinity;
+    if (value < -double(std::numeric_limits<float>::max())) return -infinity;
+    return float(value);
+}
+
 // A colour channel as assimp's PLY reader scaled it (NormalizeColorValue), in float as it
 // computed it, so that the colours, and the vertices a colour selects, stay what they were.
 float colorChannel(double value, PlyType type) {
     switch (type) {
     case PlyType::Float32:
-    case PlyType::Float64: return float(value);
+    case PlyType::Float64: return singlePrecision(value);
     case PlyType::UInt8: return float(value) / 255.0f;
     case PlyType::Int8: return float(int(value) + 127) / 255.0f;
     case PlyType::UInt16: return float(value) / 65535.0f;
@@ -235,8 +245,9 @@ private:
             }
             items.end();
             const auto at = [&](VertexRole role) { return value[std::size_t(role)]; };
-            const float position[3] = {float(at(VertexRole::X)), float(at(VertexRole::Y)),
-                                       float(at(VertexRole::Z))};
+            const float position[3] = {singlePrecision(at(VertexRole::X)),
+                                       singlePrecision(at(VertexRole::Y)),
+                                       singlePrecision(at(VertexRole::Z))};
             requireFinite(items, "position", position, 3);
             mesh_.positions.emplace_back(position[0], position[1], position[2]);
             if (colors) {
@@ -249,7 +260,8 @@ private:
                 mesh_.colors.emplace_back(color[0], color[1], color[2]);
             }
             if (uvs) {
-                const float uv[2] = {float(at(VertexRole::U)), float(at(VertexRole::V))};
+                const float uv[2] = {singlePrecision(at(VertexRole::U)),
+                                     singlePrecision(at(VertexRole::V))};
                 requireFinite(items, "texture coordinate", uv, 2);
                 mesh_.uvs.emplace_back(uv[0], uv[1]);
             }
