@@ -94,6 +94,22 @@ private slots:
         QCOMPARE(inputOutcomeName(copied.outcome), "loaded");
     }
 
+    // The mesh fuzzers' hand-written seeds are sound meshes: each fuzzer starts from a file
+    // that reaches the cloth, not one refused at its first byte.
+    void theMeshSeedsLoad_data() {
+        QTest::addColumn<QString>("file");
+        const QDir seeds(QStringLiteral(WEFT_SOURCE_DIR "/tests/fuzz/seeds"));
+        const QStringList meshes = seeds.entryList({"*.obj", "*.ply", "*.stl", "*.gltf", "*.glb"},
+                                                   QDir::Files, QDir::Name);
+        QVERIFY(meshes.contains("square.gltf") && meshes.contains("square.glb"));
+        for (const QString& name : meshes) QTest::newRow(qPrintable(name)) << seeds.filePath(name);
+    }
+    void theMeshSeedsLoad() {
+        QFETCH(QString, file);
+        const InputResult result = runMeshFile(file.toStdString());
+        QVERIFY2(result.outcome == InputOutcome::Loaded, result.message.c_str());
+    }
+
     void sceneFindings_data() {
         QTest::addColumn<QString>("file");
         addRows({"scene"});
@@ -112,7 +128,7 @@ private slots:
 
     void meshFindings_data() {
         QTest::addColumn<QString>("file");
-        addRows({"mesh_obj", "mesh_ply", "mesh_stl"});
+        addRows({"mesh_obj", "mesh_ply", "mesh_stl", "mesh_gltf", "mesh_glb"});
     }
     void meshFindings() {
         QFETCH(QString, file);

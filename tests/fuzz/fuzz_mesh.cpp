@@ -1,6 +1,6 @@
-// libFuzzer harness: bytes as a mesh file of the format WEFT_FUZZ_MESH_EXTENSION (obj, ply
-// or stl), built into a cloth (MeshInput.h describes the path). Run with tests/fuzz/run.sh;
-// see docs/reliability.md.
+// libFuzzer harness: bytes as a mesh file of the format WEFT_FUZZ_MESH_EXTENSION (obj, ply,
+// stl, gltf or glb), built into a cloth (MeshInput.h describes the path). Run with
+// tests/fuzz/run.sh; see docs/reliability.md.
 
 #include "FuzzFinding.h"
 #include "MeshInput.h"
