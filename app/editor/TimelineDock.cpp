@@ -1,10 +1,10 @@
 #include "TimelineDock.h"
 
-#include "BakeJob.h"
 #include "AnimationExportJob.h"
-#include "ExportProgress.h"
+#include "BakeJob.h"
 #include "EditorDocument.h"
 #include "ExportAnimationDialog.h"
+#include "ExportProgress.h"
 
 #include <weft/AnimationRecording.h>
 #include <weft/MemoryBudget.h>
@@ -230,7 +230,7 @@ void TimelineDock::bakeDialog() {
 }
 
 AnimationExportJob* TimelineDock::startCacheExport(const AnimationExportSettings& settings,
-                                               bool quiet) {
+                                                   bool quiet) {
     std::vector<std::shared_ptr<const SimulationSnapshot>> frames;
     for (const CachedFrame& frame : document_.controller().cache().frames())
         frames.push_back(frame.snapshot);
@@ -249,7 +249,7 @@ AnimationExportJob* TimelineDock::startCacheExport(const AnimationExportSettings
                         : document_.filePath().toStdString();
     });
     auto* job = new AnimationExportJob(document_.registry(), std::move(yaml), std::move(sceneFile),
-                                   std::move(frames), withTexture, this);
+                                       std::move(frames), withTexture, this);
     try {
         job->start();
     } catch (const std::exception& e) {

@@ -53,8 +53,8 @@ double meshClothBytes(std::size_t vertices, std::size_t triangles, const ClothSp
     const double cloth = v * perParticle + springs * perSpring + t * perTriangle;
     // MeshSprings.cpp's temporaries: an edge record (two ends, a count, two opposite
     // vertices and their triangles) and a hash-map entry of about 48 bytes for each edge.
-    const double perEdge = 2 * sizeof(Index) + sizeof(int) + 2 * sizeof(Index) +
-                           2 * sizeof(std::size_t) + 48;
+    const double perEdge =
+        2 * sizeof(Index) + sizeof(int) + 2 * sizeof(Index) + 2 * sizeof(std::size_t) + 48;
     return 2 * cloth + v * 2 * sizeof(double) + edges * perEdge;
 }
 

@@ -24,10 +24,14 @@ double memoryLimitFromText(const std::string& text) {
     if (rest == end) return value;
     if (rest + 1 != end) return 0;
     switch (*rest) {
-    case 'K': case 'k': return value * 1024.0;
-    case 'M': case 'm': return value * 1024.0 * 1024.0;
-    case 'G': case 'g': return value * 1024.0 * 1024.0 * 1024.0;
-    case 'T': case 't': return value * 1024.0 * 1024.0 * 1024.0 * 1024.0;
+    case 'K':
+    case 'k': return value * 1024.0;
+    case 'M':
+    case 'm': return value * 1024.0 * 1024.0;
+    case 'G':
+    case 'g': return value * 1024.0 * 1024.0 * 1024.0;
+    case 'T':
+    case 't': return value * 1024.0 * 1024.0 * 1024.0 * 1024.0;
     default: return 0;
     }
 }
@@ -72,8 +76,8 @@ void requireMemory(const std::string& key, const std::string& what, double neede
                    double availableBytes) {
     if (neededBytes <= availableBytes) return;
     std::ostringstream text;
-    text << what << " would need about " << formatBytes(neededBytes) << " of memory ("
-         << std::fixed << std::setprecision(0) << neededBytes << " bytes); this machine has "
+    text << what << " would need about " << formatBytes(neededBytes) << " of memory (" << std::fixed
+         << std::setprecision(0) << neededBytes << " bytes); this machine has "
          << formatBytes(availableBytes);
     throw BuildError(key, text.str());
 }

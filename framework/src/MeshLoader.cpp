@@ -15,6 +15,7 @@
 
 #include <weft/ClothBuilder.h>
 
+#include "GlbLayout.h"
 #include "ObjFileVertices.h"
 #include "PlyReader.h"
 
@@ -528,6 +529,9 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
                          "mesh file '" + name + "' does not exist or is not a regular file");
     if (std::filesystem::file_size(file, error) == 0 && !error)
         throw BuildError("cloth.mesh", "mesh file '" + name + "' is empty (0 bytes)");
+
+    // Assimp trusts a GLB's chunk lengths; one longer than the file has it allocate them.
+    if (looksLikeGlb(file)) checkGlbLayout(file);
 
     Cloth cloth;
     Welder welder(file, repeats);

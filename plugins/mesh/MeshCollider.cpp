@@ -38,9 +38,8 @@ double meshColliderBytes(std::size_t vertices, std::size_t triangles) {
     const double v = double(vertices), t = double(triangles);
     const double vertex = sizeof(Vec3), triangle = sizeof(TriangleBvh::Triangle);
     const double placed = v * vertex + t * triangle + 3 * t * 64;
-    const double hierarchy =
-        v * vertex + t * (triangle + sizeof(std::uint32_t) + sizeof(Vec3)) +
-        2 * t * (sizeof(TriangleBvh::Node) + 56);
+    const double hierarchy = v * vertex + t * (triangle + sizeof(std::uint32_t) + sizeof(Vec3)) +
+                             2 * t * (sizeof(TriangleBvh::Node) + 56);
     const double normals = t * 4 * vertex + v * vertex;
     const double drawn = t * (3 * 2 * vertex + 3 * sizeof(std::uint32_t));
     return placed + hierarchy + normals + drawn;

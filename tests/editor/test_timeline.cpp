@@ -5,8 +5,8 @@
 // Cancel; the plots' figures against `weft run --stats` of the same scene, and their CSV;
 // the cache's export against `weft run --export`.
 
-#include "BakeJob.h"
 #include "AnimationExportJob.h"
+#include "BakeJob.h"
 #include "EditorDocument.h"
 #include "MainWindow.h"
 #include "PlotData.h"

@@ -97,7 +97,8 @@ private slots:
                                                       .arg(estimate)
                                                       .arg(held)));
             QVERIFY2(estimate <= 4 * held,
-                     qPrintable(QString("%1: estimate %2 B for %3 B").arg(mesh).arg(estimate).arg(held)));
+                     qPrintable(
+                         QString("%1: estimate %2 B for %3 B").arg(mesh).arg(estimate).arg(held)));
         }
     }
 
@@ -127,14 +128,13 @@ private slots:
         QTemporaryDir folder;
         QVERIFY(folder.isValid());
         const QString scene = folder.filePath("collider.yaml");
-        std::ofstream(scene.toStdString())
-            << "weft: 1\n"
-               "cloth:\n"
-               "  grid: {rows: 2, cols: 2, width: 1, height: 1}\n"
-               "integrator: {type: semi_implicit_euler, dt: 0.001}\n"
-               "colliders:\n"
-               "  - {type: mesh, name: pillow, file: '"
-            << scenePath("meshes/pillow.obj") << "'}\n";
+        std::ofstream(scene.toStdString()) << "weft: 1\n"
+                                              "cloth:\n"
+                                              "  grid: {rows: 2, cols: 2, width: 1, height: 1}\n"
+                                              "integrator: {type: semi_implicit_euler, dt: 0.001}\n"
+                                              "colliders:\n"
+                                              "  - {type: mesh, name: pillow, file: '"
+                                           << scenePath("meshes/pillow.obj") << "'}\n";
         {
             MemoryLimit capped("256K");
             const auto r = runCli({"run", scene, "--steps", "1"});

@@ -368,11 +368,11 @@ private slots:
             std::ofstream obj(folder.filePath("two_sheets.obj").toStdString());
             obj << sheetObj(n, 0.5, 0.1, 0, 1) << sheetObj(n, 0.5, 0.12, 10, n * n + 1);
         }
-        Scene scene = sceneFrom(std::string("weft: 1\ncloth:\n  mesh: two_sheets.obj\n"
-                                            "  mass: 0.2\n") +
-                                    kSprings + "colliders:\n" +
-                                    (listedFirst ? self + ground : ground + self),
-                                folder.filePath("stack.yaml").toStdString());
+        Scene scene =
+            sceneFrom(std::string("weft: 1\ncloth:\n  mesh: two_sheets.obj\n"
+                                  "  mass: 0.2\n") +
+                          kSprings + "colliders:\n" + (listedFirst ? self + ground : ground + self),
+                      folder.filePath("stack.yaml").toStdString());
         Simulation simulation(scene);
         const Cloth& cloth = simulation.cloth();
         QCOMPARE(int(cloth.particleCount()), 2 * n * n);

@@ -1,0 +1,16 @@
+#pragma once
+// The layout of a binary glTF (GLB) file, checked before assimp reads it: assimp trusts the
+// chunk lengths, and a 63-byte file whose JSON chunk declares 2 GB had it allocate and clear
+// that much (a finding of the GLB fuzzer). The header's total length must be the file's, and
+// every chunk must fit in what is left of it (glTF 2.0, section "Binary glTF Layout").
+
+#include <filesystem>
+
+namespace weft {
+
+// Whether the file starts with the GLB magic "glTF".
+bool looksLikeGlb(const std::filesystem::path& file);
+// Throws BuildError("cloth.mesh") naming the file and the length that does not fit.
+void checkGlbLayout(const std::filesystem::path& file);
+
+}  // namespace weft
