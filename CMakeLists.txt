@@ -39,6 +39,7 @@ find_package(TinyGLTF REQUIRED)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(WeftWarnings)
+include(WeftPrecompiledHeaders)
 include(WeftPlugin)
 
 # Before the subdirectories: plugin folders register their own tests (plugins/tutorial).

@@ -23,6 +23,7 @@ find_package(Threads REQUIRED)
 target_link_libraries(weft PRIVATE Threads::Threads)
 set_target_properties(weft PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 weft_set_warnings(weft)
+weft_precompile_headers(weft)
 
 # The include directory of the exported target comes from its INSTALL_INTERFACE above.
 install(TARGETS weft EXPORT WeftTargets

@@ -30,8 +30,13 @@ function(weft_add_test area name source)
   set(target weft_test_${area}_${name})
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE weft_test_support)
+  # Editor tests see Qt Widgets (and QtTest's widget helpers with them): a precompiled
+  # header of their own.
   if(area MATCHES "^editor")
     target_link_libraries(${target} PRIVATE weft_editor_lib)
+    weft_share_precompiled_headers(${target} editor_tests <QtTest> ${WEFT_PCH_WIDGETS})
+  else()
+    weft_share_precompiled_headers(${target} tests <QtTest>)
   endif()
   set_target_properties(${target} PROPERTIES AUTOMOC ON
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)

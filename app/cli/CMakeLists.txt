@@ -10,6 +10,7 @@ target_link_libraries(weft_cli PRIVATE weft yaml-cpp nlohmann_json::nlohmann_jso
 # build tree, which has no copy of the scenes, in the source tree's (as the editor does).
 target_compile_definitions(weft_cli PRIVATE WEFT_SOURCE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 weft_set_warnings(weft_cli)
+weft_precompile_headers(weft_cli <iostream>)
 install(TARGETS weft_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # `weft bench` reads its presets from share/weft/scenes/bench beside bin/: the install puts

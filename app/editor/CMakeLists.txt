@@ -14,6 +14,7 @@ target_link_libraries(weft_editor_lib PUBLIC weft Qt6::Widgets Qt6::OpenGL Qt6::
 target_compile_definitions(weft_editor_lib PUBLIC QT_NO_KEYWORDS
   WEFT_SOURCE_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 weft_set_warnings(weft_editor_lib)
+weft_precompile_headers(weft_editor_lib ${WEFT_PCH_WIDGETS})
 
 add_executable(weft_editor main.cpp)
 set_target_properties(weft_editor PROPERTIES OUTPUT_NAME weft-editor AUTOMOC ON)
