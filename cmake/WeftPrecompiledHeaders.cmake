@@ -16,10 +16,17 @@ set(WEFT_PCH_WIDGETS
   <QAction> <QDialog> <QFileInfo> <QHBoxLayout> <QLabel> <QMessageBox> <QObject> <QString>
   <QTimer> <QVBoxLayout> <QWidget>)
 
+# GCC 12 reports its own std::string code (char_traits.h, inlined into `"a" + s`) as writing
+# beyond any object once that code comes from a precompiled header, where it no longer counts
+# as a system header's: false reports (GCC bugs 105329, 105651), silenced for those targets.
+set(WEFT_PCH_GCC12_WARNINGS
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-stringop-overflow;-Wno-array-bounds>)
+
 # weft_precompile_headers(TARGET [HEADERS...]): Eigen and the standard headers, and HEADERS.
 function(weft_precompile_headers target)
   if(WEFT_PRECOMPILED_HEADERS)
     target_precompile_headers(${target} PRIVATE ${WEFT_PCH_CORE} ${ARGN})
+    target_compile_options(${target} PRIVATE ${WEFT_PCH_GCC12_WARNINGS})
   endif()
 endfunction()
 
@@ -31,6 +38,7 @@ function(weft_share_precompiled_headers target host)
   if(NOT WEFT_PRECOMPILED_HEADERS)
     return()
   endif()
+  target_compile_options(${target} PRIVATE ${WEFT_PCH_GCC12_WARNINGS})
   get_property(taken GLOBAL PROPERTY WEFT_PCH_HOST_${host})
   if(taken)
     target_precompile_headers(${target} REUSE_FROM ${taken})
