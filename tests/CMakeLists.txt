@@ -31,13 +31,16 @@ function(weft_add_test area name source)
   add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE weft_test_support)
   # Editor tests see Qt Widgets (and QtTest's widget helpers with them): a precompiled
-  # header of their own.
+  # header of their own. A test's moc output is included by its source, which leaves the
+  # target's mocs_compilation.cpp empty: loading the header there would cost seconds a test.
   if(area MATCHES "^editor")
     target_link_libraries(${target} PRIVATE weft_editor_lib)
     weft_share_precompiled_headers(${target} editor_tests <QtTest> ${WEFT_PCH_WIDGETS})
   else()
     weft_share_precompiled_headers(${target} tests <QtTest>)
   endif()
+  set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/${target}_autogen/mocs_compilation.cpp
+                              PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
   set_target_properties(${target} PROPERTIES AUTOMOC ON
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests/bin)
   weft_set_warnings(${target})
