@@ -1,5 +1,5 @@
-// Mesh loading: a PLY file through Weft's own reader (PlyReader.h), any other format assimp
-// reads (OBJ, STL, glTF, FBX, ...) through assimp, becomes one welded cloth.
+// Mesh loading: a PLY or STL file through Weft's own readers (PlyReader.h, StlReader.h), any
+// other format assimp reads (OBJ, glTF, FBX, ...) through assimp, becomes one welded cloth.
 //
 // Assimp's JoinIdenticalVertices only merges vertices whose every attribute matches, so a
 // texture seam (one position, two uvs) or a file split into several meshes still leaves
@@ -17,7 +17,9 @@
 
 #include "GlbLayout.h"
 #include "ObjFileVertices.h"
+#include "MeshFiles.h"
 #include "PlyReader.h"
+#include "StlReader.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -160,6 +162,23 @@ public:
                 c[k].rank = vi;
             }
             addTriangle(c, noGroups);
+        }
+    }
+
+    // An STL file's facets, read by StlReader: three corners each, ranked in file order,
+    // placed by no transform, each in the group of its solid's name.
+    void addStl(const StlMesh& mesh, const std::vector<const std::vector<std::size_t>*>& solidGroups) {
+        for (std::size_t f = 0; f < mesh.solidOfFacet.size(); ++f) {
+            std::array<Corner, 3> c;
+            ++faces;
+            for (int k = 0; k < 3; ++k) {
+                const std::size_t vi = 3 * f + std::size_t(k);
+                c[k].position = c[k].filePosition = mesh.corners[vi];
+                c[k].uv = Vec2::Zero();
+                c[k].color = Vec3::Ones();
+                c[k].rank = vi;
+            }
+            addTriangle(c, *solidGroups[mesh.solidOfFacet[f]]);
         }
     }
 
@@ -395,12 +414,11 @@ void checkImportedMeshes(const aiScene& scene, const std::string& name) {
 // above it; nodes of one name make one group.
 class NodeGroups {
 public:
-    // The groups of a node under `parent` (the root node, named after the file, is none).
+    // The groups of a part named `name` (none when empty) under `parent`.
     const std::vector<std::size_t>& under(const std::vector<std::size_t>& parent,
-                                          const aiNode& node, bool root) {
+                                          const std::string& name) {
         std::vector<std::size_t> groups = parent;
-        const std::string name = node.mName.C_Str();
-        if (!root && !name.empty()) {
+        if (!name.empty()) {
             const auto found = ids_.try_emplace(name, names_.size());
             if (found.second) names_.push_back(name);
             if (std::find(groups.begin(), groups.end(), found.first->second) == groups.end())
@@ -427,7 +445,9 @@ void addNode(Welder& welder, NodeGroups& groups, const std::vector<std::size_t>&
              const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
              std::vector<bool>& used, bool root) {
     const aiMatrix4x4 transform = parent * node.mTransformation;
-    const std::vector<std::size_t>& nodeGroups = groups.under(parentGroups, node, root);
+    // The root node, named after the file, is no group.
+    const std::vector<std::size_t>& nodeGroups =
+        groups.under(parentGroups, root ? std::string() : std::string(node.mName.C_Str()));
     for (unsigned m = 0; m < node.mNumMeshes; ++m) {
         const unsigned mesh = node.mMeshes[m];
         if (mesh >= scene.mNumMeshes) continue;
@@ -438,12 +458,7 @@ void addNode(Welder& welder, NodeGroups& groups, const std::vector<std::size_t>&
         addNode(welder, groups, nodeGroups, scene, *node.mChildren[c], transform, used, false);
 }
 
-bool hasObjExtension(const std::filesystem::path& file) {
-    std::string extension = file.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return extension == ".obj";
-}
+bool hasObjExtension(const std::filesystem::path& file) { return hasExtension(file, ".obj"); }
 
 // Every vertex of the file with its rank, for the notes on vertices that are no particles.
 struct FileVertices {
@@ -460,6 +475,20 @@ FileVertices weldPly(const std::filesystem::path& file, Welder& welder, NodeGrou
     vertices.all.reserve(mesh.positions.size());
     for (std::size_t k = 0; k < mesh.positions.size(); ++k)
         vertices.all.emplace_back(k, mesh.positions[k]);
+    return vertices;
+}
+
+// An STL file, through Weft's own reader: assimp's keeps what it had built of a bad file.
+FileVertices weldStl(const std::filesystem::path& file, Welder& welder, NodeGroups& groups) {
+    const StlMesh mesh = readStl(file);
+    std::vector<const std::vector<std::size_t>*> solidGroups;
+    for (const std::string& solid : mesh.solids)
+        solidGroups.push_back(&groups.under(groups.none(), solid));
+    welder.addStl(mesh, solidGroups);
+    FileVertices vertices;
+    vertices.all.reserve(mesh.corners.size());
+    for (std::size_t k = 0; k < mesh.corners.size(); ++k)
+        vertices.all.emplace_back(k, mesh.corners[k]);
     return vertices;
 }
 
@@ -536,8 +565,9 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
     Cloth cloth;
     Welder welder(file, repeats);
     NodeGroups groups;
-    const FileVertices vertices =
-        looksLikePly(file) ? weldPly(file, welder, groups) : weldWithAssimp(file, welder, groups);
+    const FileVertices vertices = looksLikePly(file)   ? weldPly(file, welder, groups)
+                                  : looksLikeStl(file) ? weldStl(file, welder, groups)
+                                                       : weldWithAssimp(file, welder, groups);
     welder.finish(cloth, groups.names().size(), groups.names());
 
     if (welder.faces == 0)

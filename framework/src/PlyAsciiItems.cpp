@@ -1,5 +1,7 @@
 #include "PlyAsciiItems.h"
 
+#include "MeshFileWords.h"
+
 #include <weft/ClothBuilder.h>
 
 #include <charconv>
@@ -27,35 +29,6 @@ IntegerRange rangeOf(PlyType type) {
     }
 }
 
-// std::from_chars reads no leading `+`, which some writers put before positive numbers.
-std::string_view withoutPlus(std::string_view word) {
-    if (word.size() > 1 && word[0] == '+' && word[1] != '-' && word[1] != '+')
-        word.remove_prefix(1);
-    return word;
-}
-
-// A real of `type`'s precision; false when the word is not one or lies beyond its range. A
-// value too small for it (below the smallest normal float, say) is rounded as any other.
-template <class Real>
-bool parseReal(std::string_view word, double& out) {
-    Real value{};
-    const char* end = word.data() + word.size();
-    auto read = std::from_chars(word.data(), end, value);
-    if (read.ptr != end) return false;
-    if (read.ec == std::errc::result_out_of_range) {
-        long double wide = 0;
-        read = std::from_chars(word.data(), end, wide);
-        if (read.ptr != end || read.ec != std::errc() ||
-            !(std::fabs(wide) < std::numeric_limits<Real>::min()))
-            return false;
-        value = static_cast<Real>(wide);
-    } else if (read.ec != std::errc()) {
-        return false;
-    }
-    out = double(value);
-    return true;
-}
-
 }  // namespace
 
 PlyAsciiItems::PlyAsciiItems(std::string_view bytes, std::size_t dataStart, int linesBefore,
@@ -67,7 +40,7 @@ void PlyAsciiItems::fail(const std::string& what) const {
 }
 
 std::string PlyAsciiItems::where() const {
-    return "line " + std::to_string(line_) + ", " + plyShown(element_->name) + " " +
+    return "line " + std::to_string(line_) + ", " + shownWord(element_->name) + " " +
            std::to_string(item_);
 }
 
@@ -78,7 +51,7 @@ void PlyAsciiItems::begin(const PlyElement& element, std::uint64_t item) {
     next_ = 0;
     while (words_.empty()) {
         if (at_ >= bytes_.size())
-            fail("the data ends in " + plyShown(element.name) + " " + std::to_string(item) +
+            fail("the data ends in " + shownWord(element.name) + " " + std::to_string(item) +
                  " of the " + std::to_string(element.count) +
                  " that the PLY header declares (after line " + std::to_string(line_) + ")");
         // A line ends at \n, \r\n or \r.
@@ -107,7 +80,7 @@ double PlyAsciiItems::parse(std::string_view word, PlyType type, const std::stri
         const bool read = type == PlyType::Float32 ? parseReal<float>(withoutPlus(word), value)
                                                    : parseReal<double>(withoutPlus(word), value);
         if (!read)
-            fail(where() + ": '" + plyShown(word) + "' is not of type " + plyTypeName(type) +
+            fail(where() + ": '" + shownWord(word) + "' is not of type " + plyTypeName(type) +
                  " (a number in its range), for " + what);
         return value;
     }
@@ -117,7 +90,7 @@ double PlyAsciiItems::parse(std::string_view word, PlyType type, const std::stri
     const char* end = digits.data() + digits.size();
     const auto read = std::from_chars(digits.data(), end, integer);
     if (read.ptr != end || read.ec != std::errc() || integer < range.low || integer > range.high)
-        fail(where() + ": '" + plyShown(word) + "' is not of type " + plyTypeName(type) +
+        fail(where() + ": '" + shownWord(word) + "' is not of type " + plyTypeName(type) +
              " (an integer from " + std::to_string(range.low) + " to " +
              std::to_string(range.high) + "), for " + what);
     return double(integer);
@@ -125,21 +98,21 @@ double PlyAsciiItems::parse(std::string_view word, PlyType type, const std::stri
 
 double PlyAsciiItems::value(const PlyProperty& p, PlyType type) {
     if (next_ >= words_.size())
-        fail(where() + ": the line ends before the value of '" + plyShown(p.name) + "'");
+        fail(where() + ": the line ends before the value of '" + shownWord(p.name) + "'");
     return parse(words_[next_++], type,
-                 p.isList() ? "its list '" + plyShown(p.name) + "'" : "'" + plyShown(p.name) + "'");
+                 p.isList() ? "its list '" + shownWord(p.name) + "'" : "'" + shownWord(p.name) + "'");
 }
 
 std::uint64_t PlyAsciiItems::listCount(const PlyProperty& p) {
-    const std::string list = "its list '" + plyShown(p.name) + "'";
+    const std::string list = "its list '" + shownWord(p.name) + "'";
     if (next_ >= words_.size()) fail(where() + ": the line ends before the count of " + list);
     const std::string_view word = words_[next_++];
     const double count = parse(word, *p.countType, "the count of " + list);
     if (count < 0)
-        fail(where() + ": the count of " + list + " is negative (" + plyShown(word) + ")");
+        fail(where() + ": the count of " + list + " is negative (" + shownWord(word) + ")");
     const std::size_t left = words_.size() - next_;
     if (count > double(left))
-        fail(where() + " announces a list of " + plyShown(word) + " values and then gives " +
+        fail(where() + " announces a list of " + shownWord(word) + " values and then gives " +
              std::to_string(left) + " on its line");
     return std::uint64_t(count);
 }
@@ -148,10 +121,10 @@ void PlyAsciiItems::end() const {
     if (next_ == words_.size()) return;
     std::string properties;
     for (const PlyProperty& p : element_->properties)
-        properties += (properties.empty() ? "" : ", ") + plyShown(p.name);
+        properties += (properties.empty() ? "" : ", ") + shownWord(p.name);
     fail(where() + ": the line has " + std::to_string(words_.size() - next_) +
          " value(s) more than the element's properties take (" + properties +
-         "); a line holds one " + plyShown(element_->name));
+         "); a line holds one " + shownWord(element_->name));
 }
 
 }  // namespace weft

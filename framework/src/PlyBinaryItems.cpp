@@ -31,7 +31,7 @@ void PlyBinaryItems::fail(const std::string& what) const {
 }
 
 std::string PlyBinaryItems::where() const {
-    return plyShown(element_->name) + " " + std::to_string(item_) + " (at byte " +
+    return shownWord(element_->name) + " " + std::to_string(item_) + " (at byte " +
            std::to_string(itemStart_) + ")";
 }
 
@@ -51,9 +51,9 @@ void PlyBinaryItems::begin(const PlyElement& element, std::uint64_t item) {
 double PlyBinaryItems::value(const PlyProperty& p, PlyType type) {
     const std::size_t size = plyTypeSize(type);
     if (bytesLeft() < size)
-        fail("the data ends in " + plyShown(element_->name) + " " + std::to_string(item_) +
+        fail("the data ends in " + shownWord(element_->name) + " " + std::to_string(item_) +
              " of the " + std::to_string(element_->count) + " that the PLY header declares (" +
-             where() + ", reading '" + plyShown(p.name) + "')");
+             where() + ", reading '" + shownWord(p.name) + "')");
     unsigned char b[8];
     std::memcpy(b, bytes_.data() + at_, size);
     at_ += size;
@@ -74,11 +74,11 @@ double PlyBinaryItems::value(const PlyProperty& p, PlyType type) {
 std::uint64_t PlyBinaryItems::listCount(const PlyProperty& p) {
     const double count = value(p, *p.countType);
     if (count < 0)
-        fail(where() + ": the count of its list '" + plyShown(p.name) + "' is negative (" +
+        fail(where() + ": the count of its list '" + shownWord(p.name) + "' is negative (" +
              std::to_string(std::int64_t(count)) + ")");
     const std::size_t size = plyTypeSize(p.type);
     if (count > double(bytesLeft() / size))
-        fail(where() + ": its list '" + plyShown(p.name) + "' announces " +
+        fail(where() + ": its list '" + shownWord(p.name) + "' announces " +
              std::to_string(std::uint64_t(count)) + " values of " + std::to_string(size) +
              " bytes, and " + std::to_string(bytesLeft()) + " bytes of data are left");
     return std::uint64_t(count);

@@ -107,7 +107,7 @@ private:
         else if (w[1] == "binary_big_endian")
             header_.format = PlyFormat::BinaryBigEndian;
         else
-            fail(where() + ": unknown format '" + plyShown(w[1]) + "'");
+            fail(where() + ": unknown format '" + shownWord(w[1]) + "'");
     }
 
     void readElement(const std::vector<std::string_view>& w) {
@@ -120,7 +120,7 @@ private:
         // Which of two elements of one name would be the vertices? Neither guess is safe.
         for (const PlyElement& e : header_.elements)
             if (e.name == w[1])
-                fail(where() + ": element '" + plyShown(e.name) + "' is declared a second time");
+                fail(where() + ": element '" + shownWord(e.name) + "' is declared a second time");
         header_.elements.push_back({std::string(w[1]), count, {}, line_});
     }
 
@@ -131,17 +131,17 @@ private:
             const auto count = typeNamed(w[2]);
             const auto entry = typeNamed(w[3]);
             if (!count || !entry)
-                fail(where() + ": unknown type in `property list " + plyShown(w[2]) + " " +
-                     plyShown(w[3]) + "` (the types are " + kTypeList + ")");
+                fail(where() + ": unknown type in `property list " + shownWord(w[2]) + " " +
+                     shownWord(w[3]) + "` (the types are " + kTypeList + ")");
             if (!plyTypeIsInteger(*count))
-                fail(where() + ": a list's count is " + plyShown(w[2]) +
+                fail(where() + ": a list's count is " + shownWord(w[2]) +
                      "; it must be an integer type");
             p.countType = *count;
             p.type = *entry;
         } else if (w.size() == 3 && w[1] != "list") {
             const auto type = typeNamed(w[1]);
             if (!type)
-                fail(where() + ": unknown type '" + plyShown(w[1]) + "' (the types are " +
+                fail(where() + ": unknown type '" + shownWord(w[1]) + "' (the types are " +
                      kTypeList + ")");
             p.type = *type;
         } else {
@@ -151,10 +151,10 @@ private:
         p.name = std::string(w.back());
         PlyElement& element = header_.elements.back();
         if (element.find(p.name))
-            fail(where() + ": property '" + plyShown(p.name) +
+            fail(where() + ": property '" + shownWord(p.name) +
                  "' is declared a second time in "
                  "element '" +
-                 plyShown(element.name) + "'");
+                 shownWord(element.name) + "'");
         element.properties.push_back(std::move(p));
     }
 
@@ -200,13 +200,6 @@ std::optional<std::size_t> PlyElement::find(std::string_view property) const {
     for (std::size_t k = 0; k < properties.size(); ++k)
         if (properties[k].name == property) return k;
     return std::nullopt;
-}
-
-std::string plyShown(std::string_view word) {
-    std::string out;
-    for (const char c : word.substr(0, 40)) out += (c >= ' ' && c <= '~') ? c : '?';
-    if (word.size() > 40) out += "...";
-    return out;
 }
 
 PlyHeader readPlyHeader(std::string_view bytes, const std::string& fileName) {

@@ -7,6 +7,8 @@
 // Blender3D 247 - www.blender.org, ...`), are skipped wherever they stand; the `property`
 // lines after them still belong to the last `element`.
 
+#include "MeshFileWords.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -25,10 +27,6 @@ std::size_t plyTypeSize(PlyType type);
 // The classic spelling (char, uchar, short, ushort, int, uint, float, double), for messages.
 const char* plyTypeName(PlyType type);
 bool plyTypeIsInteger(PlyType type);
-
-// A word of the file as a message shows it: printable, and short (a fuzzer's words are
-// neither).
-std::string plyShown(std::string_view word);
 
 struct PlyProperty {
     std::string name;

@@ -1,5 +1,6 @@
 #include "PlyReader.h"
 
+#include "MeshFiles.h"
 #include "PlyAsciiItems.h"
 #include "PlyBinaryItems.h"
 #include "PlyHeader.h"
@@ -134,7 +135,7 @@ private:
             const VertexRole role = vertexRole(p.name);
             if (role == VertexRole::None) continue;
             if (p.isList())
-                fail("the vertex property '" + plyShown(p.name) +
+                fail("the vertex property '" + shownWord(p.name) +
                      "' (element 'vertex', PLY header line " + std::to_string(vertex.headerLine) +
                      ") is a list; it must be one number");
             roles_[k] = role;
@@ -178,12 +179,12 @@ private:
         if (e.count == 0) return;
         // Items of no property take no bytes: nothing would bound their number.
         if (e.properties.empty())
-            fail("element '" + plyShown(e.name) + "' declares " + std::to_string(e.count) +
+            fail("element '" + shownWord(e.name) + "' declares " + std::to_string(e.count) +
                  " instances and no property");
         const std::uint64_t least = items.leastBytesPerItem(e);
         const std::uint64_t fit = items.itemsThatFit(least);
         if (e.count > fit)
-            fail("element '" + plyShown(e.name) + "' (PLY header line " +
+            fail("element '" + shownWord(e.name) + "' (PLY header line " +
                  std::to_string(e.headerLine) + ") declares " + std::to_string(e.count) +
                  (e.count == 1 ? " item" : " items") + ", and the " +
                  std::to_string(items.bytesLeft()) + " bytes of data left hold at most " +
@@ -333,18 +334,10 @@ private:
     PlyMesh mesh_;
 };
 
-std::string readAll(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 }  // namespace
 
 bool looksLikePly(const std::filesystem::path& file) {
-    std::string extension = file.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (extension == ".ply") return true;
+    if (hasExtension(file, ".ply")) return true;
     std::ifstream in(file, std::ios::binary);
     char magic[4] = {};
     in.read(magic, 4);
@@ -357,7 +350,7 @@ bool looksLikePly(const std::filesystem::path& file) {
 }
 
 PlyMesh readPly(const std::filesystem::path& file) {
-    return Reader(readAll(file), file.string()).read();
+    return Reader(readFileBytes(file), file.string()).read();
 }
 
 }  // namespace weft

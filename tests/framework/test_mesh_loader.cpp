@@ -259,7 +259,7 @@ private slots:
         QVERIFY(QString::fromStdString(notes[0]).contains("wound the same way round"));
     }
 
-    void otherFormatsThroughAssimp() {
+    void anAsciiStlWelds() {
         // ASCII STL repeats every corner per facet; a unit square of two facets welds to
         // 4 particles with 5 edges (4 sides + diagonal) and one shear spring.
         QTemporaryDir dir;
