@@ -1,6 +1,7 @@
 #include "AirDrag.h"
 
 #include <weft/Cloth.h>
+#include <weft/ForceJacobian.h>
 
 namespace weft::air_drag {
 
@@ -21,6 +22,14 @@ void AirDrag::addForces(const StepContext&, Cloth& cloth) {
     const std::size_t n = cloth.particleCount();
     for (std::size_t p = 0; p < n; ++p)
         if (invMass[p] > Real(0)) force[p] -= c * v[p];
+}
+
+bool AirDrag::addJacobians(const StepContext&, const Cloth& cloth, ForceJacobian& jacobian) const {
+    const Mat3 derivative = -static_cast<Real>(coefficient_) * Mat3::Identity();
+    for (std::size_t p = 0; p < cloth.particleCount(); ++p)
+        if (cloth.invMass[p] > Real(0))
+            jacobian.blocks.push_back({Index(p), Mat3::Zero(), derivative});
+    return true;
 }
 
 }  // namespace weft::air_drag

@@ -12,6 +12,9 @@ public:
     AirDrag();
 
     void addForces(const StepContext& context, Cloth& cloth) override;
+    // df_p/dv_p = -coefficient I on each free particle.
+    bool addJacobians(const StepContext& context, const Cloth& cloth,
+                      ForceJacobian& jacobian) const override;
 
 private:
     double coefficient_ = 0.01;

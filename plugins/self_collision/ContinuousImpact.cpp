@@ -19,7 +19,38 @@ constexpr int kMaxAdvances = 64;
 struct Cubic {
     double c[4] = {0, 0, 0, 0};  // c[0] + c[1] t + c[2] t^2 + c[3] t^3
     double operator()(double t) const { return ((c[3] * t + c[2]) * t + c[1]) * t + c[0]; }
+    double slope(double t) const { return (3 * c[3] * t + 2 * c[2]) * t + c[1]; }
 };
+
+// The root of f in [lo, hi], where f is monotone and changes sign (f(lo) = flo): Newton's
+// steps kept inside the bracket, a bisection wherever a step would leave it or shrink it less
+// than bisection would. Bisection alone takes some 50 halvings to the last bit; this takes a
+// handful, and the root test runs for every pair that crosses its plane in a substep.
+double rootInBracket(const Cubic& f, double lo, double flo, double hi) {
+    double t = 0.5 * (lo + hi);
+    double lastStep = hi - lo;
+    for (int it = 0; it < 64 && hi - lo > 1e-15; ++it) {
+        const double ft = f(t);
+        if (ft == 0) return t;
+        if ((ft < 0) == (flo < 0)) {
+            lo = t;
+            flo = ft;
+        } else {
+            hi = t;
+        }
+        const double slope = f.slope(t);
+        const double newton = slope != 0 ? t - ft / slope : lo - 1;
+        if (newton > lo && newton < hi && std::abs(newton - t) < 0.5 * lastStep) {
+            lastStep = std::abs(newton - t);
+            t = newton;
+            if (lastStep <= 1e-16) return t;
+        } else {
+            lastStep = hi - lo;
+            t = 0.5 * (lo + hi);
+        }
+    }
+    return t;
+}
 
 // (B x C) . P for B, C and P moving linearly from B0, C0, P0 by dB, dC, dP.
 Cubic tripleProduct(const Vec3d& B0, const Vec3d& dB, const Vec3d& C0, const Vec3d& dC,
@@ -64,27 +95,11 @@ int candidateTimes(const Cubic& f, bool startsCoplanar, double* times) {
     int found = 0;
     if (startsCoplanar) times[found++] = 0;
     for (int i = 0; i + 1 < count; ++i) {
-        double lo = ends[i], hi = ends[i + 1];
-        double flo = f(lo);
-        const double fhi = f(hi);
-        if ((flo < 0) != (fhi < 0) && flo != 0 && fhi != 0) {
-            // Monotone between two extrema: bisection to the last bit.
-            for (int it = 0; it < 64 && hi - lo > 1e-15; ++it) {
-                const double mid = 0.5 * (lo + hi);
-                const double fmid = f(mid);
-                if (fmid == 0) {
-                    lo = hi = mid;
-                    break;
-                }
-                if ((fmid < 0) == (flo < 0)) {
-                    lo = mid;
-                    flo = fmid;
-                } else {
-                    hi = mid;
-                }
-            }
-            times[found++] = 0.5 * (lo + hi);
-        }
+        const double lo = ends[i], hi = ends[i + 1];
+        const double flo = f(lo), fhi = f(hi);
+        // Monotone between two extrema.
+        if ((flo < 0) != (fhi < 0) && flo != 0 && fhi != 0)
+            times[found++] = rootInBracket(f, lo, flo, hi);
         times[found++] = ends[i + 1];  // an extremum, or 1
     }
     std::sort(times, times + found);

@@ -290,7 +290,6 @@ void SelfCollider::resolveImpacts(const StepContext& context, const PassInput& i
     for (int pass = 0;; ++pass) {
         // The responses may have carried particles beyond the list's skin.
         const bool rebuilt = coverPaths(context, in.start, true, cloth);
-        if (rebuilt) all = true;
         selectNear(in, rebuilt);
         narrow_.findImpacts(in, near_, gap, all ? nullptr : &moved_, found_);
         all = false;

@@ -136,8 +136,30 @@ void Xpbd::predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end
             cloth.v[p].setZero();
             continue;
         }
-        cloth.v[p] += h * (w[p] * cloth.force[p] + g);
+        Vec3 dv = h * (w[p] * cloth.force[p] + g);
+        // Linearly implicit in the particle's own velocity: f(v') = f(v) + D (v' - v).
+        if (!ownVelocityDerivative_.empty()) {
+            const Mat3 system = Mat3::Identity() - (h * w[p]) * ownVelocityDerivative_[p];
+            // Singular only for a force that grows with the velocity (D > 1 / (h w)): explicit.
+            if (std::abs(system.determinant()) > Real(1e-6)) dv = system.inverse() * dv;
+        }
+        cloth.v[p] += dv;
         cloth.x[p] += h * cloth.v[p];
+    }
+}
+
+void Xpbd::gatherOwnVelocityDerivatives(const StepContext& context, const Cloth& cloth) {
+    jacobian_.clear();
+    jacobian_.definite = false;
+    for (const Force* force : forces_) force->addJacobians(context, cloth, jacobian_);
+    ownVelocityDerivative_.clear();
+    if (jacobian_.blocks.empty() && jacobian_.pairs.empty()) return;
+    ownVelocityDerivative_.assign(cloth.particleCount(), Mat3::Zero());
+    for (const ForceJacobian::Block& b : jacobian_.blocks) ownVelocityDerivative_[b.p] += b.dfdv;
+    // A pair's derivative D = df_i/dv_j stands for df_i/dv_i = df_j/dv_j = -D.
+    for (const ForceJacobian::Pair& pair : jacobian_.pairs) {
+        ownVelocityDerivative_[pair.i] -= pair.dfdv;
+        ownVelocityDerivative_[pair.j] -= pair.dfdv;
     }
 }
 
@@ -198,6 +220,7 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     StepContext external = context;
     external.forces = forces_;
     external.computeForces(cloth);
+    gatherOwnVelocityDerivatives(external, cloth);
 
     const std::size_t n = cloth.particleCount();
     if (useTethers_) tethers_.update(cloth);

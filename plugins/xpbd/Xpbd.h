@@ -43,6 +43,7 @@
 
 #include <weft/Cloth.h>
 #include <weft/Force.h>
+#include <weft/ForceJacobian.h>
 #include <weft/Integrator.h>
 #include <weft/Parallel.h>
 
@@ -70,6 +71,11 @@ private:
     // (ChainSweep.h).
     void sweep(const StepContext& context, Cloth& cloth, bool predict);
     void predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end);
+    // Each particle's df_p/dv_p from the forces that give their derivatives (air drag: -c I),
+    // which the prediction takes implicitly: a drag of any strength then slows a particle
+    // without reversing it, where the explicit step v += h w f overshoots once h w c > 2
+    // and the cloth turns chaotic.
+    void gatherOwnVelocityDerivatives(const StepContext& context, const Cloth& cloth);
 
     bool useTethers_ = true;
     int iterations_ = 1;
@@ -90,6 +96,8 @@ private:
     std::vector<Real> rest_, compliance_, damping_, lambda_;
     std::vector<Vec3> previous_;  // positions at the start of the substep
     std::vector<Force*> forces_;  // the forces applied as forces (all but spring sources)
+    ForceJacobian jacobian_;
+    std::vector<Mat3> ownVelocityDerivative_;  // per particle; empty when no force gives one
     // The sweep's phases, and what each is.
     struct Stage {
         enum Kind { Predict, Tethers, FirstPhase, SecondPhase } kind;

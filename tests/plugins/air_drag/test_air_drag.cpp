@@ -79,6 +79,32 @@ private slots:
         QVERIFY(std::abs(measured / terminal - 1) < 1e-4);
         QVERIFY(std::abs(rig.cloth.v[0].x()) + std::abs(rig.cloth.v[0].z()) == 0);
     }
+
+    // xpbd takes the drag's derivative df/dv = -c I implicitly: v_{n+1} = (v_n + h g) /
+    // (1 + h c / m), which approaches m g / c from below, v_n = v_t (1 - (1 + h c / m)^-n),
+    // however strong the drag. Here h c / m = 8.33: the explicit v_n + h (g - c v_n / m)
+    // would multiply the distance to v_t by -7.33 at every step.
+    void xpbdTakesAStrongDragImplicitly() {
+        const double m = 0.01, c = 5, g = 9.81, h = 1.0 / 60;
+        Rig rig;
+        rig.cloth.addParticle(Vec3(0, 0, 0), Real(m));
+        rig.addForce("gravity");
+        rig.addForce("air_drag")->params().set("coefficient", c);
+        rig.useIntegrator("xpbd", h);
+        rig.integrator->params().set("damping_rate", 0.0);
+        const double terminal = m * g / c, ratio = 1 + h * c / m;
+        // xpbd's velocity is (x - x_start) / h in single precision: a few ulps of x over h.
+        for (int n = 1; n <= 30; ++n) {
+            rig.step();
+            const double expected = terminal * (1 - std::pow(ratio, -n));
+            QVERIFY2(std::abs(-rig.cloth.v[0].y() - expected) < 1e-4 * terminal,
+                     qPrintable(QString("step %1: %2 m/s, expected %3")
+                                    .arg(n)
+                                    .arg(-rig.cloth.v[0].y())
+                                    .arg(expected)));
+        }
+        QVERIFY(std::abs(-rig.cloth.v[0].y() / terminal - 1) < 1e-4);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestAirDrag)
