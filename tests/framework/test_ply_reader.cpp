@@ -4,6 +4,8 @@
 // and a file whose counts, lists or indices do not fit is refused with its place. Positions
 // are the ones written into the files below, never what the loader printed.
 
+#include "MeshFileScratch.h"
+
 #include <weft/ClothBuilder.h>
 
 #include <QTemporaryDir>
@@ -106,28 +108,8 @@ const char* const kScalarTypes[] = {"char",  "uchar",  "short",   "ushort", "int
                                     "float", "double", "int8",    "uint8",  "int16", "uint16",
                                     "int32", "uint32", "float32", "float64"};
 
-class PlyFiles {
-public:
-    std::string write(const std::string& bytes, const char* name = "mesh.ply") {
-        const std::string file = dir_.filePath(name).toStdString();
-        std::ofstream out(file, std::ios::binary | std::ios::trunc);
-        out << bytes;
-        return file;
-    }
-
-    QString refusal(const std::string& bytes) {
-        try {
-            loadMeshGeometry(write(bytes));
-        } catch (const BuildError& e) {
-            if (e.key() != "cloth.mesh")
-                return "a BuildError for '" + QString::fromStdString(e.key()) + "'";
-            return QString::fromUtf8(e.what());
-        }
-        return "no refusal";
-    }
-
-private:
-    QTemporaryDir dir_;
+struct PlyFiles : test::MeshFileScratch {
+    PlyFiles() : MeshFileScratch("mesh.ply") {}
 };
 
 void verifySquare(const Cloth& cloth) {

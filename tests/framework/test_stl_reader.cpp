@@ -4,6 +4,8 @@
 // STL, ends early or holds a corner that is no finite number is refused with its line (ASCII)
 // or its facet and byte (binary). The files are written here, byte by byte for binary.
 
+#include "MeshFileScratch.h"
+
 #include <weft/ClothBuilder.h>
 
 #include <QTemporaryDir>
@@ -74,28 +76,8 @@ std::string asciiStl(const std::vector<Facet>& facets, const std::string& name =
     return "solid " + name + "\n" + asciiFacets(facets) + "endsolid " + name + "\n";
 }
 
-class StlFiles {
-public:
-    std::string write(const std::string& bytes, const char* name = "mesh.stl") {
-        const std::string file = dir_.filePath(name).toStdString();
-        std::ofstream out(file, std::ios::binary | std::ios::trunc);
-        out << bytes;
-        return file;
-    }
-
-    QString refusal(const std::string& bytes) {
-        try {
-            loadMeshGeometry(write(bytes));
-        } catch (const BuildError& e) {
-            if (e.key() != "cloth.mesh")
-                return "a BuildError for '" + QString::fromStdString(e.key()) + "'";
-            return QString::fromUtf8(e.what());
-        }
-        return "no refusal";
-    }
-
-private:
-    QTemporaryDir dir_;
+struct StlFiles : test::MeshFileScratch {
+    StlFiles() : MeshFileScratch("mesh.stl") {}
 };
 
 // The square's four corners, numbered as the file first gives them, and its two triangles.
