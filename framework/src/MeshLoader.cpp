@@ -16,8 +16,8 @@
 #include <weft/ClothBuilder.h>
 
 #include "GlbLayout.h"
-#include "ObjFileVertices.h"
 #include "MeshFiles.h"
+#include "ObjFileVertices.h"
 #include "PlyReader.h"
 #include "StlReader.h"
 
@@ -167,7 +167,8 @@ public:
 
     // An STL file's facets, read by StlReader: three corners each, ranked in file order,
     // placed by no transform, each in the group of its solid's name.
-    void addStl(const StlMesh& mesh, const std::vector<const std::vector<std::size_t>*>& solidGroups) {
+    void addStl(const StlMesh& mesh,
+                const std::vector<const std::vector<std::size_t>*>& solidGroups) {
         for (std::size_t f = 0; f < mesh.solidOfFacet.size(); ++f) {
             std::array<Corner, 3> c;
             ++faces;

@@ -100,7 +100,8 @@ double PlyAsciiItems::value(const PlyProperty& p, PlyType type) {
     if (next_ >= words_.size())
         fail(where() + ": the line ends before the value of '" + shownWord(p.name) + "'");
     return parse(words_[next_++], type,
-                 p.isList() ? "its list '" + shownWord(p.name) + "'" : "'" + shownWord(p.name) + "'");
+                 p.isList() ? "its list '" + shownWord(p.name) + "'"
+                            : "'" + shownWord(p.name) + "'");
 }
 
 std::uint64_t PlyAsciiItems::listCount(const PlyProperty& p) {

@@ -1,7 +1,7 @@
 #include "StlReader.h"
 
-#include "MeshFiles.h"
 #include "MeshFileWords.h"
+#include "MeshFiles.h"
 
 #include <weft/ClothBuilder.h>
 
@@ -74,9 +74,8 @@ public:
                     throw BuildError("cloth.mesh",
                                      "mesh file '" + fileName_ + "' (binary STL): corner " +
                                          std::to_string(k + 1) + " of facet " +
-                                         std::to_string(f + 1) +
-                                         " (byte " + std::to_string(at + 12 * (k + 1)) +
-                                         ") is not finite");
+                                         std::to_string(f + 1) + " (byte " +
+                                         std::to_string(at + 12 * (k + 1)) + ") is not finite");
                 mesh.corners.push_back(p);
             }
         }

@@ -286,7 +286,11 @@ void SelfCollider::resolveImpacts(const StepContext& context, const PassInput& i
     const double gap = std::max(kGapFraction * thickness_, kSmallestGap);
     moved_.assign(cloth.particleCount(), 0);
     reverted_.assign(cloth.particleCount(), 0);
-    bool all = true;  // test every candidate, not only those the last pass moved
+    // Test every candidate, not only those the last pass moved. Only the first pass needs to:
+    // a pair whose particles no pass has moved since it was tested cannot collide now, and a
+    // rebuilt list holds no new colliding pair of unmoved particles (the old list held every
+    // pair that could collide).
+    bool all = true;
     for (int pass = 0;; ++pass) {
         // The responses may have carried particles beyond the list's skin.
         const bool rebuilt = coverPaths(context, in.start, true, cloth);

@@ -127,11 +127,9 @@ private slots:
     // that name was; an unnamed solid is in none.
     void namedSolidsBecomeVertexGroups() {
         StlFiles files;
-        const std::string text = asciiStl({kSquare[0]}, "left") +
-                                 asciiStl({kSquare[1]}, "right") +
-                                 "solid\n" +
-                                 asciiFacets({Facet{Vec3(2, 0, 1), Vec3(4, 0, 1), Vec3(2, 3, 1)}}) +
-                                 "endsolid\n";
+        const std::string text =
+            asciiStl({kSquare[0]}, "left") + asciiStl({kSquare[1]}, "right") + "solid\n" +
+            asciiFacets({Facet{Vec3(2, 0, 1), Vec3(4, 0, 1), Vec3(2, 3, 1)}}) + "endsolid\n";
         const Cloth cloth = loadMeshGeometry(files.write(text));
         QCOMPARE(cloth.particleCount(), std::size_t(5));
         QCOMPARE(cloth.triangles.size(), std::size_t(3));
@@ -153,8 +151,7 @@ private slots:
         row("neither binary nor ASCII", "hello, mesh\n",
             "is no STL: an ASCII STL starts with `solid` ('hello,' here), and a binary STL has "
             "at least 84 bytes and the file has 12");
-        row("only spaces", "  \n\n",
-            "starts with `solid` (the end of the file here)");
+        row("only spaces", "  \n\n", "starts with `solid` (the end of the file here)");
         row("a binary count that the length does not match", binaryStl(kSquare, "binary", 3),
             "its bytes 80 to 83 give 3 facets, which take 234 bytes as binary STL, and the file "
             "has 184");
@@ -171,8 +168,7 @@ private slots:
             "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\n"
             "vertex 0 1 0\nendloop\nendfacet\nendsolid s\n",
             "line 7: expected `endloop` after three corners in facet 1 in solid 1, found 'vertex'");
-        row("a word for a number",
-            "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 x 0\n",
+        row("a word for a number", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 0 x 0\n",
             "line 4: expected a number (y of corner 1 in facet 1 in solid 1), found 'x'");
         row("a number with a tail", "solid s\nfacet normal 0 0 1z\n",
             "line 2: expected a number (the normal's z in facet 1 in solid 1), found '1z'");
@@ -187,9 +183,9 @@ private slots:
         row("something after endsolid", asciiStl({kSquare[0]}) + "trailing words\n",
             "line 10: expected `solid` or nothing after `endsolid`, found 'trailing'");
         row("a binary corner that is not finite",
-            binaryStl({kSquare[0], Facet{Vec3(0, 0, 1),
-                                         Vec3(std::numeric_limits<float>::quiet_NaN(), 0, 1),
-                                         Vec3(0, 3, 1)}}),
+            binaryStl({kSquare[0],
+                       Facet{Vec3(0, 0, 1), Vec3(std::numeric_limits<float>::quiet_NaN(), 0, 1),
+                             Vec3(0, 3, 1)}}),
             "(binary STL): corner 2 of facet 2 (byte 158) is not finite");
     }
     void badFilesAreRefusedWithTheirPlace() {
