@@ -38,6 +38,14 @@ public:
     }
     const std::vector<Diagnostic>& problems() const { return problems_; }
 
+    // A map's key as text; a list or a map as a key (`{[a]: 1}`, `? {a: 1}`) is a problem.
+    std::optional<std::string> key(const YAML::Node& node, const std::string& where) {
+        if (node.IsScalar()) return node.Scalar();
+        problem(node, where + (node.IsNull() ? ": a `:` with no key before it"
+                                             : ": a key is a name, not a list or a map"));
+        return std::nullopt;
+    }
+
     // A number through the `--set` grammar, so that the sweep file reads 1e-3 or .5 as a
     // scene does.
     std::optional<double> real(const YAML::Node& node, const std::string& what) {
@@ -127,9 +135,8 @@ void readAxis(Reader& reader, const std::string& parameter, const YAML::Node& ke
         axis.rangePlace = placeOf(node);
         static const std::set<std::string> known{"from", "to", "count", "log"};
         for (const auto& entry : node)
-            if (!known.count(entry.first.as<std::string>()))
-                reader.problem(entry.first, parameter + ": unknown key '" +
-                                                entry.first.as<std::string>() +
+            if (const auto key = reader.key(entry.first, parameter); key && !known.count(*key))
+                reader.problem(entry.first, parameter + ": unknown key '" + *key +
                                                 "' in a range; a range has from, to, count, log");
         if (!node["from"] || !node["to"]) {
             reader.problem(node, parameter + ": a range needs from and to");
@@ -203,15 +210,18 @@ void readKeep(Reader& reader, const YAML::Node& node, SweepKeep& keep) {
 }  // namespace
 
 SweepFile readSweepFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in || std::filesystem::is_directory(file))
+        throw SweepError({{file.string(), 0, 0, "cannot read the sweep file"}});
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    return parseSweepFile(bytes.str(), file);
+}
+
+SweepFile parseSweepFile(const std::string& text, const std::filesystem::path& file) {
     SweepFile sweep;
     sweep.file = file;
     const std::string name = file.string();
-    std::ifstream in(file, std::ios::binary);
-    if (!in || std::filesystem::is_directory(file))
-        throw SweepError({{name, 0, 0, "cannot read the sweep file"}});
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    const std::string text = bytes.str();
     sweep.sha256 = sha256Hex(text);
 
     YAML::Node root;
@@ -226,7 +236,9 @@ SweepFile readSweepFile(const std::filesystem::path& file) {
                                              "vary",       "combinations", "sample",   "keep",
                                              "frame_rate", "every",        "name"};
     for (const auto& entry : root) {
-        const std::string key = entry.first.as<std::string>();
+        const auto found = reader.key(entry.first, "the sweep file");
+        if (!found) continue;
+        const std::string& key = *found;
         if (!known.count(key))
             reader.problem(entry.first, "unknown key '" + key +
                                             "'; a sweep file has weft_sweep, scene, duration or "
@@ -273,7 +285,9 @@ SweepFile readSweepFile(const std::filesystem::path& file) {
             reader.problem(vary, "vary: expected a map of NAME.PARAM: values");
         } else {
             for (const auto& entry : vary) {
-                const std::string parameter = entry.first.as<std::string>();
+                const auto key = reader.key(entry.first, "vary");
+                if (!key) continue;
+                const std::string& parameter = *key;
                 if (!isParameterName(parameter)) {
                     reader.problem(entry.first, "vary: '" + parameter + "' is not NAME.PARAM");
                     continue;
@@ -295,7 +309,9 @@ SweepFile readSweepFile(const std::filesystem::path& file) {
                 }
                 SweepCombination combination;
                 for (const auto& entry : item) {
-                    const std::string parameter = entry.first.as<std::string>();
+                    const auto key = reader.key(entry.first, "combinations");
+                    if (!key) continue;
+                    const std::string& parameter = *key;
                     if (!isParameterName(parameter)) {
                         reader.problem(entry.first,
                                        "combinations: '" + parameter + "' is not NAME.PARAM");
@@ -320,9 +336,9 @@ SweepFile readSweepFile(const std::filesystem::path& file) {
         if (sample.IsScalar() && sample.Scalar() == "grid") {
         } else if (sample.IsMap() && sample["random"]) {
             for (const auto& entry : sample) {
-                const std::string key = entry.first.as<std::string>();
-                if (key != "random" && key != "seed")
-                    reader.problem(entry.first, "sample: unknown key '" + key +
+                const auto key = reader.key(entry.first, "sample");
+                if (key && *key != "random" && *key != "seed")
+                    reader.problem(entry.first, "sample: unknown key '" + *key +
                                                     "'; random sampling has random and seed");
             }
             sweep.randomRuns = reader.integer(sample["random"], "sample.random", 1);

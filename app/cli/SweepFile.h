@@ -85,5 +85,8 @@ private:
 // Reads and checks the file's form (not yet its parameters: that needs the scene). Throws
 // SweepError.
 SweepFile readSweepFile(const std::filesystem::path& file);
+// The same from the file's text: `file` names it in messages, and `scene` resolves against
+// its folder.
+SweepFile parseSweepFile(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace weft::cli

@@ -414,6 +414,11 @@ private slots:
         QTest::newRow("two exports") << head + "keep:\n  - frames.pc2\n  - frames.usda\n"
                                      << 6 << "one export per run";
         QTest::newRow("no version") << "scene: small.yaml\n" << 1 << "weft_sweep: 1";
+        // Found by the sweep fuzzer: a list as a key aborted weft sweep.
+        QTest::newRow("a list as a key")
+            << head + "combinations:\n  - {[springs.stiffness_scale]: 1}\n"
+            << 5 << "combinations: a key is a name, not a list or a map";
+        QTest::newRow("a colon without a key") << head + ": 1\n" << 4 << "a `:` with no key";
     }
     void badInputIsRefusedWithItsLine() {
         QFETCH(QString, text);

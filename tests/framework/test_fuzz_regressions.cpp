@@ -9,6 +9,7 @@
 #include "FuzzFinding.h"
 #include "MeshInput.h"
 #include "SceneInput.h"
+#include "SweepInput.h"
 
 #include <QDir>
 #include <QFile>
@@ -83,6 +84,27 @@ private slots:
         QCOMPARE(inputOutcomeName(result.outcome), "skipped");
     }
 
+    // The sweep path is not vacuous either: the repository's sweep plans, a broken copy is
+    // refused, and one whose base scene lies outside the repository is not read.
+    void theSweepPathPlansAndRefuses() {
+        const std::string folder = WEFT_SOURCE_DIR "/scenes/sweeps";
+        const std::string good =
+            readAll(QString::fromStdString(folder + "/curtain_stiffness_damping.yaml"))
+                .toStdString();
+        QVERIFY(!good.empty());
+        const InputResult planned = runSweepInput(good, test::plugins(), folder, WEFT_SOURCE_DIR);
+        QVERIFY2(planned.outcome == InputOutcome::Loaded, planned.message.c_str());
+        std::string broken = good;
+        broken.replace(broken.find("springs.damping_scale"), 7, "nosuch_");
+        const InputResult refused = runSweepInput(broken, test::plugins(), folder, WEFT_SOURCE_DIR);
+        QCOMPARE(inputOutcomeName(refused.outcome), "refused");
+        QVERIFY2(QString::fromStdString(refused.message).contains("nosuch_"),
+                 refused.message.c_str());
+        const InputResult outside = runSweepInput("weft_sweep: 1\nscene: /etc/hostname\n",
+                                                  test::plugins(), folder, WEFT_SOURCE_DIR);
+        QCOMPARE(inputOutcomeName(outside.outcome), "skipped");
+    }
+
     void theMeshPathLoadsAndRefuses() {
         const InputResult loaded = runMeshFile(test::dataPath("square_2x2.obj"));
         QCOMPARE(inputOutcomeName(loaded.outcome), "loaded");
@@ -121,6 +143,23 @@ private slots:
         try {
             verifyClean(runSceneInput(std::string_view(bytes.constData(), bytes.size()),
                                       test::plugins(), test::dataPath("")));
+        } catch (const FuzzFinding& finding) {
+            QFAIL(finding.what());
+        }
+    }
+
+    void sweepFindings_data() {
+        QTest::addColumn<QString>("file");
+        addRows({"sweep"});
+    }
+    void sweepFindings() {
+        QFETCH(QString, file);
+        if (file.isEmpty()) QSKIP("no sweep finding saved");
+        const QByteArray bytes = readAll(file);
+        try {
+            verifyClean(runSweepInput(std::string_view(bytes.constData(), bytes.size()),
+                                      test::plugins(), WEFT_SOURCE_DIR "/scenes/sweeps",
+                                      WEFT_SOURCE_DIR));
         } catch (const FuzzFinding& finding) {
             QFAIL(finding.what());
         }

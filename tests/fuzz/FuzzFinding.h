@@ -4,6 +4,8 @@
 // into a crash (so that libFuzzer keeps the input), the regression test into a failure.
 
 #include <stdexcept>
+#include <string>
+#include <typeinfo>
 
 namespace weft::fuzz {
 
@@ -11,5 +13,12 @@ class FuzzFinding : public std::logic_error {
 public:
     using std::logic_error::logic_error;
 };
+
+// The finding for an exception of a type that `during` ("parseScene") does not document.
+// Call from inside a catch block.
+[[noreturn]] inline void throwUndocumented(const char* during, const std::exception& e) {
+    throw FuzzFinding(std::string(during) + " threw " + typeid(e).name() +
+                      ", which the API does not document: " + e.what());
+}
 
 }  // namespace weft::fuzz

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <fstream>
 #include <system_error>
-#include <typeinfo>
 #include <unistd.h>
 
 namespace weft::fuzz {
@@ -25,8 +24,7 @@ InputResult runMeshFile(const std::filesystem::path& file) {
     } catch (const FuzzFinding&) {
         throw;
     } catch (const std::exception& e) {
-        throw FuzzFinding(std::string("buildCloth threw ") + typeid(e).name() +
-                          ", which the API does not document: " + e.what());
+        throwUndocumented("buildCloth", e);
     }
     return {InputOutcome::Loaded, {}};
 }

@@ -1,6 +1,7 @@
 #include "SceneInput.h"
 
 #include "ClothInvariants.h"
+#include "DataFolder.h"
 #include "FuzzFinding.h"
 
 #include <weft/ClothBuilder.h>
@@ -8,8 +9,6 @@
 #include <weft/Simulation.h>
 
 #include <algorithm>
-#include <system_error>
-#include <typeinfo>
 
 namespace weft::fuzz {
 
@@ -25,18 +24,9 @@ const char* inputOutcomeName(InputOutcome outcome) {
 namespace {
 
 // The file may be named in the scene as any path; only files inside the data folder are
-// read, so that an input cannot make the fuzzer read the machine's files.
+// read.
 bool meshInside(const Scene& scene, const std::filesystem::path& dataDirectory) {
-    std::filesystem::path file(scene.cloth.mesh);
-    if (file.is_relative()) file = scene.baseDirectory() / file;
-    std::error_code error;
-    const auto canonical = std::filesystem::weakly_canonical(file, error);
-    if (error) return false;
-    const auto root = std::filesystem::weakly_canonical(dataDirectory, error);
-    if (error) return false;
-    const auto [rootEnd, fileAt] =
-        std::mismatch(root.begin(), root.end(), canonical.begin(), canonical.end());
-    return rootEnd == root.end();
+    return isInsideFolder(scene.cloth.mesh, scene.baseDirectory(), dataDirectory);
 }
 
 // Solver iterations multiply the cost of a step: `iterations` (xpbd, stretch_limit) and
@@ -67,11 +57,6 @@ void checkRoundTrip(const Scene& scene, const Registry& registry) {
                           "\n--- second ---\n" + resaved);
 }
 
-[[noreturn]] void undocumented(const char* during, const std::exception& e) {
-    throw FuzzFinding(std::string(during) + " threw " + typeid(e).name() +
-                      ", which the API does not document: " + e.what());
-}
-
 }  // namespace
 
 InputResult runSceneInput(std::string_view bytes, const Registry& registry,
@@ -86,7 +71,7 @@ InputResult runSceneInput(std::string_view bytes, const Registry& registry,
     } catch (const FuzzFinding&) {
         throw;
     } catch (const std::exception& e) {
-        undocumented("parseScene", e);
+        throwUndocumented("parseScene", e);
     }
     checkRoundTrip(scene, registry);
 
@@ -115,7 +100,7 @@ InputResult runSceneInput(std::string_view bytes, const Registry& registry,
     } catch (const FuzzFinding&) {
         throw;
     } catch (const std::exception& e) {
-        undocumented("building or stepping the scene", e);
+        throwUndocumented("building or stepping the scene", e);
     }
     return {InputOutcome::Loaded, {}};
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the fuzzers, one after the other, each for SECONDS (default 60) or for N executions:
 #   tests/fuzz/run.sh [SECONDS | --runs N] [--background] [FUZZER...]
-#   FUZZER: scene, mesh_obj, mesh_ply, mesh_stl, mesh_gltf, mesh_glb (default: all)
+#   FUZZER: scene, sweep, mesh_obj, mesh_ply, mesh_stl, mesh_gltf, mesh_glb (default: all)
 # --runs N (or --executions N) stops each fuzzer once it has run N inputs (libFuzzer's
 # -runs=N) rather than after a time. --background starts every fuzzer at once, in the
 # background, each writing its output to build/fuzz/logs/FUZZER.log (its last line says how
@@ -38,7 +38,7 @@ while [ $# -gt 0 ]; do
             ;;
     esac
 done
-[ ${#fuzzers[@]} -gt 0 ] || fuzzers=(scene mesh_obj mesh_ply mesh_stl mesh_gltf mesh_glb)
+[ ${#fuzzers[@]} -gt 0 ] || fuzzers=(scene sweep mesh_obj mesh_ply mesh_stl mesh_gltf mesh_glb)
 
 [ -f build/fuzz/build.ninja ] || cmake --preset fuzz
 cmake --build --preset fuzz
@@ -50,6 +50,7 @@ done
 seeds() {
     case "$1" in
         scene) find scenes tests/data tests/fuzz/seeds -name '*.yaml' ;;
+        sweep) grep -rl --include='*.yaml' '^weft_sweep:' scenes tests ;;
         mesh_*) find tests/data tests/fuzz/seeds -name "*.${1#mesh_}" ;;
     esac
 }
