@@ -21,7 +21,9 @@
 #include "PlyReader.h"
 #include "StlReader.h"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
+#include <assimp/importerdesc.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -493,11 +495,44 @@ FileVertices weldStl(const std::filesystem::path& file, Welder& welder, NodeGrou
     return vertices;
 }
 
+// Whether an importer's list of extensions ("gltf glb") holds `extension` ("gltf").
+bool declaresExtension(const char* extensions, const std::string& extension) {
+    std::istringstream words(extensions ? extensions : "");
+    std::string word;
+    while (words >> word)
+        if (word == extension) return true;
+    return false;
+}
+
+// Leaves the importer with the readers that declare the file's extension, when any does.
+// Assimp otherwise offers a file that its own readers refuse to every other reader that
+// finds one of its words in it: the OpenGEX reader took a 13-byte .gltf file for its own
+// and read past its end. A file whose extension no reader declares is left to assimp's
+// guess.
+void keepOnlyReadersOf(Assimp::Importer& importer, const std::filesystem::path& file) {
+    std::string extension = lowerCaseExtension(file);
+    if (!extension.empty()) extension.erase(0, 1);  // the dot
+    std::vector<Assimp::BaseImporter*> others;
+    bool declared = false;
+    for (std::size_t k = 0; k < importer.GetImporterCount(); ++k) {
+        const aiImporterDesc* description = importer.GetImporterInfo(k);
+        if (description && declaresExtension(description->mFileExtensions, extension))
+            declared = true;
+        else
+            others.push_back(importer.GetImporter(k));
+    }
+    if (!declared) return;
+    // An unregistered reader is the caller's again.
+    for (Assimp::BaseImporter* other : others)
+        if (importer.UnregisterLoader(other) == AI_SUCCESS) delete other;
+}
+
 FileVertices weldWithAssimp(const std::filesystem::path& file, Welder& welder, NodeGroups& groups) {
     const std::string name = file.string();
     // Read first, checked, then post-processed: assimp's steps index vertices by the faces'
     // numbers without a check, and a face that names a vertex the file lacks crashes them.
     Assimp::Importer importer;
+    keepOnlyReadersOf(importer, file);
     const aiScene* scene = importer.ReadFile(name, 0);
     if (scene) checkImportedMeshes(*scene, name);
     // No step that joins or sorts vertices: their order in the meshes is the file's (STL,

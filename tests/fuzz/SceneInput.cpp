@@ -30,14 +30,20 @@ bool meshInside(const Scene& scene, const std::filesystem::path& dataDirectory) 
 }
 
 // Solver iterations multiply the cost of a step: `iterations` (xpbd, stretch_limit) and
-// `max_iterations` (implicit_euler) of every component.
+// `max_iterations` (implicit_euler) of every component. Self-collision's pair tests in a
+// tangled cloth (one that starts through a collider, say: the first steps push it out) cost
+// a hundred passes over the springs; counted as kSelfCollisionWork, the largest cloth it
+// steps is about 300 particles at 10 substeps, a few seconds in that state under the
+// sanitizers.
 double stepWork(const Scene& scene, const Cloth& cloth) {
     double work = double(cloth.particleCount() + cloth.springs.size());
     if (scene.integrator) work *= double(std::max(1, scene.integrator->substeps()));
-    for (const Component* c : scene.components())
+    for (const Component* c : scene.components()) {
         for (const char* name : {"iterations", "max_iterations"})
             if (const Parameter* p = c->params().find(name); p && p->spec.type == ParamType::Int)
                 work *= double(std::max<std::int64_t>(1, c->params().getInt(name)));
+        if (c->type() == "self_collision") work *= kSelfCollisionWork;
+    }
     return work;
 }
 
