@@ -16,6 +16,7 @@
 #include <weft/ClothBuilder.h>
 
 #include "GlbLayout.h"
+#include "GltfReferences.h"
 #include "MeshFiles.h"
 #include "ObjFileVertices.h"
 #include "PlyReader.h"
@@ -595,8 +596,10 @@ Cloth loadMeshGeometry(const std::filesystem::path& file, BuildNotes* notes,
     if (std::filesystem::file_size(file, error) == 0 && !error)
         throw BuildError("cloth.mesh", "mesh file '" + name + "' is empty (0 bytes)");
 
-    // Assimp trusts a GLB's chunk lengths; one longer than the file has it allocate them.
+    // Assimp trusts a GLB's chunk lengths (one longer than the file had it allocate them) and
+    // a glTF's indices (one that names nothing crashed it).
     if (looksLikeGlb(file)) checkGlbLayout(file);
+    if (looksLikeGltf(file)) checkGltfReferences(file);
 
     Cloth cloth;
     Welder welder(file, repeats);

@@ -1,0 +1,234 @@
+#include "GltfReferences.h"
+
+#include "GlbLayout.h"
+#include "MeshFiles.h"
+
+#include <weft/ClothBuilder.h>
+
+#include <tiny_gltf.h>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace weft {
+
+namespace {
+
+// Images are the editor's business, not the cloth's: tinygltf reads their bytes but does not
+// decode them.
+bool leaveImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int,
+                         const unsigned char*, int, void*) {
+    return true;
+}
+
+class ReferenceCheck {
+public:
+    ReferenceCheck(const tinygltf::Model& model, const std::string& fileName)
+        : m_(model), fileName_(fileName) {}
+
+    void run() {
+        for (std::size_t k = 0; k < m_.bufferViews.size(); ++k) bufferView(k);
+        for (std::size_t k = 0; k < m_.accessors.size(); ++k) accessor(k);
+        for (std::size_t k = 0; k < m_.meshes.size(); ++k) mesh(k);
+        for (std::size_t k = 0; k < m_.materials.size(); ++k) material(k);
+        for (std::size_t k = 0; k < m_.textures.size(); ++k) {
+            const std::string what = "texture " + std::to_string(k);
+            optional(m_.textures[k].source, m_.images.size(), what + "'s image");
+            optional(m_.textures[k].sampler, m_.samplers.size(), what + "'s sampler");
+        }
+        for (std::size_t k = 0; k < m_.skins.size(); ++k) skin(k);
+        for (std::size_t k = 0; k < m_.animations.size(); ++k) animation(k);
+        nodes();
+        for (std::size_t k = 0; k < m_.scenes.size(); ++k)
+            for (const int node : m_.scenes[k].nodes)
+                required(node, m_.nodes.size(), "scene " + std::to_string(k) + "'s node");
+        optional(m_.defaultScene, m_.scenes.size(), "the default scene");
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& what) const {
+        throw BuildError("cloth.mesh", "mesh file '" + fileName_ + "' (glTF): " + what);
+    }
+
+    // An index that must name one of `count` things; -1 stands for none where it may.
+    void required(int index, std::size_t count, const std::string& what) const {
+        if (index < 0 || std::size_t(index) >= count)
+            fail(what + " is " + std::to_string(index) + "; the file has " + std::to_string(count));
+    }
+    void optional(int index, std::size_t count, const std::string& what) const {
+        if (index != -1) required(index, count, what);
+    }
+
+    void bufferView(std::size_t k) const {
+        const tinygltf::BufferView& view = m_.bufferViews[k];
+        const std::string what = "buffer view " + std::to_string(k);
+        required(view.buffer, m_.buffers.size(), what + "'s buffer");
+        const std::size_t size = m_.buffers[std::size_t(view.buffer)].data.size();
+        if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
+            fail(what + " takes bytes " + std::to_string(view.byteOffset) + " to " +
+                 std::to_string(view.byteOffset + view.byteLength) + " of a buffer of " +
+                 std::to_string(size));
+    }
+
+    // `count` elements of `elementBytes` each, `stride` apart from `offset`, within the view.
+    void fits(int viewIndex, std::size_t offset, std::size_t count, std::size_t elementBytes,
+              std::size_t stride, const std::string& what) const {
+        required(viewIndex, m_.bufferViews.size(), what + "'s buffer view");
+        const std::size_t length = m_.bufferViews[std::size_t(viewIndex)].byteLength;
+        if (count == 0) return;
+        // In double: count and stride come from the file, and their product may overflow; a
+        // value past 2^53 that rounds is far past any view's length anyway.
+        const double end =
+            double(offset) + double(count - 1) * double(stride) + double(elementBytes);
+        if (end > double(length))
+            fail(what + ": " + std::to_string(count) + " elements from byte " +
+                 std::to_string(offset) + " reach past its buffer view's " +
+                 std::to_string(length) + " bytes");
+    }
+
+    void accessor(std::size_t k) const {
+        const tinygltf::Accessor& a = m_.accessors[k];
+        const std::string what = "accessor " + std::to_string(k);
+        const int componentBytes =
+            tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
+        const int components = tinygltf::GetNumComponentsInType(std::uint32_t(a.type));
+        if (componentBytes <= 0 || components <= 0)
+            fail(what + " has an unknown component type or type");
+        const std::size_t elementBytes = std::size_t(componentBytes) * std::size_t(components);
+        if (a.bufferView != -1) {
+            required(a.bufferView, m_.bufferViews.size(), what + "'s buffer view");
+            const int stride = a.ByteStride(m_.bufferViews[std::size_t(a.bufferView)]);
+            if (stride <= 0)
+                fail(what + "'s buffer view has a stride its components do not divide");
+            fits(a.bufferView, a.byteOffset, a.count, elementBytes, std::size_t(stride), what);
+        }
+        if (!a.sparse.isSparse) return;
+        if (a.sparse.count < 0 || std::size_t(a.sparse.count) > a.count)
+            fail(what + " has " + std::to_string(a.sparse.count) + " sparse values of " +
+                 std::to_string(a.count));
+        const int indexBytes =
+            tinygltf::GetComponentSizeInBytes(std::uint32_t(a.sparse.indices.componentType));
+        if (indexBytes <= 0 || a.sparse.indices.byteOffset < 0 || a.sparse.values.byteOffset < 0)
+            fail(what + "'s sparse indices or values are malformed");
+        fits(a.sparse.indices.bufferView, std::size_t(a.sparse.indices.byteOffset),
+             std::size_t(a.sparse.count), std::size_t(indexBytes), std::size_t(indexBytes),
+             what + "'s sparse indices");
+        fits(a.sparse.values.bufferView, std::size_t(a.sparse.values.byteOffset),
+             std::size_t(a.sparse.count), elementBytes, elementBytes, what + "'s sparse values");
+    }
+
+    void attributes(const std::map<std::string, int>& map, const std::string& what) const {
+        for (const auto& [name, index] : map)
+            required(index, m_.accessors.size(), what + "'s " + name + " accessor");
+    }
+
+    void mesh(std::size_t k) const {
+        for (std::size_t p = 0; p < m_.meshes[k].primitives.size(); ++p) {
+            const tinygltf::Primitive& primitive = m_.meshes[k].primitives[p];
+            const std::string what =
+                "mesh " + std::to_string(k) + ", primitive " + std::to_string(p);
+            if (!primitive.attributes.count("POSITION")) fail(what + ": no POSITION attribute");
+            attributes(primitive.attributes, what);
+            for (std::size_t t = 0; t < primitive.targets.size(); ++t)
+                attributes(primitive.targets[t], what + ", morph target " + std::to_string(t));
+            optional(primitive.indices, m_.accessors.size(), what + "'s indices accessor");
+            optional(primitive.material, m_.materials.size(), what + "'s material");
+        }
+    }
+
+    void material(std::size_t k) const {
+        const tinygltf::Material& material = m_.materials[k];
+        const std::string what = "material " + std::to_string(k) + "'s ";
+        const std::size_t textures = m_.textures.size();
+        optional(material.pbrMetallicRoughness.baseColorTexture.index, textures,
+                 what + "base colour texture");
+        optional(material.pbrMetallicRoughness.metallicRoughnessTexture.index, textures,
+                 what + "metallic-roughness texture");
+        optional(material.normalTexture.index, textures, what + "normal texture");
+        optional(material.occlusionTexture.index, textures, what + "occlusion texture");
+        optional(material.emissiveTexture.index, textures, what + "emissive texture");
+    }
+
+    void skin(std::size_t k) const {
+        const tinygltf::Skin& skin = m_.skins[k];
+        const std::string what = "skin " + std::to_string(k);
+        optional(skin.inverseBindMatrices, m_.accessors.size(), what + "'s inverse bind matrices");
+        optional(skin.skeleton, m_.nodes.size(), what + "'s skeleton");
+        for (const int joint : skin.joints) required(joint, m_.nodes.size(), what + "'s joint");
+    }
+
+    void animation(std::size_t k) const {
+        const tinygltf::Animation& animation = m_.animations[k];
+        const std::string what = "animation " + std::to_string(k);
+        for (const tinygltf::AnimationChannel& channel : animation.channels) {
+            required(channel.sampler, animation.samplers.size(), what + "'s channel sampler");
+            required(channel.target_node, m_.nodes.size(), what + "'s channel node");
+        }
+        for (const tinygltf::AnimationSampler& sampler : animation.samplers) {
+            required(sampler.input, m_.accessors.size(), what + "'s sampler input");
+            required(sampler.output, m_.accessors.size(), what + "'s sampler output");
+        }
+    }
+
+    // Every reference of every node, and the nodes a set of trees: no node the child of two,
+    // none its own ancestor (assimp walks them recursively).
+    void nodes() const {
+        std::vector<int> parent(m_.nodes.size(), -1);
+        for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
+            const tinygltf::Node& node = m_.nodes[k];
+            const std::string what = "node " + std::to_string(k);
+            optional(node.mesh, m_.meshes.size(), what + "'s mesh");
+            optional(node.skin, m_.skins.size(), what + "'s skin");
+            optional(node.camera, m_.cameras.size(), what + "'s camera");
+            for (const int child : node.children) {
+                required(child, m_.nodes.size(), what + "'s child");
+                if (parent[std::size_t(child)] != -1)
+                    fail("node " + std::to_string(child) + " is a child of nodes " +
+                         std::to_string(parent[std::size_t(child)]) + " and " + std::to_string(k) +
+                         "; glTF's nodes form trees");
+                parent[std::size_t(child)] = int(k);
+            }
+        }
+        // With one parent each, a walk up that lasts longer than there are nodes is a cycle.
+        for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
+            int at = int(k);
+            for (std::size_t steps = 0; at != -1; ++steps) {
+                if (steps > m_.nodes.size())
+                    fail("node " + std::to_string(k) +
+                         " is its own ancestor; glTF's nodes form "
+                         "trees");
+                at = parent[std::size_t(at)];
+            }
+        }
+    }
+
+    const tinygltf::Model& m_;
+    const std::string& fileName_;
+};
+
+}  // namespace
+
+bool looksLikeGltf(const std::filesystem::path& file) {
+    return hasExtension(file, ".gltf") || hasExtension(file, ".glb") || looksLikeGlb(file);
+}
+
+void checkGltfReferences(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    tinygltf::TinyGLTF loader;
+    loader.SetImageLoader(leaveImageUndecoded, nullptr);
+    tinygltf::Model model;
+    std::string error, warning;
+    const bool read = looksLikeGlb(file) ? loader.LoadBinaryFromFile(&model, &error, &warning, name)
+                                         : loader.LoadASCIIFromFile(&model, &error, &warning, name);
+    if (!read) {
+        // tinygltf's messages end in a line break.
+        while (!error.empty() && (error.back() == '\n' || error.back() == '\r')) error.pop_back();
+        throw BuildError("cloth.mesh", "mesh file '" + name + "' is not a glTF 2.0 file: " +
+                                           (error.empty() ? "tinygltf cannot read it" : error));
+    }
+    ReferenceCheck(model, name).run();
+}
+
+}  // namespace weft
