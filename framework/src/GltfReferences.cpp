@@ -222,7 +222,9 @@ void checkGltfReferences(const std::filesystem::path& file) {
     std::string error, warning;
     const bool read = looksLikeGlb(file) ? loader.LoadBinaryFromFile(&model, &error, &warning, name)
                                          : loader.LoadASCIIFromFile(&model, &error, &warning, name);
-    if (!read) {
+    // tinygltf leaves out what it cannot read (a primitive without `attributes`) and says so
+    // in `error`, yet returns true: assimp would read the file whole.
+    if (!read || !error.empty()) {
         // tinygltf's messages end in a line break.
         while (!error.empty() && (error.back() == '\n' || error.back() == '\r')) error.pop_back();
         throw BuildError("cloth.mesh", "mesh file '" + name + "' is not a glTF 2.0 file: " +

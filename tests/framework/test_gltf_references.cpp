@@ -71,6 +71,9 @@ private slots:
             "buffer view 1 takes bytes 50 to 62 of a buffer of 60");
         row("a view names no buffer", R"({"buffer":0,"byteOffset":48)",
             R"({"buffer":1,"byteOffset":48)", "buffer view 1's buffer is 1; the file has 1");
+        // tinygltf drops such a primitive, says so, and reads the rest.
+        row("no attributes", R"("attributes":{"POSITION":0},)", "",
+            "is not a glTF 2.0 file: 'attributes' property is missing in Primitive.");
         row("not JSON", R"({"asset")", R"({asset)", "is not a glTF 2.0 file: ");
     }
     void brokenReferencesAreRefused() {
