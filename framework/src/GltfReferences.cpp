@@ -119,9 +119,44 @@ private:
              std::size_t(a.sparse.count), elementBytes, elementBytes, what + "'s sparse values");
     }
 
-    void attributes(const std::map<std::string, int>& map, const std::string& what) const {
-        for (const auto& [name, index] : map)
+    // Each attribute names an accessor of `vertices` elements (glTF: all of a primitive's
+    // attributes have one count; assimp reads each as if it had POSITION's).
+    void attributes(const std::map<std::string, int>& map, std::size_t vertices,
+                    const std::string& what) const {
+        for (const auto& [name, index] : map) {
             required(index, m_.accessors.size(), what + "'s " + name + " accessor");
+            const std::size_t count = m_.accessors[std::size_t(index)].count;
+            if (count != vertices)
+                fail(what + "'s " + name + " has " + std::to_string(count) +
+                     " elements and POSITION " + std::to_string(vertices));
+        }
+    }
+
+    // Every index below the vertex count: assimp's reader of line loops and strips takes them
+    // as they are (an index from another view's bytes crashed it).
+    void indexValues(const tinygltf::Accessor& indices, std::size_t vertices,
+                     const std::string& what) const {
+        if (indices.sparse.isSparse) fail(what + "'s indices are a sparse accessor");
+        const int type = indices.componentType;
+        if (type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            type != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            fail(what + "'s indices are not unsigned bytes, shorts or ints");
+        if (indices.count > 0 && vertices == 0) fail(what + " has indices and no vertex");
+        if (indices.bufferView == -1) return;  // all zero
+        const tinygltf::BufferView& view = m_.bufferViews[std::size_t(indices.bufferView)];
+        const std::size_t bytes =
+            std::size_t(tinygltf::GetComponentSizeInBytes(std::uint32_t(type)));
+        const std::size_t stride = std::size_t(indices.ByteStride(view));
+        const unsigned char* first =
+            m_.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset + indices.byteOffset;
+        for (std::size_t k = 0; k < indices.count; ++k) {
+            std::uint32_t value = 0;  // little-endian
+            for (std::size_t b = bytes; b-- > 0;) value = (value << 8) | first[k * stride + b];
+            if (value >= vertices)
+                fail(what + ": index " + std::to_string(k) + " is " + std::to_string(value) +
+                     "; POSITION has " + std::to_string(vertices) + " vertices");
+        }
     }
 
     void mesh(std::size_t k) const {
@@ -129,11 +164,17 @@ private:
             const tinygltf::Primitive& primitive = m_.meshes[k].primitives[p];
             const std::string what =
                 "mesh " + std::to_string(k) + ", primitive " + std::to_string(p);
-            if (!primitive.attributes.count("POSITION")) fail(what + ": no POSITION attribute");
-            attributes(primitive.attributes, what);
+            const auto position = primitive.attributes.find("POSITION");
+            if (position == primitive.attributes.end()) fail(what + ": no POSITION attribute");
+            required(position->second, m_.accessors.size(), what + "'s POSITION accessor");
+            const std::size_t vertices = m_.accessors[std::size_t(position->second)].count;
+            attributes(primitive.attributes, vertices, what);
             for (std::size_t t = 0; t < primitive.targets.size(); ++t)
-                attributes(primitive.targets[t], what + ", morph target " + std::to_string(t));
+                attributes(primitive.targets[t], vertices,
+                           what + ", morph target " + std::to_string(t));
             optional(primitive.indices, m_.accessors.size(), what + "'s indices accessor");
+            if (primitive.indices != -1)
+                indexValues(m_.accessors[std::size_t(primitive.indices)], vertices, what);
             optional(primitive.material, m_.materials.size(), what + "'s material");
         }
     }

@@ -71,6 +71,13 @@ private slots:
             "buffer view 1 takes bytes 50 to 62 of a buffer of 60");
         row("a view names no buffer", R"({"buffer":0,"byteOffset":48)",
             R"({"buffer":1,"byteOffset":48)", "buffer view 1's buffer is 1; the file has 1");
+        // The index view moved onto the positions' bytes: indices of 0 and 16256.
+        row("an index past the vertices", R"("byteOffset":48,"byteLength":12)",
+            R"("byteOffset":8,"byteLength":12)",
+            "mesh 0, primitive 0: index 3 is 16256; POSITION has 4 vertices");
+        row("a second attribute of another count", R"("attributes":{"POSITION":0})",
+            R"("attributes":{"POSITION":0,"TEXCOORD_0":1})",
+            "mesh 0, primitive 0's TEXCOORD_0 has 6 elements and POSITION 4");
         // tinygltf drops such a primitive, says so, and reads the rest.
         row("no attributes", R"("attributes":{"POSITION":0},)", "",
             "is not a glTF 2.0 file: 'attributes' property is missing in Primitive.");
