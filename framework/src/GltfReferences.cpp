@@ -16,8 +16,8 @@ namespace weft {
 
 namespace {
 
-// Images are the editor's business, not the cloth's: tinygltf reads their bytes but does not
-// decode them.
+// A cloth takes no image from the file (its texture is the scene's `texture`): tinygltf reads
+// the images' bytes but does not decode them.
 bool leaveImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int,
                          const unsigned char*, int, void*) {
     return true;
@@ -26,25 +26,25 @@ bool leaveImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*
 class ReferenceCheck {
 public:
     ReferenceCheck(const tinygltf::Model& model, const std::string& fileName)
-        : m_(model), fileName_(fileName) {}
+        : model_(model), fileName_(fileName) {}
 
     void run() {
-        for (std::size_t k = 0; k < m_.bufferViews.size(); ++k) bufferView(k);
-        for (std::size_t k = 0; k < m_.accessors.size(); ++k) accessor(k);
-        for (std::size_t k = 0; k < m_.meshes.size(); ++k) mesh(k);
-        for (std::size_t k = 0; k < m_.materials.size(); ++k) material(k);
-        for (std::size_t k = 0; k < m_.textures.size(); ++k) {
+        for (std::size_t k = 0; k < model_.bufferViews.size(); ++k) bufferView(k);
+        for (std::size_t k = 0; k < model_.accessors.size(); ++k) accessor(k);
+        for (std::size_t k = 0; k < model_.meshes.size(); ++k) mesh(k);
+        for (std::size_t k = 0; k < model_.materials.size(); ++k) material(k);
+        for (std::size_t k = 0; k < model_.textures.size(); ++k) {
             const std::string what = "texture " + std::to_string(k);
-            optional(m_.textures[k].source, m_.images.size(), what + "'s image");
-            optional(m_.textures[k].sampler, m_.samplers.size(), what + "'s sampler");
+            optional(model_.textures[k].source, model_.images.size(), what + "'s image");
+            optional(model_.textures[k].sampler, model_.samplers.size(), what + "'s sampler");
         }
-        for (std::size_t k = 0; k < m_.skins.size(); ++k) skin(k);
-        for (std::size_t k = 0; k < m_.animations.size(); ++k) animation(k);
+        for (std::size_t k = 0; k < model_.skins.size(); ++k) skin(k);
+        for (std::size_t k = 0; k < model_.animations.size(); ++k) animation(k);
         nodes();
-        for (std::size_t k = 0; k < m_.scenes.size(); ++k)
-            for (const int node : m_.scenes[k].nodes)
-                required(node, m_.nodes.size(), "scene " + std::to_string(k) + "'s node");
-        optional(m_.defaultScene, m_.scenes.size(), "the default scene");
+        for (std::size_t k = 0; k < model_.scenes.size(); ++k)
+            for (const int node : model_.scenes[k].nodes)
+                required(node, model_.nodes.size(), "scene " + std::to_string(k) + "'s node");
+        optional(model_.defaultScene, model_.scenes.size(), "the default scene");
     }
 
 private:
@@ -62,10 +62,10 @@ private:
     }
 
     void bufferView(std::size_t k) const {
-        const tinygltf::BufferView& view = m_.bufferViews[k];
+        const tinygltf::BufferView& view = model_.bufferViews[k];
         const std::string what = "buffer view " + std::to_string(k);
-        required(view.buffer, m_.buffers.size(), what + "'s buffer");
-        const std::size_t size = m_.buffers[std::size_t(view.buffer)].data.size();
+        required(view.buffer, model_.buffers.size(), what + "'s buffer");
+        const std::size_t size = model_.buffers[std::size_t(view.buffer)].data.size();
         if (view.byteOffset > size || view.byteLength > size - view.byteOffset)
             fail(what + " takes bytes " + std::to_string(view.byteOffset) + " to " +
                  std::to_string(view.byteOffset + view.byteLength) + " of a buffer of " +
@@ -75,8 +75,8 @@ private:
     // `count` elements of `elementBytes` each, `stride` apart from `offset`, within the view.
     void fits(int viewIndex, std::size_t offset, std::size_t count, std::size_t elementBytes,
               std::size_t stride, const std::string& what) const {
-        required(viewIndex, m_.bufferViews.size(), what + "'s buffer view");
-        const std::size_t length = m_.bufferViews[std::size_t(viewIndex)].byteLength;
+        required(viewIndex, model_.bufferViews.size(), what + "'s buffer view");
+        const std::size_t length = model_.bufferViews[std::size_t(viewIndex)].byteLength;
         if (count == 0) return;
         // In double: count and stride come from the file, and their product may overflow; a
         // value past 2^53 that rounds is far past any view's length anyway.
@@ -89,7 +89,7 @@ private:
     }
 
     void accessor(std::size_t k) const {
-        const tinygltf::Accessor& a = m_.accessors[k];
+        const tinygltf::Accessor& a = model_.accessors[k];
         const std::string what = "accessor " + std::to_string(k);
         const int componentBytes =
             tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
@@ -98,8 +98,8 @@ private:
             fail(what + " has an unknown component type or type");
         const std::size_t elementBytes = std::size_t(componentBytes) * std::size_t(components);
         if (a.bufferView != -1) {
-            required(a.bufferView, m_.bufferViews.size(), what + "'s buffer view");
-            const int stride = a.ByteStride(m_.bufferViews[std::size_t(a.bufferView)]);
+            required(a.bufferView, model_.bufferViews.size(), what + "'s buffer view");
+            const int stride = a.ByteStride(model_.bufferViews[std::size_t(a.bufferView)]);
             if (stride <= 0)
                 fail(what + "'s buffer view has a stride its components do not divide");
             fits(a.bufferView, a.byteOffset, a.count, elementBytes, std::size_t(stride), what);
@@ -124,8 +124,8 @@ private:
     void attributes(const std::map<std::string, int>& map, std::size_t vertices,
                     const std::string& what) const {
         for (const auto& [name, index] : map) {
-            required(index, m_.accessors.size(), what + "'s " + name + " accessor");
-            const std::size_t count = m_.accessors[std::size_t(index)].count;
+            required(index, model_.accessors.size(), what + "'s " + name + " accessor");
+            const std::size_t count = model_.accessors[std::size_t(index)].count;
             if (count != vertices)
                 fail(what + "'s " + name + " has " + std::to_string(count) +
                      " elements and POSITION " + std::to_string(vertices));
@@ -144,12 +144,12 @@ private:
             fail(what + "'s indices are not unsigned bytes, shorts or ints");
         if (indices.count > 0 && vertices == 0) fail(what + " has indices and no vertex");
         if (indices.bufferView == -1) return;  // all zero
-        const tinygltf::BufferView& view = m_.bufferViews[std::size_t(indices.bufferView)];
+        const tinygltf::BufferView& view = model_.bufferViews[std::size_t(indices.bufferView)];
         const std::size_t bytes =
             std::size_t(tinygltf::GetComponentSizeInBytes(std::uint32_t(type)));
         const std::size_t stride = std::size_t(indices.ByteStride(view));
-        const unsigned char* first =
-            m_.buffers[std::size_t(view.buffer)].data.data() + view.byteOffset + indices.byteOffset;
+        const unsigned char* first = model_.buffers[std::size_t(view.buffer)].data.data() +
+                                     view.byteOffset + indices.byteOffset;
         for (std::size_t k = 0; k < indices.count; ++k) {
             std::uint32_t value = 0;  // little-endian
             for (std::size_t b = bytes; b-- > 0;) value = (value << 8) | first[k * stride + b];
@@ -160,29 +160,29 @@ private:
     }
 
     void mesh(std::size_t k) const {
-        for (std::size_t p = 0; p < m_.meshes[k].primitives.size(); ++p) {
-            const tinygltf::Primitive& primitive = m_.meshes[k].primitives[p];
+        for (std::size_t p = 0; p < model_.meshes[k].primitives.size(); ++p) {
+            const tinygltf::Primitive& primitive = model_.meshes[k].primitives[p];
             const std::string what =
                 "mesh " + std::to_string(k) + ", primitive " + std::to_string(p);
             const auto position = primitive.attributes.find("POSITION");
             if (position == primitive.attributes.end()) fail(what + ": no POSITION attribute");
-            required(position->second, m_.accessors.size(), what + "'s POSITION accessor");
-            const std::size_t vertices = m_.accessors[std::size_t(position->second)].count;
+            required(position->second, model_.accessors.size(), what + "'s POSITION accessor");
+            const std::size_t vertices = model_.accessors[std::size_t(position->second)].count;
             attributes(primitive.attributes, vertices, what);
             for (std::size_t t = 0; t < primitive.targets.size(); ++t)
                 attributes(primitive.targets[t], vertices,
                            what + ", morph target " + std::to_string(t));
-            optional(primitive.indices, m_.accessors.size(), what + "'s indices accessor");
+            optional(primitive.indices, model_.accessors.size(), what + "'s indices accessor");
             if (primitive.indices != -1)
-                indexValues(m_.accessors[std::size_t(primitive.indices)], vertices, what);
-            optional(primitive.material, m_.materials.size(), what + "'s material");
+                indexValues(model_.accessors[std::size_t(primitive.indices)], vertices, what);
+            optional(primitive.material, model_.materials.size(), what + "'s material");
         }
     }
 
     void material(std::size_t k) const {
-        const tinygltf::Material& material = m_.materials[k];
+        const tinygltf::Material& material = model_.materials[k];
         const std::string what = "material " + std::to_string(k) + "'s ";
-        const std::size_t textures = m_.textures.size();
+        const std::size_t textures = model_.textures.size();
         optional(material.pbrMetallicRoughness.baseColorTexture.index, textures,
                  what + "base colour texture");
         optional(material.pbrMetallicRoughness.metallicRoughnessTexture.index, textures,
@@ -193,38 +193,39 @@ private:
     }
 
     void skin(std::size_t k) const {
-        const tinygltf::Skin& skin = m_.skins[k];
+        const tinygltf::Skin& skin = model_.skins[k];
         const std::string what = "skin " + std::to_string(k);
-        optional(skin.inverseBindMatrices, m_.accessors.size(), what + "'s inverse bind matrices");
-        optional(skin.skeleton, m_.nodes.size(), what + "'s skeleton");
-        for (const int joint : skin.joints) required(joint, m_.nodes.size(), what + "'s joint");
+        optional(skin.inverseBindMatrices, model_.accessors.size(),
+                 what + "'s inverse bind matrices");
+        optional(skin.skeleton, model_.nodes.size(), what + "'s skeleton");
+        for (const int joint : skin.joints) required(joint, model_.nodes.size(), what + "'s joint");
     }
 
     void animation(std::size_t k) const {
-        const tinygltf::Animation& animation = m_.animations[k];
+        const tinygltf::Animation& animation = model_.animations[k];
         const std::string what = "animation " + std::to_string(k);
         for (const tinygltf::AnimationChannel& channel : animation.channels) {
             required(channel.sampler, animation.samplers.size(), what + "'s channel sampler");
-            required(channel.target_node, m_.nodes.size(), what + "'s channel node");
+            required(channel.target_node, model_.nodes.size(), what + "'s channel node");
         }
         for (const tinygltf::AnimationSampler& sampler : animation.samplers) {
-            required(sampler.input, m_.accessors.size(), what + "'s sampler input");
-            required(sampler.output, m_.accessors.size(), what + "'s sampler output");
+            required(sampler.input, model_.accessors.size(), what + "'s sampler input");
+            required(sampler.output, model_.accessors.size(), what + "'s sampler output");
         }
     }
 
     // Every reference of every node, and the nodes a set of trees: no node the child of two,
     // none its own ancestor (assimp walks them recursively).
     void nodes() const {
-        std::vector<int> parent(m_.nodes.size(), -1);
-        for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
-            const tinygltf::Node& node = m_.nodes[k];
+        std::vector<int> parent(model_.nodes.size(), -1);
+        for (std::size_t k = 0; k < model_.nodes.size(); ++k) {
+            const tinygltf::Node& node = model_.nodes[k];
             const std::string what = "node " + std::to_string(k);
-            optional(node.mesh, m_.meshes.size(), what + "'s mesh");
-            optional(node.skin, m_.skins.size(), what + "'s skin");
-            optional(node.camera, m_.cameras.size(), what + "'s camera");
+            optional(node.mesh, model_.meshes.size(), what + "'s mesh");
+            optional(node.skin, model_.skins.size(), what + "'s skin");
+            optional(node.camera, model_.cameras.size(), what + "'s camera");
             for (const int child : node.children) {
-                required(child, m_.nodes.size(), what + "'s child");
+                required(child, model_.nodes.size(), what + "'s child");
                 if (parent[std::size_t(child)] != -1)
                     fail("node " + std::to_string(child) + " is a child of nodes " +
                          std::to_string(parent[std::size_t(child)]) + " and " + std::to_string(k) +
@@ -233,10 +234,10 @@ private:
             }
         }
         // With one parent each, a walk up that lasts longer than there are nodes is a cycle.
-        for (std::size_t k = 0; k < m_.nodes.size(); ++k) {
+        for (std::size_t k = 0; k < model_.nodes.size(); ++k) {
             int at = int(k);
             for (std::size_t steps = 0; at != -1; ++steps) {
-                if (steps > m_.nodes.size())
+                if (steps > model_.nodes.size())
                     fail("node " + std::to_string(k) +
                          " is its own ancestor; glTF's nodes form "
                          "trees");
@@ -245,7 +246,7 @@ private:
         }
     }
 
-    const tinygltf::Model& m_;
+    const tinygltf::Model& model_;
     const std::string& fileName_;
 };
 
