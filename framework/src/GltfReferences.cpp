@@ -175,8 +175,41 @@ private:
             optional(primitive.indices, model_.accessors.size(), what + "'s indices accessor");
             if (primitive.indices != -1)
                 indexValues(model_.accessors[std::size_t(primitive.indices)], vertices, what);
+            elementCount(primitive,
+                         primitive.indices != -1
+                             ? model_.accessors[std::size_t(primitive.indices)].count
+                             : vertices,
+                         what);
             optional(primitive.material, model_.materials.size(), what + "'s material");
         }
+    }
+
+    // As many elements (indices, or vertices without them) as the mode's shapes take: assimp
+    // made a line loop of one index into a line of two and read past it.
+    void elementCount(const tinygltf::Primitive& primitive, std::size_t count,
+                      const std::string& what) const {
+        struct Shape {
+            std::size_t least, multiple;
+        };
+        Shape shape{};
+        switch (primitive.mode) {
+        case TINYGLTF_MODE_POINTS: shape = {1, 1}; break;
+        case TINYGLTF_MODE_LINE: shape = {2, 2}; break;
+        case TINYGLTF_MODE_LINE_LOOP:
+        case TINYGLTF_MODE_LINE_STRIP: shape = {2, 1}; break;
+        case TINYGLTF_MODE_TRIANGLES: shape = {3, 3}; break;
+        case TINYGLTF_MODE_TRIANGLE_STRIP:
+        case TINYGLTF_MODE_TRIANGLE_FAN: shape = {3, 1}; break;
+        default:
+            fail(what + ": mode " + std::to_string(primitive.mode) +
+                 " is not one of glTF's 0 to 6");
+        }
+        if (count < shape.least || count % shape.multiple != 0)
+            fail(what + ": " + std::to_string(count) + (count == 1 ? " element" : " elements") +
+                 " for mode " + std::to_string(primitive.mode) + ", which takes at least " +
+                 std::to_string(shape.least) +
+                 (shape.multiple > 1 ? " and a multiple of " + std::to_string(shape.multiple)
+                                     : std::string()));
     }
 
     void material(std::size_t k) const {

@@ -78,6 +78,12 @@ private slots:
         row("a second attribute of another count", R"("attributes":{"POSITION":0})",
             R"("attributes":{"POSITION":0,"TEXCOORD_0":1})",
             "mesh 0, primitive 0's TEXCOORD_0 has 6 elements and POSITION 4");
+        row("one index for triangles", R"("count":6,"type":"SCALAR")",
+            R"("count":1,"type":"SCALAR")", "1 element for mode 4, which takes at least 3");
+        row("triangles of five indices", R"("count":6,"type":"SCALAR")",
+            R"("count":5,"type":"SCALAR")",
+            "5 elements for mode 4, which takes at least 3 and a multiple of 3");
+        row("an unknown mode", R"("mode":4)", R"("mode":9)", "mode 9 is not one of glTF's 0 to 6");
         // tinygltf drops such a primitive, says so, and reads the rest.
         row("no attributes", R"("attributes":{"POSITION":0},)", "",
             "is not a glTF 2.0 file: 'attributes' property is missing in Primitive.");
