@@ -1,14 +1,18 @@
 #include "GltfReferences.h"
 
 #include "GlbLayout.h"
+#include "MeshFileWords.h"
 #include "MeshFiles.h"
 
 #include <weft/ClothBuilder.h>
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <cstdint>
+#include <cstring>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -21,6 +25,54 @@ namespace {
 bool leaveImageUndecoded(tinygltf::Image*, const int, std::string*, std::string*, int, int,
                          const unsigned char*, int, void*) {
     return true;
+}
+
+// Finds the first key that an object of the JSON text gives twice. Readers disagree on which
+// of the two counts (tinygltf took the last "meshes", assimp the first, so the file it read
+// was not the one checked): such a file is refused.
+class RepeatedKeys : public nlohmann::json_sax<nlohmann::json> {
+public:
+    std::string repeated;
+
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override {
+        keys_.emplace_back();
+        return true;
+    }
+    bool key(string_t& key) override {
+        if (keys_.back().insert(key).second) return true;
+        repeated = key;
+        return false;  // stops the parse
+    }
+    bool end_object() override {
+        keys_.pop_back();
+        return true;
+    }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    // Malformed JSON is tinygltf's to report.
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+        return false;
+    }
+
+private:
+    std::vector<std::set<std::string>> keys_;
+};
+
+// The file's JSON: the whole of a .gltf, the first chunk of a GLB (whose layout is checked).
+std::string jsonText(const std::filesystem::path& file) {
+    const std::string bytes = readFileBytes(file);
+    if (!looksLikeGlb(file)) return bytes;
+    if (bytes.size() < 20) return {};
+    std::uint32_t length = 0;
+    for (int k = 3; k >= 0; --k) length = (length << 8) | static_cast<unsigned char>(bytes[12 + k]);
+    return bytes.substr(20, length);
 }
 
 class ReferenceCheck {
@@ -291,6 +343,12 @@ bool looksLikeGltf(const std::filesystem::path& file) {
 
 void checkGltfReferences(const std::filesystem::path& file) {
     const std::string name = file.string();
+    RepeatedKeys keys;
+    nlohmann::json::sax_parse(jsonText(file), &keys, nlohmann::json::input_format_t::json, false);
+    if (!keys.repeated.empty())
+        throw BuildError("cloth.mesh", "mesh file '" + name + "' (glTF): the key \"" +
+                                           shownWord(keys.repeated) +
+                                           "\" appears twice in one object");
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(leaveImageUndecoded, nullptr);
     tinygltf::Model model;

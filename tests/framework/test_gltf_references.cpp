@@ -84,6 +84,8 @@ private slots:
             R"("count":5,"type":"SCALAR")",
             "5 elements for mode 4, which takes at least 3 and a multiple of 3");
         row("an unknown mode", R"("mode":4)", R"("mode":9)", "mode 9 is not one of glTF's 0 to 6");
+        row("a key given twice", R"("scene":0,)", R"("scene":0,"scene":0,)",
+            "the key \"scene\" appears twice in one object");
         // tinygltf drops such a primitive, says so, and reads the rest.
         row("no attributes", R"("attributes":{"POSITION":0},)", "",
             "is not a glTF 2.0 file: 'attributes' property is missing in Primitive.");
