@@ -1,5 +1,7 @@
 #include "GlbLayout.h"
 
+#include "MeshFiles.h"
+
 #include <weft/ClothBuilder.h>
 
 #include <array>
@@ -15,11 +17,6 @@ constexpr std::uint32_t kMagic = 0x46546C67;      // "glTF", little-endian
 constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr std::uint64_t kHeaderBytes = 12, kChunkHeaderBytes = 8;
 
-std::uint32_t littleEndian(const unsigned char* bytes) {
-    return std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8 | std::uint32_t(bytes[2]) << 16 |
-           std::uint32_t(bytes[3]) << 24;
-}
-
 // Reads `count` bytes at `offset`; false when the file ends first.
 bool readAt(std::ifstream& in, std::uint64_t offset, unsigned char* out, std::size_t count) {
     in.seekg(std::streamoff(offset));
@@ -32,7 +29,11 @@ bool readAt(std::ifstream& in, std::uint64_t offset, unsigned char* out, std::si
 bool looksLikeGlb(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     std::array<unsigned char, 4> magic{};
-    return readAt(in, 0, magic.data(), magic.size()) && littleEndian(magic.data()) == kMagic;
+    return readAt(in, 0, magic.data(), magic.size()) && littleEndian32(magic.data()) == kMagic;
+}
+
+bool isGlb(std::string_view bytes) {
+    return bytes.size() >= 4 && littleEndian32(bytes.data()) == kMagic;
 }
 
 void checkGlbLayout(const std::filesystem::path& file) {
@@ -45,9 +46,9 @@ void checkGlbLayout(const std::filesystem::path& file) {
     std::array<unsigned char, kHeaderBytes> header{};
     if (!readAt(in, 0, header.data(), header.size()))
         fail("the file ends inside its 12-byte header");
-    const std::uint32_t version = littleEndian(header.data() + 4);
+    const std::uint32_t version = littleEndian32(header.data() + 4);
     if (version != 2) fail("version " + std::to_string(version) + "; expected glTF 2");
-    const std::uint64_t length = littleEndian(header.data() + 8);
+    const std::uint64_t length = littleEndian32(header.data() + 8);
     if (length != size)
         fail("the header says the file has " + std::to_string(length) + " bytes; it has " +
              std::to_string(size));
@@ -58,8 +59,8 @@ void checkGlbLayout(const std::filesystem::path& file) {
             !readAt(in, at, chunkHeader.data(), chunkHeader.size()))
             fail("chunk " + std::to_string(chunk) + " at byte " + std::to_string(at) +
                  ": the file ends inside its 8-byte header");
-        const std::uint64_t chunkLength = littleEndian(chunkHeader.data());
-        if (chunk == 0 && littleEndian(chunkHeader.data() + 4) != kJsonChunk)
+        const std::uint64_t chunkLength = littleEndian32(chunkHeader.data());
+        if (chunk == 0 && littleEndian32(chunkHeader.data() + 4) != kJsonChunk)
             fail("the first chunk is not the JSON chunk");
         at += kChunkHeaderBytes;
         if (chunkLength > size - at)

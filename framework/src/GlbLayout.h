@@ -5,11 +5,13 @@
 // every chunk must fit in what is left of it (glTF 2.0, section "Binary glTF Layout").
 
 #include <filesystem>
+#include <string_view>
 
 namespace weft {
 
-// Whether the file starts with the GLB magic "glTF".
+// Whether the file, or the bytes of one, start with the GLB magic "glTF".
 bool looksLikeGlb(const std::filesystem::path& file);
+bool isGlb(std::string_view bytes);
 // Throws BuildError("cloth.mesh") naming the file and the length that does not fit.
 void checkGlbLayout(const std::filesystem::path& file);
 

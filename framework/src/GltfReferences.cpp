@@ -10,10 +10,11 @@
 #include <tiny_gltf.h>
 
 #include <cstdint>
-#include <cstring>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace weft {
@@ -65,14 +66,12 @@ private:
     std::vector<std::set<std::string>> keys_;
 };
 
-// The file's JSON: the whole of a .gltf, the first chunk of a GLB (whose layout is checked).
-std::string jsonText(const std::filesystem::path& file) {
-    const std::string bytes = readFileBytes(file);
-    if (!looksLikeGlb(file)) return bytes;
+// The JSON of a file's bytes: the whole of a .gltf, the first chunk of a GLB (whose layout
+// checkGlbLayout has checked: the JSON chunk, its length in bytes 12 to 15, from byte 20).
+std::string_view jsonText(std::string_view bytes, bool glb) {
+    if (!glb) return bytes;
     if (bytes.size() < 20) return {};
-    std::uint32_t length = 0;
-    for (int k = 3; k >= 0; --k) length = (length << 8) | static_cast<unsigned char>(bytes[12 + k]);
-    return bytes.substr(20, length);
+    return bytes.substr(20, littleEndian32(bytes.data() + 12));
 }
 
 class ReferenceCheck {
@@ -343,8 +342,13 @@ bool looksLikeGltf(const std::filesystem::path& file) {
 
 void checkGltfReferences(const std::filesystem::path& file) {
     const std::string name = file.string();
+    const std::string bytes = readFileBytes(file);
+    const bool glb = isGlb(bytes);
+    if (bytes.size() > std::numeric_limits<unsigned int>::max())
+        throw BuildError("cloth.mesh", "mesh file '" + name + "' (glTF) is larger than 4 GiB");
     RepeatedKeys keys;
-    nlohmann::json::sax_parse(jsonText(file), &keys, nlohmann::json::input_format_t::json, false);
+    nlohmann::json::sax_parse(jsonText(bytes, glb), &keys, nlohmann::json::input_format_t::json,
+                              false);
     if (!keys.repeated.empty())
         throw BuildError("cloth.mesh", "mesh file '" + name + "' (glTF): the key \"" +
                                            shownWord(keys.repeated) +
@@ -353,8 +357,14 @@ void checkGltfReferences(const std::filesystem::path& file) {
     loader.SetImageLoader(leaveImageUndecoded, nullptr);
     tinygltf::Model model;
     std::string error, warning;
-    const bool read = looksLikeGlb(file) ? loader.LoadBinaryFromFile(&model, &error, &warning, name)
-                                         : loader.LoadASCIIFromFile(&model, &error, &warning, name);
+    // From the bytes already read; external buffers resolve against the file's folder.
+    const std::string folder = file.parent_path().string();
+    const auto length = static_cast<unsigned int>(bytes.size());
+    const bool read =
+        glb ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                          reinterpret_cast<const unsigned char*>(bytes.data()),
+                                          length, folder)
+            : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(), length, folder);
     // tinygltf leaves out what it cannot read (a primitive without `attributes`) and says so
     // in `error`, yet returns true: assimp would read the file whole.
     if (!read || !error.empty()) {

@@ -1,9 +1,10 @@
 #pragma once
-// What the mesh readers (PLY, STL) and the mesh loader share about a file: its extension,
-// and its bytes.
+// What the mesh readers (PLY, STL, glTF) and the mesh loader share about a file: its
+// extension, its bytes, and the little-endian words of binary formats.
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -28,6 +29,15 @@ inline bool hasExtension(const std::filesystem::path& file, const std::string& e
 inline std::string readFileBytes(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The unsigned 32-bit word at `bytes`, least significant byte first (STL, GLB).
+inline std::uint32_t littleEndian32(const unsigned char* bytes) {
+    return std::uint32_t(bytes[0]) | std::uint32_t(bytes[1]) << 8 | std::uint32_t(bytes[2]) << 16 |
+           std::uint32_t(bytes[3]) << 24;
+}
+inline std::uint32_t littleEndian32(const char* bytes) {
+    return littleEndian32(reinterpret_cast<const unsigned char*>(bytes));
 }
 
 }  // namespace weft

@@ -17,12 +17,6 @@ namespace {
 constexpr std::size_t kBinaryHeaderBytes = 84;  // 80 bytes of text, then the facet count
 constexpr std::size_t kBinaryFacetBytes = 50;   // normal, three corners, attribute bytes
 
-std::uint32_t littleEndian32(const char* bytes) {
-    std::uint32_t value = 0;
-    for (int k = 3; k >= 0; --k) value = (value << 8) | static_cast<unsigned char>(bytes[k]);
-    return value;
-}
-
 float littleEndianFloat(const char* bytes) {
     const std::uint32_t bits = littleEndian32(bytes);
     float value;

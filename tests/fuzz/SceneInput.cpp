@@ -5,8 +5,10 @@
 #include "FuzzFinding.h"
 
 #include <weft/ClothBuilder.h>
+#include <weft/Roles.h>
 #include <weft/SceneIO.h>
 #include <weft/Simulation.h>
+#include <weft/SurfaceCollider.h>
 
 #include <algorithm>
 
@@ -42,7 +44,9 @@ double stepWork(const Scene& scene, const Cloth& cloth) {
         for (const char* name : {"iterations", "max_iterations"})
             if (const Parameter* p = c->params().find(name); p && p->spec.type == ParamType::Int)
                 work *= double(std::max<std::int64_t>(1, c->params().getInt(name)));
-        if (c->type() == "self_collision") work *= kSelfCollisionWork;
+        // A collider with no solid of its own tests the cloth against itself.
+        if (c->kind() == ComponentKind::Collider && !roleOf<SurfaceCollider>(*c))
+            work *= kSelfCollisionWork;
     }
     return work;
 }

@@ -32,7 +32,8 @@ inline constexpr long kMaxBuiltParticles = 1 << 16;
 // below this (the default scene, 1024 particles and 5826 springs at 10 substeps, is 68500),
 // so that one input takes milliseconds under the sanitizers, not seconds.
 inline constexpr double kMaxStepWork = 3e5;
-// What a self_collision collider multiplies that work by (SceneInput.cpp says why).
+// What a collider of the cloth against itself (one without a surface of its own, such as
+// self_collision) multiplies that work by (SceneInput.cpp says why).
 inline constexpr double kSelfCollisionWork = 16;
 
 // The scene is named dataDirectory/fuzz_input.yaml, so that relative mesh paths resolve in
