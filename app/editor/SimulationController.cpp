@@ -47,7 +47,7 @@ void SimulationController::setScene(std::shared_ptr<Scene> scene) {
     auto simulation = std::make_unique<Simulation>(*scene);
     setPlaying(false);
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         simulation_ = std::move(simulation);
         scene_ = std::move(scene);
         drag_.reset();
@@ -59,7 +59,7 @@ void SimulationController::setScene(std::shared_ptr<Scene> scene) {
 }
 
 bool SimulationController::hasScene() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     return simulation_ != nullptr;
 }
 
@@ -70,7 +70,7 @@ void SimulationController::setPlaying(bool playing) {
 void SimulationController::stepOnce() {
     setPlaying(false);
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return;
         try {
             stepLocked();
@@ -87,7 +87,7 @@ void SimulationController::stepOnce() {
 
 void SimulationController::reset() {
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return;
         simulation_->reset();
         drag_.reset();
@@ -101,7 +101,7 @@ void SimulationController::reset() {
 void SimulationController::rebuildCloth(const std::function<void(Scene&)>& change,
                                         const std::function<void(Scene&)>& revert) {
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return;
         change(*scene_);
         try {
@@ -123,7 +123,7 @@ void SimulationController::rebuildCloth(const std::function<void(Scene&)>& chang
 
 void SimulationController::reattach(Component& component) {
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return;
         component.attach(simulation_->cloth());
         publishLocked();
@@ -133,7 +133,7 @@ void SimulationController::reattach(Component& component) {
 
 void SimulationController::refresh() {
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return;
         publishLocked();
     }
@@ -141,7 +141,7 @@ void SimulationController::refresh() {
 }
 
 void SimulationController::beginDrag(Index particle) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     if (!simulation_ || particle < 0 ||
         std::size_t(particle) >= simulation_->cloth().particleCount())
         return;
@@ -154,7 +154,7 @@ void SimulationController::beginDrag(Index particle) {
 
 void SimulationController::dragTo(const Vec3& target) {
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!drag_ || !target.allFinite()) return;
         drag_->target = target;
         // While paused a pin follows at once, so the user sees it move; a free particle
@@ -168,34 +168,34 @@ void SimulationController::dragTo(const Vec3& target) {
 }
 
 void SimulationController::endDrag() {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     drag_.reset();
 }
 
 std::optional<Index> SimulationController::draggedParticle() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     if (!drag_) return std::nullopt;
     return drag_->particle;
 }
 
 std::optional<Vec3> SimulationController::dragTarget() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     if (!drag_) return std::nullopt;
     return drag_->target;
 }
 
 Vec3 SimulationController::dragForce() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     return drag_ ? drag_->force : Vec3(Vec3::Zero());
 }
 
 void SimulationController::setDragSpring(const DragSpringSettings& settings) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     dragSpring_ = settings.clamped();
 }
 
 DragSpringSettings SimulationController::dragSpring() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     return dragSpring_;
 }
 
@@ -277,14 +277,14 @@ void SimulationController::restoreLocked(const CachedFrame& frame, int index) {
 }
 
 int SimulationController::cursor() const {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     return cursor_;
 }
 
 bool SimulationController::seek(int index) {
     setPlaying(false);
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         const auto frame = cache_.at(index);
         if (!simulation_ || !frame) return false;
         drag_.reset();
@@ -303,7 +303,7 @@ void SimulationController::stepBack() {
 
 void SimulationController::discardFuture() {
     {
-        std::lock_guard<std::mutex> lock(mutex_);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return;
         // Past a cache that stopped taking frames nothing recorded follows the state.
         if (cursor_ >= 0) {
@@ -324,10 +324,7 @@ SimulationController::BakeStatus SimulationController::bakeBatch(double endTime,
                                                                  QString* failure) {
     BakeStatus status = BakeStatus::Running;
     {
-        // Announced like locked(): the worker lets go at once.
-        waiters_.fetch_add(1);
-        std::lock_guard<std::mutex> lock(mutex_);
-        waiters_.fetch_sub(1);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return BakeStatus::Done;
         if (cursor_ < 0) return BakeStatus::CacheFull;
         // From the last frame: the frames before it stay as they are.
@@ -415,7 +412,7 @@ SimulationStats SimulationController::stats() const {
 }
 
 void SimulationController::setThreads(int threads) {
-    std::lock_guard<std::mutex> lock(mutex_);
+    const std::unique_lock<std::mutex> lock = holdWorker();
     if (simulation_) simulation_->setThreads(threads);
 }
 

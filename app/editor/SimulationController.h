@@ -60,11 +60,7 @@ public:
     // components, the simulation or the cloth from another thread.
     template <class F>
     decltype(auto) locked(F&& f) const {
-        // Announced first: the worker ends its batch and lets go when someone waits, so the
-        // interface is served between two steps even when the simulation runs behind.
-        waiters_.fetch_add(1);
-        std::lock_guard<std::mutex> lock(mutex_);
-        waiters_.fetch_sub(1);
+        const std::unique_lock<std::mutex> lock = holdWorker();
         return f();
     }
     // Inside locked() only.
@@ -146,8 +142,19 @@ private:
     void restartCacheLocked();
     void restoreLocked(const CachedFrame& frame, int index);
 
-    mutable std::mutex mutex_;
-    mutable std::atomic<int> waiters_{0};  // threads waiting in locked()
+    // The interface's hold on mutex_, announced first: the worker ends its batch and lets go
+    // when someone waits, so the interface is served between two steps even when the
+    // simulation runs behind. A plain lock could wait for minutes: the worker takes the mutex
+    // back the moment it lets go whenever a batch is slower than the frame period.
+    std::unique_lock<std::mutex> holdWorker() const {
+        waiters_.fetch_add(1);
+        std::unique_lock<std::mutex> lock(mutex_);
+        waiters_.fetch_sub(1);
+        return lock;
+    }
+
+    mutable std::mutex mutex_;  // the worker's, or the interface's through holdWorker()
+    mutable std::atomic<int> waiters_{0};  // threads waiting in holdWorker()
     std::shared_ptr<Scene> scene_;
     std::unique_ptr<Simulation> simulation_;
 

@@ -450,27 +450,51 @@ private Q_SLOTS:
         QCOMPARE(controller.frame().steps, std::int64_t(0));
     }
 
-    void theInterfaceIsServedWhileALargeClothRuns() {
+    void theInterfaceIsServedWhileTheSimulationRunsBehind_data() {
+        QTest::addColumn<QString>("scene");
+        QTest::newRow("steps shorter than a frame") << "editor_large.yaml";
+        QTest::newRow("steps longer than a frame") << "editor_slow_steps.yaml";
+    }
+
+    void theInterfaceIsServedWhileTheSimulationRunsBehind() {
+        QFETCH(QString, scene);
         EditorDocument doc(test::plugins());
         QString error;
-        QVERIFY2(doc.open(dataScene("editor_large.yaml"), &error), qPrintable(error));
+        QVERIFY2(doc.open(dataScene(qPrintable(scene)), &error), qPrintable(error));
         SimulationController& controller = doc.controller();
-        controller.setPlaying(true);
-        QTRY_VERIFY_WITH_TIMEOUT(controller.frame().steps > 10, 10000);
-        // The worker lets go between two steps as soon as someone waits: each access waits
-        // at most a step or so (about a millisecond here), never a whole batch after batch.
-        // The bound is loose so that a loaded machine does not fail it; a worker that never
-        // yields keeps the lock for seconds.
         QElapsedTimer clock;
-        qint64 worst = 0;
-        for (int k = 0; k < 30; ++k) {
-            clock.start();
-            controller.locked([] {});
-            worst = std::max(worst, clock.elapsed());
-            QTest::qWait(5);
+        clock.start();
+        controller.stepOnce();
+        const qint64 step = clock.elapsed();
+        controller.setPlaying(true);
+        QTRY_VERIFY_WITH_TIMEOUT(controller.frame().steps > 4, 30000);
+        // The worker lets go between two steps as soon as someone waits: each access waits
+        // at most a step or so, never a whole batch after batch.
+        // The bound is loose so that a loaded machine does not fail it; a worker that never
+        // yields keeps the lock for seconds (under the sanitizers, where each batch is slower
+        // than a frame, the timeline's plain lock in cursor() once waited for minutes).
+        const std::vector<std::pair<const char*, std::function<void()>>> accesses = {
+            {"locked", [&] { controller.locked([] {}); }},
+            {"cursor", [&] { (void)controller.cursor(); }},
+            {"hasScene", [&] { (void)controller.hasScene(); }},
+            {"draggedParticle", [&] { (void)controller.draggedParticle(); }},
+            {"dragSpring", [&] { (void)controller.dragSpring(); }},
+        };
+        const qint64 bound = 500 + 2 * step;
+        for (const auto& [name, access] : accesses) {
+            qint64 worst = 0;
+            for (int k = 0; k < 10; ++k) {
+                clock.start();
+                access();
+                worst = std::max(worst, clock.elapsed());
+                QTest::qWait(5);
+            }
+            QVERIFY2(worst < bound, qPrintable(QString("%1 waited %2 ms, a step takes %3 ms")
+                                                   .arg(name)
+                                                   .arg(worst)
+                                                   .arg(step)));
         }
         controller.setPlaying(false);
-        QVERIFY2(worst < 500, qPrintable(QString("waited %1 ms").arg(worst)));
     }
 
     // The message names the step and a particle; the scene stays as it was (components,
