@@ -13,7 +13,11 @@
 //
 // A thread may come late, or not at all (its core busy elsewhere): the others then take its
 // pieces, so that a busy core costs its share of parallelism and nothing more. Who runs a
-// piece never changes what it computes.
+// piece never changes what it computes. A thread that has joined the job keeps its range to
+// itself for a while (kPatience) after another has run out: taking its last pieces would move
+// their data to the other core and back at the next phase, which costs more than the wait
+// when the machine moves lines between its cores slowly; a thread that has not joined, or
+// that is still behind after that while (its core taken away), has its pieces taken.
 //
 // At the end of each phase a thread adds the pieces it finished in it to the job's count of
 // finished pieces, and waits until that count covers every piece of the phases so far; the
@@ -59,6 +63,8 @@ namespace weft {
 namespace {
 
 constexpr auto kSpinTime = std::chrono::microseconds(100);
+// How long a thread out of pieces waits for the others to finish theirs before it takes them.
+constexpr auto kPatience = std::chrono::microseconds(50);
 
 // A word that threads may sleep on until it changes, and the count of those that do, side by
 // side (in one cache line): whoever changes the word calls wake(), which costs a system call only
@@ -205,7 +211,7 @@ public:
         word_.wake();
 
         Failure failure;
-        work(job, 0, slots, failure, first);
+        work(job, open, 0, slots, failure, first);
 
         word_.value.store(open & ~kOpen, std::memory_order_seq_cst);
         for (int s = 1; s < slots; ++s) {
@@ -252,41 +258,70 @@ private:
             if (!(word & kOpen) || me >= slots) continue;
             slot.busy.value.store(word, std::memory_order_seq_cst);
             if (word_.value.load(std::memory_order_seq_cst) == word)
-                work(*job_, me, slots, slot.failure, kNone);
+                work(*job_, word, me, slots, slot.failure, kNone);
             // Release: the pieces' writes and the failure happen before the caller sees it out.
             slot.busy.value.store(0, std::memory_order_release);
             slot.busy.wake();
         }
     }
 
-    // Runs pieces of every phase of the job, as slot `me` of `slots`, until none is left,
-    // starting with piece `first` of phase 0 when it is one already claimed.
-    void work(const Job& job, int me, int slots, Failure& failure, std::size_t first) {
+    // Runs pieces of every phase of the job (whose job word is `open`), as slot `me` of
+    // `slots`, until none is left, starting with piece `first` of phase 0 when it is one
+    // already claimed.
+    void work(const Job& job, std::uint32_t open, int me, int slots, Failure& failure,
+              std::size_t first) {
         std::uint32_t before = 0;  // pieces of the phases before this one
         for (std::size_t p = 0; p < job.pieces.size(); ++p) {
             if (p > 0) awaitAtLeast(finished_, before);
-            std::uint32_t finished = 0;  // by this thread in this phase
+            const std::uint32_t end = before + std::uint32_t(job.pieces[p]);
             std::size_t piece = first;
             first = kNone;
-            while (piece != kNone || claim(job, p, me, slots, piece)) {
-                job.runPiece(p, piece, failure);
-                ++finished;
-                piece = kNone;
+            bool patient = true;
+            for (;;) {
+                std::uint32_t finished = 0;  // by this thread, since it last counted
+                while (piece != kNone || claim(job, p, open, me, slots, patient, piece)) {
+                    job.runPiece(p, piece, failure);
+                    ++finished;
+                    piece = kNone;
+                }
+                // Release: the pieces' writes happen before anyone counts them finished.
+                if (finished > 0 &&
+                    finished_.value.fetch_add(finished, std::memory_order_acq_rel) + finished ==
+                        end)
+                    finished_.wake();
+                if (!patient || !awaitOthers(end)) break;
+                patient = false;  // still behind: their pieces are taken from now on
             }
-            before += std::uint32_t(job.pieces[p]);
-            // Release: the pieces' writes happen before anyone counts them finished.
-            if (finished > 0 &&
-                finished_.value.fetch_add(finished, std::memory_order_acq_rel) + finished == before)
-                finished_.wake();
+            before = end;
         }
     }
 
-    // A piece of phase p: the front of slot me's range, or else the back of another's.
-    bool claim(const Job& job, std::size_t p, int me, int slots, std::size_t& piece) {
+    // Spins for up to kPatience while the phase ending at `end` pieces is unfinished; true
+    // when it is still unfinished then.
+    bool awaitOthers(std::uint32_t end) const {
+        const auto until = std::chrono::steady_clock::now() + kPatience;
+        for (unsigned n = 1;; ++n) {
+            if (finished_.value.load(std::memory_order_acquire) >= end) return false;
+            if (n % 64 == 0 && std::chrono::steady_clock::now() > until) return true;
+        }
+    }
+
+    // A piece of phase p: the front of slot me's range, or else the back of another's
+    // (while `patient`, only of a slot whose thread has not joined the job).
+    bool claim(const Job& job, std::size_t p, std::uint32_t open, int me, int slots,
+               bool patient, std::size_t& piece) {
         if (take(job, p, me, slots, true, piece)) return true;
-        for (int k = 1; k < slots; ++k)
-            if (take(job, p, (me + k) % slots, slots, false, piece)) return true;
+        for (int k = 1; k < slots; ++k) {
+            const int other = (me + k) % slots;
+            if (patient && joined(other, open)) continue;
+            if (take(job, p, other, slots, false, piece)) return true;
+        }
         return false;
+    }
+
+    // Whether slot s's thread works on the job whose word is `open` (the caller always does).
+    bool joined(int s, std::uint32_t open) const {
+        return s == 0 || slots_[std::size_t(s)]->busy.value.load(std::memory_order_acquire) == open;
     }
 
     bool take(const Job& job, std::size_t p, int s, int slots, bool front, std::size_t& piece) {

@@ -23,9 +23,11 @@ struct Chain {
 // Spring entries per cache line of floats: where each region's part of a group's entries starts.
 constexpr std::size_t kLineEntries = 16;
 
-// A cloth of fewer particles is one region: splitting costs one thread about a tenth of the
-// sweep, which two threads do not win back on so short a sweep (the pile scene, drape-64).
-constexpr std::size_t kSmallestSplitCloth = 8192;
+// A cloth of fewer particles is one region. Splitting costs one thread about 5 % (the pile
+// scene, drape-64), but in one region two threads share every chain group's particles, rows
+// in one pass and columns in the next, and each pass moves half the cloth between the cores:
+// on a machine that moves lines slowly the second thread then gains nothing.
+constexpr std::size_t kSmallestSplitCloth = 2048;
 
 // The first particle of region 1: where the framework's loops over particles split the cloth
 // for two threads (parallelFor with kParticleLoopGrain), so that through a step each thread

@@ -205,13 +205,14 @@ private slots:
         }
         // Every column and diagonal crosses between the two halves of the rows.
         QVERIFY(splitBatches > 0);
-        // A cloth of a few thousand particles is one region (its sweep is too short to gain).
+        // A cloth of fewer than 2048 particles is one region (its sweep is too short to gain):
+        // the default curtain's 32 x 32.
         GridSpec small = grid;
-        small.rows = small.cols = 48;
-        Cloth pile = buildGridGeometry(small);
-        addGridSprings(pile, small, spec);
-        chains.build(pile);
-        QCOMPARE(chains.regionBoundary(), pile.particleCount());
+        small.rows = small.cols = 32;
+        Cloth curtain = buildGridGeometry(small);
+        addGridSprings(curtain, small, spec);
+        chains.build(curtain);
+        QCOMPARE(chains.regionBoundary(), curtain.particleCount());
         for (std::size_t g = 0; g < chains.groupCount(); ++g)
             QCOMPARE(chains.splitBegin(g), chains.splitEnd(g));
     }
