@@ -16,6 +16,7 @@
 
 #include <QFileInfo>
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <new>
 #include <tuple>
@@ -252,6 +253,20 @@ bool clothBuilds(Build&& build, QString* error) {
     return false;
 }
 
+// The editor builds an edited cloth, its springs and the integrator's structures on the
+// interface thread, and steps it while the interface waits between steps: a cloth of tens of
+// millions of vertices fits the memory of a large machine yet holds the window for minutes.
+// Larger cloths are for `weft run`.
+constexpr std::int64_t kMostEditedVertices = std::int64_t(1) << 20;
+
+QString tooManyVertices(const QString& what, std::int64_t vertices) {
+    return QString("cloth: %1 = %2 vertices are more than the editor builds and steps "
+                   "interactively (at most %3); `weft run` simulates it")
+        .arg(what)
+        .arg(vertices)
+        .arg(kMostEditedVertices);
+}
+
 QString vertexList(const std::vector<Index>& vertices) {
     QStringList words;
     for (Index v : vertices) words << QString::number(v);
@@ -264,10 +279,27 @@ bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringLis
     if (!scene_) return false;
     // Built once beforehand, outside the lock, for its vertex count: the pins to drop are
     // known before the scene changes. A description that does not build stops here.
+    // A grid is counted before it is built.
+    if (cloth.grid) {
+        const std::int64_t vertices = std::int64_t(cloth.grid->rows) * cloth.grid->cols;
+        if (vertices > kMostEditedVertices) {
+            if (error)
+                *error = tooManyVertices(
+                    QString("%1 x %2").arg(cloth.grid->rows).arg(cloth.grid->cols), vertices);
+            return false;
+        }
+    }
     std::size_t particles = 0;
     const auto directory = controller_.locked([&] { return scene_->baseDirectory(); });
     if (!clothBuilds([&] { particles = buildCloth(cloth, directory).particleCount(); }, error))
         return false;
+    if (std::int64_t(particles) > kMostEditedVertices) {
+        if (error)
+            *error = tooManyVertices(QString("the cloth of '%1'")
+                                         .arg(QString::fromStdString(cloth.mesh)),
+                                     std::int64_t(particles));
+        return false;
+    }
 
     ClothState before, after;
     QStringList dropped;

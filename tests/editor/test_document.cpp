@@ -428,6 +428,31 @@ private Q_SLOTS:
                  std::size_t(0));
     }
 
+    // A cloth edit of tens of millions of vertices (a typed column count) would hold the
+    // window for minutes while it is built: refused at once, the scene unchanged.
+    void aClothTooLargeToEditIsRefusedAtOnce() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY2(doc.open(dataScene("cli_small.yaml"), &error), qPrintable(error));
+        const ClothSpec before = doc.cloth();
+        const std::string yaml = doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        ClothSpec huge = before;
+        GridSpec grid = huge.grid.value_or(GridSpec{});
+        grid.rows = 32;
+        grid.cols = 2000000;
+        huge.grid = grid;
+        huge.mesh.clear();
+        QElapsedTimer clock;
+        clock.start();
+        QVERIFY(!doc.setCloth(huge, &error));
+        QVERIFY2(clock.elapsed() < 5000, "the refusal built the cloth first");
+        QVERIFY2(error.contains("32 x 2000000 = 64000000 vertices") &&
+                     error.contains("at most 1048576"),
+                 qPrintable(error));
+        QCOMPARE(doc.undoStack().count(), 0);
+        QCOMPARE(doc.controller().locked([&] { return sceneToYaml(doc.scene()); }), yaml);
+    }
+
     void theSimulationRunsOnItsThreadAndSteps() {
         EditorDocument doc(test::plugins());
         QString error;
