@@ -1,6 +1,8 @@
 #include "SpringGraphPreconditioner.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace weft::implicit_euler {
@@ -66,8 +68,17 @@ void SpringGraphPreconditioner::factor(const std::vector<std::uint32_t>& pairI,
     for (int p = 0; p < n; ++p) entries.emplace_back(p, p, diagonal[std::size_t(p)]);
     Matrix matrix(n, n);
     matrix.setFromTriplets(entries.begin(), entries.end());
-    if (analyse || !analysed_) {
+    // Which pairs are in P depends on the weights as well as on the pairs: a pair that crossed
+    // the stiff fraction changes the pattern, and Eigen's numeric factorisation on a pattern
+    // other than the one analysed writes past its arrays.
+    std::vector<std::int64_t> pattern;
+    pattern.reserve(entries.size());
+    for (const Eigen::Triplet<double>& t : entries)
+        pattern.push_back(std::int64_t(t.row()) * n + t.col());
+    std::sort(pattern.begin(), pattern.end());
+    if (analyse || !analysed_ || pattern != analysedPattern_) {
         ldlt_.analyzePattern(matrix);
+        analysedPattern_ = std::move(pattern);
         analysed_ = true;
     }
     ldlt_.factorize(matrix);
