@@ -277,8 +277,6 @@ QString vertexList(const std::vector<Index>& vertices) {
 
 bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringList* notes) {
     if (!scene_) return false;
-    // Built once beforehand, outside the lock, for its vertex count: the pins to drop are
-    // known before the scene changes. A description that does not build stops here.
     // A grid is counted before it is built.
     if (cloth.grid) {
         const std::int64_t vertices = std::int64_t(cloth.grid->rows) * cloth.grid->cols;
@@ -289,6 +287,8 @@ bool EditorDocument::setCloth(const ClothSpec& cloth, QString* error, QStringLis
             return false;
         }
     }
+    // Built once beforehand, outside the lock, for its vertex count: the pins to drop are
+    // known before the scene changes. A description that does not build stops here.
     std::size_t particles = 0;
     const auto directory = controller_.locked([&] { return scene_->baseDirectory(); });
     if (!clothBuilds([&] { particles = buildCloth(cloth, directory).particleCount(); }, error))
