@@ -39,12 +39,12 @@ bool SpringGraphPreconditioner::update(const std::vector<std::uint32_t>& pairI,
     fixed_ = fixed;
     weight_ = weight;
     diagonal_ = diagonal;
-    factor(pairI, pairJ, !pattern);
+    factor(pairI, pairJ);
     return true;
 }
 
 void SpringGraphPreconditioner::factor(const std::vector<std::uint32_t>& pairI,
-                                       const std::vector<std::uint32_t>& pairJ, bool analyse) {
+                                       const std::vector<std::uint32_t>& pairJ) {
     const int n = int(diagonal_.size());
     std::vector<Eigen::Triplet<double>> entries;
     entries.reserve(std::size_t(n) + 3 * pairI.size());
@@ -68,15 +68,15 @@ void SpringGraphPreconditioner::factor(const std::vector<std::uint32_t>& pairI,
     for (int p = 0; p < n; ++p) entries.emplace_back(p, p, diagonal[std::size_t(p)]);
     Matrix matrix(n, n);
     matrix.setFromTriplets(entries.begin(), entries.end());
-    // Which pairs are in P depends on the weights as well as on the pairs: a pair that crossed
-    // the stiff fraction changes the pattern, and Eigen's numeric factorisation on a pattern
-    // other than the one analysed writes past its arrays.
+    // Analysed whenever the matrix's pattern differs from the one analysed, which new pairs,
+    // pins or particles change, and so does a weight that crosses the stiff fraction: Eigen's
+    // numeric factorisation on a pattern other than the one analysed writes past its arrays.
     std::vector<std::int64_t> pattern;
     pattern.reserve(entries.size());
     for (const Eigen::Triplet<double>& t : entries)
         pattern.push_back(std::int64_t(t.row()) * n + t.col());
     std::sort(pattern.begin(), pattern.end());
-    if (analyse || !analysed_ || pattern != analysedPattern_) {
+    if (!analysed_ || pattern != analysedPattern_) {
         ldlt_.analyzePattern(matrix);
         analysedPattern_ = std::move(pattern);
         analysed_ = true;

@@ -60,8 +60,7 @@ private:
                      const std::vector<std::uint32_t>& pairJ,
                      const std::vector<unsigned char>& fixed) const;
     bool drifted(const std::vector<double>& weight, const std::vector<double>& diagonal) const;
-    void factor(const std::vector<std::uint32_t>& pairI, const std::vector<std::uint32_t>& pairJ,
-                bool analyse);
+    void factor(const std::vector<std::uint32_t>& pairI, const std::vector<std::uint32_t>& pairJ);
 
     using Matrix = Eigen::SparseMatrix<double>;
     Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
