@@ -14,11 +14,19 @@ ChainSolver& threadSolver() {
     return solver;
 }
 
+// Which way gather and scatter go through a batch's rows. A first half's go from its meeting
+// particle towards its far end (Backwards): on a grid its rows run down a column, a stride the
+// hardware prefetcher follows, and it follows a little past where the loop stops. Run towards
+// the region boundary, it would fetch, at every batch, a few rows of the other region's
+// particles into this core, which the other thread then writes and must take back; run away
+// from it, it fetches nothing that the other thread uses. Either way, the same values.
+enum class Direction { Forwards, Backwards };
+
 // Particle rows [first, first + rows] of the batch into the solver's rows 0 .. rows; with
 // `Positions`, their positions and motions too, else their inverse masses only.
 template <bool Positions>
 void gather(ChainSolver& solver, const std::int32_t* p, std::size_t first, std::size_t rows,
-            const ChainState& state) {
+            const ChainState& state, Direction direction = Direction::Forwards) {
     Real* inverseMass = solver.inverseMass();
     Real* position[3] = {solver.position(0), solver.position(1), solver.position(2)};
     Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
@@ -26,7 +34,9 @@ void gather(ChainSolver& solver, const std::int32_t* p, std::size_t first, std::
     const Vec3* previous = state.previous.data();
     const Real* w = state.invMass.data();
     p += first * L;
-    for (std::size_t e = 0; e < (rows + 1) * L; ++e) {
+    const std::size_t entries = (rows + 1) * L;
+    for (std::size_t k = 0; k < entries; ++k) {
+        const std::size_t e = direction == Direction::Forwards ? k : entries - 1 - k;
         const std::int32_t q = p[e];
         if (q == SpringChains::kNone) {
             inverseMass[e] = 0;
@@ -47,12 +57,14 @@ void gather(ChainSolver& solver, const std::int32_t* p, std::size_t first, std::
 // Adds the displacements of the solver's rows [begin, end] to the particles of batch rows
 // first + begin .. first + end.
 void scatter(ChainSolver& solver, const std::int32_t* p, std::size_t first, std::size_t begin,
-             std::size_t end, const ChainState& state) {
+             std::size_t end, const ChainState& state, Direction direction = Direction::Forwards) {
     const Real* inverseMass = solver.inverseMass();
     const Real* motion[3] = {solver.motion(0), solver.motion(1), solver.motion(2)};
     Vec3* x = state.x.data();
     p += first * L;
-    for (std::size_t e = begin * L; e < (end + 1) * L; ++e) {
+    const std::size_t from = begin * L, to = (end + 1) * L;
+    for (std::size_t k = from; k < to; ++k) {
+        const std::size_t e = direction == Direction::Forwards ? k : from + to - 1 - k;
         const std::int32_t q = p[e];
         if (q != SpringChains::kNone && inverseMass[e] != 0)
             x[q] += Vec3(motion[0][e], motion[1][e], motion[2][e]);
@@ -124,7 +136,9 @@ void ChainSweep::solveFirst(const SpringChains& chains, std::size_t group, std::
     if (firstIteration) std::fill_n(at.lambda, rows * L, Real(0));
     ChainSolver& solver = threadSolver();
     solver.begin(rows);
-    gather<true>(solver, p, first, rows, state);
+    const bool firstHalf = !whole && !second;
+    gather<true>(solver, p, first, rows, state,
+                 firstHalf ? Direction::Backwards : Direction::Forwards);
     if (whole) {
         solver.solve(at.compliance, at.damping, at.rest, at.lambda, h);
         scatter(solver, p, 0, 0, rows, state);
@@ -152,10 +166,10 @@ void ChainSweep::solveSecond(const SpringChains& chains, std::size_t group, std:
     // own rows where it wrote them: both meet on the same values.
     if (!second) {
         solver.begin(meeting);
-        gather<false>(solver, p, 0, meeting, state);
+        gather<false>(solver, p, 0, meeting, state, Direction::Backwards);
         solver.substituteFirst(reductionAt(batch.slot), reductionOf(after_[b]),
                                constants.lambda + batch.slot);
-        scatter(solver, p, 0, 0, meeting, state);
+        scatter(solver, p, 0, 0, meeting, state, Direction::Backwards);
     } else {
         const std::size_t rows = batch.length - meeting;
         solver.begin(rows);

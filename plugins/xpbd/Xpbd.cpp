@@ -177,8 +177,13 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
         stages_.push_back(stage);
         phases_.push_back(phase);
     };
+    // The tethers of a chunk's particles follow their prediction in the same phase: they read
+    // only the chunk's own positions and the anchors', which the prediction leaves in place
+    // (pinned), so one wait between the threads is saved, and where the tethers' work is
+    // uneven (the particles near the pins reach the end of theirs) the two stages' uneven
+    // parts partly even each other out.
     if (predict) add({Stage::Predict}, {n, particleChunk_});
-    if (tethers) add({Stage::Tethers}, {n, particleChunk_});
+    else if (tethers) add({Stage::Tethers}, {n, particleChunk_});
     for (std::size_t g = 0; g < chains_.groupCount(); ++g) {
         add({Stage::FirstPhase, g}, {ChainSweep::firstPhasePieces(chains_, g), kBatchChunk});
         add({Stage::SecondPhase, g}, {ChainSweep::secondPhasePieces(chains_, g), kBatchChunk});
@@ -197,7 +202,8 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
                                sweep_.solveSecond(chains_, stage.group, k, constants, state);
                        }
                        if (stage.kind == Stage::Predict) predictRange(h, cloth, begin, end);
-                       if (stage.kind == Stage::Tethers) tethers_.projectRange(cloth, begin, end);
+                       if (tethers && (stage.kind == Stage::Predict || stage.kind == Stage::Tethers))
+                           tethers_.projectRange(cloth, begin, end);
                    });
 }
 

@@ -98,7 +98,8 @@ private:
     std::vector<Force*> forces_;  // the forces applied as forces (all but spring sources)
     ForceJacobian jacobian_;
     std::vector<Mat3> ownVelocityDerivative_;  // per particle; empty when no force gives one
-    // The sweep's phases, and what each is.
+    // The sweep's phases, and what each is (Predict projects the tethers too; Tethers alone
+    // is an iteration after the first).
     struct Stage {
         enum Kind { Predict, Tethers, FirstPhase, SecondPhase } kind;
         std::size_t group = 0;
