@@ -71,6 +71,8 @@ target_link_libraries(weft_test_framework_fuzz_regressions PRIVATE weft_fuzz_inp
 target_sources(weft_test_plugins_xpbd_chain_halves PRIVATE
   ${CMAKE_SOURCE_DIR}/plugins/xpbd/ChainSolver.cpp ${CMAKE_SOURCE_DIR}/plugins/xpbd/SpringChains.cpp)
 target_include_directories(weft_test_plugins_xpbd_chain_halves PRIVATE ${CMAKE_SOURCE_DIR}/plugins/xpbd)
+target_sources(weft_test_plugins_xpbd_tethers PRIVATE ${CMAKE_SOURCE_DIR}/plugins/xpbd/Tethers.cpp)
+target_include_directories(weft_test_plugins_xpbd_tethers PRIVATE ${CMAKE_SOURCE_DIR}/plugins/xpbd)
 target_sources(weft_test_plugins_implicit_euler_spring_graph PRIVATE
   ${CMAKE_SOURCE_DIR}/plugins/implicit_euler/SpringGraphPreconditioner.cpp)
 target_include_directories(weft_test_plugins_implicit_euler_spring_graph PRIVATE

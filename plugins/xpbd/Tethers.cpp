@@ -61,16 +61,28 @@ std::size_t Tethers::count() const {
 }
 
 void Tethers::update(const Cloth& cloth) {
-    bool same = built_ && particles_ == cloth.particleCount() && springs_ == cloth.springs.size() &&
-                topology_ == cloth.springs.topologyRevision();
+    const std::size_t n = cloth.particleCount();
+    if (!built_ || particles_ != n || springs_ != cloth.springs.size() ||
+        topology_ != cloth.springs.topologyRevision())
+        return build(cloth);
+    // Every substep, on the calling thread while the others wait: blocks without a pinned
+    // particle, nearly all of them, are passed over by a count that compiles to a few vector
+    // compares; only a block with one is compared particle by particle with the pins.
+    constexpr std::size_t kBlock = 64;
+    const Real* invMass = cloth.invMass.data();
     std::size_t k = 0;
-    for (std::size_t p = 0; same && p < cloth.particleCount(); ++p) {
-        if (cloth.invMass[p] != Real(0)) continue;
-        same = k < pinned_.size() && pinned_[k] == Index(p);
-        ++k;
+    for (std::size_t first = 0; first < n; first += kBlock) {
+        const std::size_t last = std::min(n, first + kBlock);
+        unsigned zeros = 0;
+        for (std::size_t p = first; p < last; ++p) zeros += invMass[p] == Real(0) ? 1u : 0u;
+        if (zeros == 0) continue;
+        for (std::size_t p = first; p < last; ++p) {
+            if (invMass[p] != Real(0)) continue;
+            if (k == pinned_.size() || pinned_[k] != Index(p)) return build(cloth);
+            ++k;
+        }
     }
-    if (same && k == pinned_.size()) return;
-    build(cloth);
+    if (k != pinned_.size()) build(cloth);
 }
 
 void Tethers::build(const Cloth& cloth) {
