@@ -23,37 +23,57 @@ Vec3 ontoSphere(const Vec3& p, const Vec3& a, Real r, Real d2) {
 
 using Axis = Tethers::Axis;
 
-// The nearest point to p within both balls |x - a| <= ra and |x - b| <= rb, which meet
-// (|a - b| <= ra + rb); da2 and db2 are p's squared distances to a and b, not both inside.
-// For convex sets it is one ball's projection when that lies in the other ball, and
-// otherwise a point of the circle where the two spheres meet.
-Vec3 intoLens(const Vec3& p, const Vec3& a, Real ra, Real da2, const Vec3& b, Real rb, Real db2,
-              const Axis& axis) {
-    if (da2 > ra * ra) {
-        const Vec3 q = ontoSphere(p, a, ra, da2);
-        if ((q - b).squaredNorm() <= rb * rb) return q;
-    } else if (db2 <= rb * rb) {
-        return p;
-    }
-    if (db2 > rb * rb) {
-        const Vec3 q = ontoSphere(p, b, rb, db2);
-        if ((q - a).squaredNorm() <= ra * ra) return q;
-    }
-    if (!(axis.span > Real(0))) return ontoSphere(p, a, ra, da2);
-    // The circle: centre a + t u in the plane normal to u, radius rho.
-    const Real t = (axis.span2 + ra * ra - rb * rb) * axis.halfInverse;
-    const Real rho2 = ra * ra - t * t;
+// The nearest point to p of the circle where two spheres meet: centre a + t u in the plane
+// normal to u, radius sqrt(rho2). On the axis every point of the circle is as near; spheres
+// that only touch (a taut edge between two pins) have the circle's centre as their only point.
+Vec3 ontoCircle(const Vec3& p, const Vec3& a, Real t, Real rho2, const Axis& axis) {
     const Vec3 centre = a + t * axis.u;
     Vec3 radial = p - centre;
     radial -= radial.dot(axis.u) * axis.u;
     const Real l2 = radial.squaredNorm();
-    // On the axis every point of the circle is as near; a pair of tangent balls (a taut
-    // edge between two pins) has the circle's centre as its only point.
     if (!(l2 > Real(0)) || !(rho2 > Real(0))) return centre;
     return centre + radial * std::sqrt(rho2 / l2);
 }
 
 }  // namespace
+
+// Where the two spheres meet in a circle (the usual lens), the part of the lens' surface
+// nearest to p follows from p's coordinate along the axis, tp: the points of sphere A inside
+// ball B are those at axial coordinate t or more, t the circle's, and those of sphere B inside
+// ball A those at t or less. So p's projection onto sphere A, at axial coordinate
+// ra tp / |p - a|, is the answer when that is at least t, its projection onto B when
+// span + rb (tp - span) / |p - b| is at most t, and the circle otherwise: a square root
+// each, where projecting onto both spheres first and testing the results cost two square
+// roots and two divisions before the circle, which most tethered particles of a hanging
+// cloth end on. Spheres that do not meet in a circle (one ball inside the other, or tangent)
+// take the projections and their tests.
+Vec3 Tethers::nearestInLens(const Vec3& p, const Vec3& a, Real ra, Real da2, const Vec3& b, Real rb,
+                            Real db2, const Axis& axis) {
+    const bool outsideA = da2 > ra * ra, outsideB = db2 > rb * rb;
+    if (!outsideA && !outsideB) return p;
+    if (axis.span > Real(0)) {
+        const Real t = (axis.span2 + ra * ra - rb * rb) * axis.halfInverse;
+        const Real rho2 = ra * ra - t * t;
+        if (rho2 > Real(0)) {
+            const Real tp = (p - a).dot(axis.u);
+            if (outsideA && ra * tp >= t * std::sqrt(da2)) return ontoSphere(p, a, ra, da2);
+            if (outsideB && rb * (tp - axis.span) <= (t - axis.span) * std::sqrt(db2))
+                return ontoSphere(p, b, rb, db2);
+            return ontoCircle(p, a, t, rho2, axis);
+        }
+    }
+    if (outsideA) {
+        const Vec3 q = ontoSphere(p, a, ra, da2);
+        if ((q - b).squaredNorm() <= rb * rb) return q;
+    }
+    if (outsideB) {
+        const Vec3 q = ontoSphere(p, b, rb, db2);
+        if ((q - a).squaredNorm() <= ra * ra) return q;
+    }
+    if (!(axis.span > Real(0))) return ontoSphere(p, a, ra, da2);
+    const Real t = (axis.span2 + ra * ra - rb * rb) * axis.halfInverse;
+    return ontoCircle(p, a, t, ra * ra - t * t, axis);
+}
 
 std::size_t Tethers::count() const {
     return static_cast<std::size_t>(std::count_if(anchor_.begin(), anchor_.end(),
@@ -200,7 +220,7 @@ void Tethers::projectRange(Cloth& cloth, std::size_t begin, std::size_t end) con
             if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
             continue;
         }
-        x[p] = intoLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
+        x[p] = nearestInLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
     }
 }
 

@@ -42,6 +42,11 @@ public:
     // anchors do not move), so that ranges may run on any threads.
     void measureAxes(const Cloth& cloth);
     void projectRange(Cloth& cloth, std::size_t begin, std::size_t end) const;
+    // The nearest point to p within both balls |x - a| <= ra and |x - b| <= rb, which meet
+    // (|a - b| <= ra + rb); da2 and db2 are p's squared distances to a and b, and the axis is
+    // the line from a to b.
+    static Vec3 nearestInLens(const Vec3& p, const Vec3& a, Real ra, Real da2, const Vec3& b,
+                              Real rb, Real db2, const Axis& axis);
     bool active() const { return !pinned_.empty(); }
 
     std::size_t count() const;
