@@ -8,7 +8,8 @@
 #include "ChainSolver.h"
 #include "SpringChains.h"
 
-#include <weft/ClothBuilder.h>
+#include "GridCloth.h"
+
 #include <weft/Parallel.h>
 
 #include <QtTest>
@@ -161,12 +162,7 @@ private slots:
     void splitBatchesKeepToTheirRegions() {
         GridSpec grid;
         grid.rows = grid.cols = 96;  // 9216 particles: large enough to be split in two regions
-        ClothSpec spec;
-        spec.grid = grid;
-        Cloth cloth = buildGridGeometry(grid);
-        addGridSprings(cloth, grid, spec);
-        cloth.mass.assign(cloth.particleCount(), 1);
-        cloth.invMass.assign(cloth.particleCount(), 1);
+        Cloth cloth = test::gridCloth(grid);
         SpringChains chains;
         chains.build(cloth);
         const std::size_t boundary = chains.regionBoundary();
@@ -209,8 +205,7 @@ private slots:
         // the default curtain's 32 x 32.
         GridSpec small = grid;
         small.rows = small.cols = 32;
-        Cloth curtain = buildGridGeometry(small);
-        addGridSprings(curtain, small, spec);
+        Cloth curtain = test::gridCloth(small);
         chains.build(curtain);
         QCOMPARE(chains.regionBoundary(), curtain.particleCount());
         for (std::size_t g = 0; g < chains.groupCount(); ++g)

@@ -10,7 +10,7 @@
 
 #include "Tethers.h"
 
-#include <weft/ClothBuilder.h>
+#include "GridCloth.h"
 
 #include <QtTest>
 #include <algorithm>
@@ -22,16 +22,6 @@ using namespace weft;
 using namespace weft::xpbd;
 
 namespace {
-
-Cloth gridCloth(const GridSpec& grid) {
-    ClothSpec spec;
-    spec.grid = grid;
-    Cloth cloth = buildGridGeometry(grid);
-    addGridSprings(cloth, grid, spec);
-    cloth.mass.assign(cloth.particleCount(), 1);
-    cloth.invMass.assign(cloth.particleCount(), 1);
-    return cloth;
-}
 
 // Every particle's anchors, as update() left them.
 std::vector<Index> anchors(const Tethers& tethers, std::size_t particles) {
@@ -72,7 +62,7 @@ private slots:
         GridSpec grid;
         grid.rows = 12;
         grid.cols = 20;
-        Cloth cloth = gridCloth(grid);
+        Cloth cloth = test::gridCloth(grid);
         const std::size_t n = cloth.particleCount();
         const Index far = Index(n - 1);
         Tethers tethers;
