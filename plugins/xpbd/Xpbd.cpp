@@ -182,8 +182,10 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
     // (pinned), so one wait between the threads is saved, and where the tethers' work is
     // uneven (the particles near the pins reach the end of theirs) the two stages' uneven
     // parts partly even each other out.
-    if (predict) add({Stage::Predict}, {n, particleChunk_});
-    else if (tethers) add({Stage::Tethers}, {n, particleChunk_});
+    if (predict)
+        add({Stage::Predict}, {n, particleChunk_});
+    else if (tethers)
+        add({Stage::Tethers}, {n, particleChunk_});
     for (std::size_t g = 0; g < chains_.groupCount(); ++g) {
         add({Stage::FirstPhase, g}, {ChainSweep::firstPhasePieces(chains_, g), kBatchChunk});
         add({Stage::SecondPhase, g}, {ChainSweep::secondPhasePieces(chains_, g), kBatchChunk});
@@ -191,20 +193,19 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
     const ChainConstants constants{compliance_.data(), damping_.data(), rest_.data(),
                                    lambda_.data()};
     const ChainState state{cloth.x, previous_, cloth.invMass};
-    parallelPhases(context.threads, phases_,
-                   [&](std::size_t phase, std::size_t begin, std::size_t end) {
-                       const Stage stage = stages_[phase];
-                       for (std::size_t k = begin; k < end; ++k) {
-                           if (stage.kind == Stage::FirstPhase)
-                               sweep_.solveFirst(chains_, stage.group, k, constants, h, predict,
-                                                 state);
-                           else if (stage.kind == Stage::SecondPhase)
-                               sweep_.solveSecond(chains_, stage.group, k, constants, state);
-                       }
-                       if (stage.kind == Stage::Predict) predictRange(h, cloth, begin, end);
-                       if (tethers && (stage.kind == Stage::Predict || stage.kind == Stage::Tethers))
-                           tethers_.projectRange(cloth, begin, end);
-                   });
+    parallelPhases(
+        context.threads, phases_, [&](std::size_t phase, std::size_t begin, std::size_t end) {
+            const Stage stage = stages_[phase];
+            for (std::size_t k = begin; k < end; ++k) {
+                if (stage.kind == Stage::FirstPhase)
+                    sweep_.solveFirst(chains_, stage.group, k, constants, h, predict, state);
+                else if (stage.kind == Stage::SecondPhase)
+                    sweep_.solveSecond(chains_, stage.group, k, constants, state);
+            }
+            if (stage.kind == Stage::Predict) predictRange(h, cloth, begin, end);
+            if (tethers && (stage.kind == Stage::Predict || stage.kind == Stage::Tethers))
+                tethers_.projectRange(cloth, begin, end);
+        });
 }
 
 void Xpbd::step(const StepContext& context, Cloth& cloth) {

@@ -47,7 +47,8 @@ Vec3 pointInLens(std::mt19937& random, const Vec3& a, double ra, const Vec3& b, 
     const double r = std::min(ra, rb);
     std::uniform_real_distribution<double> unit(-1, 1);
     for (;;) {
-        const Vec3 x = c + Vec3(Real(r * unit(random)), Real(r * unit(random)), Real(r * unit(random)));
+        const Vec3 x =
+            c + Vec3(Real(r * unit(random)), Real(r * unit(random)), Real(r * unit(random)));
         if ((x - a).norm() <= ra && (x - b).norm() <= rb) return x;
     }
 }
@@ -131,8 +132,10 @@ private slots:
         std::uniform_real_distribution<double> coordinate(-1, 1), fraction(0.05, 0.95);
         int onA = 0, onB = 0, onCircle = 0;
         for (int trial = 0; trial < 3000; ++trial) {
-            const Vec3 a(Real(coordinate(random)), Real(coordinate(random)), Real(coordinate(random)));
-            const Vec3 b(Real(coordinate(random)), Real(coordinate(random)), Real(coordinate(random)));
+            const Vec3 a(Real(coordinate(random)), Real(coordinate(random)),
+                         Real(coordinate(random)));
+            const Vec3 b(Real(coordinate(random)), Real(coordinate(random)),
+                         Real(coordinate(random)));
             const double span = double((b - a).norm());
             double ra = 0, rb = 0;
             switch (trial % 3) {
@@ -153,7 +156,8 @@ private slots:
                                                 Real(coordinate(random)));
             const Real da2 = (p - a).squaredNorm(), db2 = (p - b).squaredNorm();
             if (da2 <= Real(ra * ra) && db2 <= Real(rb * rb)) continue;
-            const Vec3 q = Tethers::nearestInLens(p, a, Real(ra), da2, b, Real(rb), db2, axisOf(a, b));
+            const Vec3 q =
+                Tethers::nearestInLens(p, a, Real(ra), da2, b, Real(rb), db2, axisOf(a, b));
             const double tolerance = 1e-5 * std::max(1.0, std::max(ra, rb));
             const double qa = double((q - a).norm()), qb = double((q - b).norm());
             QVERIFY2(qa <= ra + tolerance && qb <= rb + tolerance,
