@@ -37,15 +37,14 @@ Vec3 ontoCircle(const Vec3& p, const Vec3& a, Real t, Real rho2, const Axis& axi
 
 }  // namespace
 
-// Where the two spheres meet in a circle (the usual lens), the part of the lens' surface
-// nearest to p follows from p's coordinate along the axis, tp: the points of sphere A inside
-// ball B are those at axial coordinate t or more, t the circle's, and those of sphere B inside
-// ball A those at t or less. So p's projection onto sphere A, at axial coordinate
-// ra tp / |p - a|, is the answer when that is at least t, its projection onto B when
-// span + rb (tp - span) / |p - b| is at most t, and the circle otherwise: a square root
-// each, where projecting onto both spheres first and testing the results cost two square
-// roots and two divisions before the circle, which most tethered particles of a hanging
-// cloth end on. Spheres that do not meet in a circle (one ball inside the other, or tangent)
+// Where the spheres meet in a circle (the usual lens), which part of the lens' surface is
+// nearest to p follows from p's coordinate tp along the axis: sphere A's points inside ball B
+// are those at axial coordinate t (the circle's) or more, sphere B's inside ball A those at t
+// or less, and p's projections onto the spheres lie at ra tp / |p - a| and at
+// span + rb (tp - span) / |p - b| along the axis. Comparing those with t takes a square root
+// each, where projecting onto both spheres and testing the points took two square roots and
+// two divisions before reaching the circle, the answer for most tethered particles of a
+// hanging cloth. Spheres that do not meet in a circle (one ball inside the other, or touching)
 // take the projections and their tests.
 Vec3 Tethers::nearestInLens(const Vec3& p, const Vec3& a, Real ra, Real da2, const Vec3& b, Real rb,
                             Real db2, const Axis& axis) {
