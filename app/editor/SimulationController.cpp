@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <utility>
 
 namespace weft::editor {
 
@@ -69,18 +70,23 @@ void SimulationController::setPlaying(bool playing) {
 
 void SimulationController::stepOnce() {
     setPlaying(false);
+    std::optional<std::pair<QString, QString>> failure;  // the message and the component's type
     {
         const std::unique_lock<std::mutex> lock = holdWorker();
         if (!simulation_) return;
         try {
             stepLocked();
         } catch (const SimulationError& e) {
-            publishLocked();
-            Q_EMIT simulationFailed(QString::fromStdString(e.what()),
-                                    QString::fromStdString(e.componentType()));
-            return;
+            failure.emplace(QString::fromStdString(e.what()),
+                            QString::fromStdString(e.componentType()));
         }
         publishLocked();
+    }
+    // Signalled with the lock released: a slot may show a dialog, whose event loop runs the
+    // interface's timers, and those ask the controller for its cursor and its frame.
+    if (failure) {
+        Q_EMIT simulationFailed(failure->first, failure->second);
+        return;
     }
     Q_EMIT frameReady();
 }

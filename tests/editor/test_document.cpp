@@ -15,7 +15,11 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <memory>
+#include <thread>
 
 using namespace weft;
 using namespace weft::editor;
@@ -546,6 +550,36 @@ private Q_SLOTS:
         doc.controller().reset();
         QCOMPARE(doc.controller().frame().steps, std::int64_t(0));
         QVERIFY(doc.controller().frame().positions == initial);
+    }
+
+    // The editor answers a failed step with a dialog, whose event loop runs the timeline's
+    // and the plots' timers, which ask the controller for its cursor: a single step's failure
+    // is signalled with the controller free. Asked from another thread within the slot, so
+    // that a controller still locked fails the test in two seconds rather than hanging it.
+    void aFailedSingleStepIsSignalledWithTheControllerFree() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_explodes.yaml"), &error));
+        SimulationController& controller = doc.controller();
+        int failures = 0;
+        bool answered = false;
+        QObject::connect(&controller, &SimulationController::simulationFailed, &controller,
+                         [&] {
+                             ++failures;
+                             auto done = std::make_shared<std::atomic<bool>>(false);
+                             std::thread([&controller, done] {
+                                 controller.cursor();
+                                 done->store(true);
+                             }).detach();
+                             QElapsedTimer waited;
+                             waited.start();
+                             while (!done->load() && waited.elapsed() < 2000)
+                                 std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                             answered = done->load();
+                         });
+        for (int k = 0; k < 100000 && failures == 0; ++k) controller.stepOnce();
+        QCOMPARE(failures, 1);
+        QVERIFY2(answered, "the controller was still locked when the failure was signalled");
     }
 
     void draggingPullsAParticleAndLetsItGo() {
