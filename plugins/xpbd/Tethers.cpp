@@ -35,17 +35,23 @@ Vec3 ontoCircle(const Vec3& p, const Vec3& a, Real t, Real rho2, const Axis& axi
     return centre + radial * std::sqrt(rho2 / l2);
 }
 
+// Whether x sqrt(d2) <= y (d2 >= 0), by the signs and the squares, without the root.
+bool timesRootAtMost(Real x, Real d2, Real y) {
+    if (x <= Real(0)) return y >= Real(0) || x * x * d2 >= y * y;
+    return y >= Real(0) && x * x * d2 <= y * y;
+}
+
 }  // namespace
 
 // Where the spheres meet in a circle (the usual lens), which part of the lens' surface is
 // nearest to p follows from p's coordinate tp along the axis: sphere A's points inside ball B
 // are those at axial coordinate t (the circle's) or more, sphere B's inside ball A those at t
 // or less, and p's projections onto the spheres lie at ra tp / |p - a| and at
-// span + rb (tp - span) / |p - b| along the axis. Comparing those with t takes a square root
-// each, where projecting onto both spheres and testing the points took two square roots and
-// two divisions before reaching the circle, the answer for most tethered particles of a
-// hanging cloth. Spheres that do not meet in a circle (one ball inside the other, or touching)
-// take the projections and their tests.
+// span + rb (tp - span) / |p - b| along the axis. Comparing those with t takes no square root
+// (signs and squares), where projecting onto both spheres and testing the points took two
+// square roots and two divisions before reaching the circle, the answer for most tethered
+// particles of a hanging cloth. Spheres that do not meet in a circle (one ball inside the
+// other, or touching) take the projections and their tests.
 Vec3 Tethers::nearestInLens(const Vec3& p, const Vec3& a, Real ra, Real da2, const Vec3& b, Real rb,
                             Real db2, const Axis& axis) {
     const bool outsideA = da2 > ra * ra, outsideB = db2 > rb * rb;
@@ -55,8 +61,8 @@ Vec3 Tethers::nearestInLens(const Vec3& p, const Vec3& a, Real ra, Real da2, con
         const Real rho2 = ra * ra - t * t;
         if (rho2 > Real(0)) {
             const Real tp = (p - a).dot(axis.u);
-            if (outsideA && ra * tp >= t * std::sqrt(da2)) return ontoSphere(p, a, ra, da2);
-            if (outsideB && rb * (tp - axis.span) <= (t - axis.span) * std::sqrt(db2))
+            if (outsideA && timesRootAtMost(t, da2, ra * tp)) return ontoSphere(p, a, ra, da2);
+            if (outsideB && timesRootAtMost(axis.span - t, db2, rb * (axis.span - tp)))
                 return ontoSphere(p, b, rb, db2);
             return ontoCircle(p, a, t, rho2, axis);
         }
