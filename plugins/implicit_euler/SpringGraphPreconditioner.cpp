@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <stdexcept>
 
 namespace weft::implicit_euler {
@@ -68,17 +67,19 @@ void SpringGraphPreconditioner::factor(const std::vector<std::uint32_t>& pairI,
     for (int p = 0; p < n; ++p) entries.emplace_back(p, p, diagonal[std::size_t(p)]);
     Matrix matrix(n, n);
     matrix.setFromTriplets(entries.begin(), entries.end());
-    // Analysed whenever the matrix's pattern differs from the one analysed, which new pairs,
-    // pins or particles change, and so does a weight that crosses the stiff fraction: Eigen's
-    // numeric factorisation on a pattern other than the one analysed writes past its arrays.
-    std::vector<std::int64_t> pattern;
-    pattern.reserve(entries.size());
-    for (const Eigen::Triplet<double>& t : entries)
-        pattern.push_back(std::int64_t(t.row()) * n + t.col());
-    std::sort(pattern.begin(), pattern.end());
-    if (!analysed_ || pattern != analysedPattern_) {
+    // Analysed whenever the matrix's pattern (its compressed structure) differs from the one
+    // analysed, which new pairs, pins or particles change, and so does a weight that crosses
+    // the stiff fraction: Eigen's numeric factorisation on a pattern other than the one
+    // analysed writes past its arrays.
+    const int* outer = matrix.outerIndexPtr();
+    const int* inner = matrix.innerIndexPtr();
+    const int* innerEnd = inner + matrix.nonZeros();
+    if (!analysed_ ||
+        !std::equal(outer, outer + n + 1, analysedOuter_.begin(), analysedOuter_.end()) ||
+        !std::equal(inner, innerEnd, analysedInner_.begin(), analysedInner_.end())) {
         ldlt_.analyzePattern(matrix);
-        analysedPattern_ = std::move(pattern);
+        analysedOuter_.assign(outer, outer + n + 1);
+        analysedInner_.assign(inner, innerEnd);
         analysed_ = true;
     }
     ldlt_.factorize(matrix);

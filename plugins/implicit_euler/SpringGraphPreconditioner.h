@@ -65,8 +65,8 @@ private:
     using Matrix = Eigen::SparseMatrix<double>;
     Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt_;
     bool analysed_ = false;
-    // The analysed matrix's entries (row * n + column, sorted).
-    std::vector<std::int64_t> analysedPattern_;
+    // The analysed matrix's compressed structure: its columns' starts and its entries' rows.
+    std::vector<int> analysedOuter_, analysedInner_;
     long factorisations_ = 0;
     // What was factored.
     std::vector<std::uint32_t> pairI_, pairJ_;
