@@ -56,16 +56,15 @@ Vec3 Tethers::nearestInLens(const Vec3& p, const Vec3& a, Real ra, Real da2, con
                             Real db2, const Axis& axis) {
     const bool outsideA = da2 > ra * ra, outsideB = db2 > rb * rb;
     if (!outsideA && !outsideB) return p;
-    if (axis.span > Real(0)) {
-        const Real t = (axis.span2 + ra * ra - rb * rb) * axis.halfInverse;
-        const Real rho2 = ra * ra - t * t;
-        if (rho2 > Real(0)) {
-            const Real tp = (p - a).dot(axis.u);
-            if (outsideA && timesRootAtMost(t, da2, ra * tp)) return ontoSphere(p, a, ra, da2);
-            if (outsideB && timesRootAtMost(axis.span - t, db2, rb * (axis.span - tp)))
-                return ontoSphere(p, b, rb, db2);
-            return ontoCircle(p, a, t, rho2, axis);
-        }
+    const bool hasAxis = axis.span > Real(0);
+    const Real t = hasAxis ? (axis.span2 + ra * ra - rb * rb) * axis.halfInverse : Real(0);
+    const Real rho2 = ra * ra - t * t;
+    if (hasAxis && rho2 > Real(0)) {
+        const Real tp = (p - a).dot(axis.u);
+        if (outsideA && timesRootAtMost(t, da2, ra * tp)) return ontoSphere(p, a, ra, da2);
+        if (outsideB && timesRootAtMost(axis.span - t, db2, rb * (axis.span - tp)))
+            return ontoSphere(p, b, rb, db2);
+        return ontoCircle(p, a, t, rho2, axis);
     }
     if (outsideA) {
         const Vec3 q = ontoSphere(p, a, ra, da2);
@@ -75,9 +74,8 @@ Vec3 Tethers::nearestInLens(const Vec3& p, const Vec3& a, Real ra, Real da2, con
         const Vec3 q = ontoSphere(p, b, rb, db2);
         if ((q - a).squaredNorm() <= ra * ra) return q;
     }
-    if (!(axis.span > Real(0))) return ontoSphere(p, a, ra, da2);
-    const Real t = (axis.span2 + ra * ra - rb * rb) * axis.halfInverse;
-    return ontoCircle(p, a, t, ra * ra - t * t, axis);
+    if (!hasAxis) return ontoSphere(p, a, ra, da2);
+    return ontoCircle(p, a, t, rho2, axis);
 }
 
 std::size_t Tethers::count() const {
