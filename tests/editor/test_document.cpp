@@ -6,6 +6,8 @@
 #include "ReceivedSignals.h"
 #include "TestSupport.h"
 
+#include <weft/Pinning.h>
+#include <weft/Roles.h>
 #include <weft/SceneIO.h>
 
 #include <QDir>
@@ -409,6 +411,31 @@ private Q_SLOTS:
         QVERIFY(pinned(0));
         doc.undoStack().undo();
         QVERIFY(!pinned(2));
+    }
+
+    // Pins released (key P) and then the pin edits undone: the scene is the one loaded, with
+    // the pinned vertices off the list again though the released pins no longer held them.
+    void undoingPinsAfterAReleaseGivesTheSceneLoaded() {
+        EditorDocument doc(test::plugins());
+        QString error;
+        QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
+        const auto yaml = [&] {
+            return doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
+        };
+        const std::string loaded = yaml();
+        QVERIFY2(doc.setVertexPinned(2, true, &error), qPrintable(error));
+        QVERIFY2(doc.setVertexPinned(7, true, &error), qPrintable(error));
+        const std::vector<WithRole<Pinning>> pins = doc.pinningComponents();
+        QCOMPARE(pins.size(), std::size_t(1));
+        QVERIFY(doc.editPins(
+            *pins.front().component, [](Pinning& role, Cloth& cloth, double) { role.release(cloth); },
+            &error));
+        QCOMPARE(doc.undoStack().count(), 2);
+        doc.undoStack().setIndex(0);
+        QCOMPARE(yaml(), loaded);
+        doc.undoStack().setIndex(2);
+        QVERIFY(doc.controller().locked(
+            [&] { return doc.controller().simulation().cloth().isPinned(7); }));
     }
 
     void pinningWithoutAPinsConstraintAddsOne() {
