@@ -32,6 +32,7 @@ Collider::~Collider() = default;
 
 Constraint::~Constraint() = default;
 void Constraint::project(const StepContext&, Cloth&) {}
+bool Constraint::projectsAnything() const { return true; }
 void Constraint::postStep(const StepContext&, Cloth&) {}
 
 ComponentRegistrar::~ComponentRegistrar() = default;

@@ -4,6 +4,7 @@
 #include <weft/AirFlow.h>
 #include <weft/Drawable.h>
 #include <weft/Overlay.h>
+#include <weft/PartwiseForce.h>
 #include <weft/Pinning.h>
 #include <weft/SpringSource.h>
 #include <weft/Stateful.h>
@@ -17,6 +18,7 @@ SpringSource::~SpringSource() = default;
 Drawable::~Drawable() = default;
 Overlay::~Overlay() = default;
 AirFlow::~AirFlow() = default;
+PartwiseForce::~PartwiseForce() = default;
 Stateful::~Stateful() = default;
 ComponentState::~ComponentState() = default;
 

@@ -207,9 +207,8 @@ void Simulation::step() {
         if (f->enabled()) forces.push_back(f.get());
     for (const auto& c : scene_.colliders)
         if (c->enabled()) colliders.push_back(c.get());
-    std::stable_partition(colliders.begin(), colliders.end(), [](const Collider* c) {
-        return !c->keepsClothApartFromItself();
-    });
+    std::stable_partition(colliders.begin(), colliders.end(),
+                          [](const Collider* c) { return !c->keepsClothApartFromItself(); });
     for (const auto& c : scene_.constraints)
         if (c->enabled()) constraints.push_back(c.get());
 
@@ -228,6 +227,7 @@ void Simulation::step() {
     // The integrator may run the constraints and colliders inside its step (through the
     // context's guarded helpers); what it did not run in a substep runs after it.
     const Component* last = integrator;
+    bool stateChecked = false;  // by the last substep's integrator, and written by none since
     for (int s = 0; s < substeps; ++s) {
         context.substep = s;
         context.time = time_ + dt * s / substeps;
@@ -245,10 +245,11 @@ void Simulation::step() {
         if (!trace.projected) context.projectConstraints(cloth_);
         if (!trace.resolved) context.resolveCollisions(cloth_);
         last = trace.last ? trace.last : integrator;
+        stateChecked = trace.stateChecked;
     }
     context.trace = nullptr;
     context.startPositions = {};
-    checkFinite("step", last);
+    if (!stateChecked) checkFinite("step", last);
     context.time = time_;
     for (Constraint* c : constraints)
         detail::runGuarded(*c, "postStep", steps_, time_, [&] { c->postStep(context, cloth_); });

@@ -1,9 +1,9 @@
 #include <weft/Stats.h>
 
+#include "StepGuard.h"
+
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -30,28 +30,9 @@ ClothStats measure(const Cloth& cloth) {
     return stats;
 }
 
-namespace {
-
-// True when no component of values[begin, end) is an infinity or a NaN (exponent bits all
-// set). A bitwise OR over every float without an early exit: the simulation calls this once
-// a step, and this form is a vector loop, several times faster than testing particle by
-// particle.
-bool allFinite(const std::vector<Vec3>& values, std::size_t begin, std::size_t end) {
-    if (begin >= end) return true;
-    const Real* components = values[begin].data();
-    const std::size_t count = 3 * (end - begin);
-    constexpr std::uint32_t kExponent = 0x7f800000u;
-    std::uint32_t nonFinite = 0;
-    for (std::size_t k = 0; k < count; ++k)
-        nonFinite |= (std::bit_cast<std::uint32_t>(components[k]) & kExponent) == kExponent;
-    return nonFinite == 0;
-}
-
-}  // namespace
-
 bool isFiniteRange(const Cloth& cloth, std::size_t begin, std::size_t end) {
     end = std::min(end, cloth.particleCount());
-    return allFinite(cloth.x, begin, end) && allFinite(cloth.v, begin, end);
+    return detail::allFinite(cloth.x, begin, end) && detail::allFinite(cloth.v, begin, end);
 }
 
 bool isFinite(const Cloth& cloth, std::string* where) {

@@ -36,16 +36,24 @@ void rethrowAsStepFailure(const Component& component, const char* call, std::int
     }
 }
 
+// An AVX2 version beside the baseline one, picked when the library loads: the check runs
+// after every force evaluation and every explicit step, over memory still in the cache.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+__attribute__((target_clones("avx2", "default")))
+#endif
 bool allFinite(const std::vector<Vec3>& values, std::size_t begin, std::size_t end) {
     end = std::min(end, values.size());
     if (begin >= end) return true;
     const Real* components = values[begin].data();
     const std::size_t count = 3 * (end - begin);
-    constexpr std::uint32_t kExponent = 0x7f800000u;  // all set: an infinity or a NaN
-    std::uint32_t nonFinite = 0;
+    // A float is an infinity or a NaN when its exponent bits are all set, that is when its
+    // magnitude bits are at least 0x7f800000: adding 0x00800000 then carries into the sign
+    // bit, which no magnitude of a finite float reaches. An OR of those sums is one vector
+    // loop of three operations a lane.
+    std::uint32_t carries = 0;
     for (std::size_t k = 0; k < count; ++k)
-        nonFinite |= (std::bit_cast<std::uint32_t>(components[k]) & kExponent) == kExponent;
-    return nonFinite == 0;
+        carries |= (std::bit_cast<std::uint32_t>(components[k]) & 0x7fffffffu) + 0x00800000u;
+    return (carries & 0x80000000u) == 0;
 }
 
 bool allFinite(const std::vector<Vec3>& values, int threads) {

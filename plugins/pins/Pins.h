@@ -32,6 +32,8 @@ public:
     void attach(Cloth& cloth) override;
     // Advances the moves in progress to the end of this substep.
     void project(const StepContext& context, Cloth& cloth) override;
+    // Only moves under way change anything: a pinned particle stays where it is otherwise.
+    bool projectsAnything() const override { return moving(); }
 
     // The particles this constraint holds pinned now, in the order they were pinned.
     const std::vector<Index>& pinned() const { return pinned_; }

@@ -169,46 +169,56 @@ SpringForce::SpringForce() {
 void SpringForce::attach(Cloth& cloth) { layout_.build(cloth, 1); }
 
 void SpringForce::addForces(const StepContext& context, Cloth& cloth) {
-    const SpringArrays& s = cloth.springs;
-    const std::size_t n = cloth.particleCount();
-    if (s.empty()) return;
-    // Tearing removes springs between steps, the thread count may change, and a cloth may
-    // reach addForces without an attach (a test, a tool): the check is O(1) and rebuilds
-    // only for a new topology or a new number of parts.
-    layout_.update(cloth, partCount(context.threads, n, kParticleLoopGrain));
-    slots_.resize(layout_.slotCount());
-    state_.resize(n);
-    const Real kScale = static_cast<Real>(stiffnessScale_);
-    const Real cScale = static_cast<Real>(dampingScale_);
-    ParticleState* state = state_.data();
-    Lanes* slots = slots_.data();
+    if (cloth.springs.empty()) return;
+    const int parts = partCount(context.threads, cloth.particleCount(), kParticleLoopGrain);
+    prepareParts(context, cloth, parts);
     // One parallel loop: each part packs its particles, computes its springs and sums its
     // particles' forces, touching no other part's data but the positions and velocities at
     // the far ends of its crossing springs; no thread waits for another in between.
     parallelFor(
-        context.threads, n,
+        context.threads, cloth.particleCount(),
         [&](std::size_t begin, std::size_t end) {
-            const int part = layout_.partStartingAt(begin);
-            packParticles(cloth.x.data(), cloth.v.data(), begin, end, state);
-            const auto& runs = layout_.runs();
-            for (std::size_t r = layout_.partRun(part); r < layout_.partRun(part + 1); ++r) {
-                const SpringLayout::Run run = runs[r];
-                for (std::size_t first = run.begin; first < run.end; first += kBlock)
-                    springBlock(s, state, kScale, cScale, first,
-                                std::min<std::size_t>(first + kBlock, run.end),
-                                slots + run.slot + 2 * (first - run.begin));
-            }
-            const SpringLayout::Single* singles = layout_.singles().data();
-            for (std::size_t first = layout_.partSingle(part); first < layout_.partSingle(part + 1);
-                 first += kBlock)
-                singleBlock(s, state, kScale, cScale, singles + first,
-                            std::min(kBlock, layout_.partSingle(part + 1) - first), slots);
-            const std::size_t crossing = layout_.partCrossing(part);
-            crossingEnds(s, cloth, layout_.crossings().data() + crossing,
-                         layout_.partCrossing(part + 1) - crossing, kScale, cScale, slots);
-            gatherParticles(layout_, slots, begin, end, cloth.force.data());
+            addPartForces(context, cloth, layout_.partStartingAt(begin), begin, end);
         },
         kParticleLoopGrain);
+}
+
+void SpringForce::prepareParts(const StepContext&, Cloth& cloth, int parts) {
+    // Tearing removes springs between steps, the thread count may change, and a cloth may
+    // reach addForces without an attach (a test, a tool): the check is O(1) and rebuilds
+    // only for a new topology or a new number of parts.
+    if (cloth.springs.empty()) return;
+    layout_.update(cloth, parts);
+    slots_.resize(layout_.slotCount());
+    state_.resize(cloth.particleCount());
+}
+
+void SpringForce::addPartForces(const StepContext&, Cloth& cloth, int part, std::size_t begin,
+                                std::size_t end) {
+    const SpringArrays& s = cloth.springs;
+    if (s.empty()) return;
+    const Real kScale = static_cast<Real>(stiffnessScale_);
+    const Real cScale = static_cast<Real>(dampingScale_);
+    ParticleState* state = state_.data();
+    Lanes* slots = slots_.data();
+    packParticles(cloth.x.data(), cloth.v.data(), begin, end, state);
+    const auto& runs = layout_.runs();
+    for (std::size_t r = layout_.partRun(part); r < layout_.partRun(part + 1); ++r) {
+        const SpringLayout::Run run = runs[r];
+        for (std::size_t first = run.begin; first < run.end; first += kBlock)
+            springBlock(s, state, kScale, cScale, first,
+                        std::min<std::size_t>(first + kBlock, run.end),
+                        slots + run.slot + 2 * (first - run.begin));
+    }
+    const SpringLayout::Single* singles = layout_.singles().data();
+    for (std::size_t first = layout_.partSingle(part); first < layout_.partSingle(part + 1);
+         first += kBlock)
+        singleBlock(s, state, kScale, cScale, singles + first,
+                    std::min(kBlock, layout_.partSingle(part + 1) - first), slots);
+    const std::size_t crossing = layout_.partCrossing(part);
+    crossingEnds(s, cloth, layout_.crossings().data() + crossing,
+                 layout_.partCrossing(part + 1) - crossing, kScale, cScale, slots);
+    gatherParticles(layout_, slots, begin, end, cloth.force.data());
 }
 
 std::optional<double> SpringForce::potentialEnergy(const Cloth& cloth) const {

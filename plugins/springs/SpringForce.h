@@ -13,23 +13,30 @@
 // f and -f spring after spring in one loop.
 //
 // It takes the SpringSource role: a solver that treats the springs as constraints (xpbd)
-// finds them, and the two scales, through it.
+// finds them, and the two scales, through it; and the PartwiseForce role, its loop's parts
+// being the step's particle parts: an explicit integrator's step then runs in one job.
 
 #include "SpringLayout.h"
 
 #include <weft/Force.h>
+#include <weft/PartwiseForce.h>
 #include <weft/SpringSource.h>
 
 #include <vector>
 
 namespace weft::springs {
 
-class SpringForce : public Force, public SpringSource {
+class SpringForce : public Force, public SpringSource, public PartwiseForce {
 public:
     SpringForce();
 
     void attach(Cloth& cloth) override;
     void addForces(const StepContext& context, Cloth& cloth) override;
+    // PartwiseForce: the layout for this many parts; then a part packs its particles,
+    // computes its springs and sums its particles' forces.
+    void prepareParts(const StepContext& context, Cloth& cloth, int parts) override;
+    void addPartForces(const StepContext& context, Cloth& cloth, int part, std::size_t begin,
+                       std::size_t end) override;
     // Sum of 1/2 k (l - L0)^2 with the scaled stiffness, J.
     std::optional<double> potentialEnergy(const Cloth& cloth) const override;
     // One pair block per spring (weft/SpringJacobians.h).

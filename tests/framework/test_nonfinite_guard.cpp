@@ -8,6 +8,7 @@
 // FailingComponents.h and the components below), so the message is checked against those.
 
 #include "BuiltinType.h"
+#include "GridCloth.h"
 #include "TestComponents.h"
 #include "TestSupport.h"
 
@@ -17,13 +18,16 @@
 #include <weft/Integrator.h>
 #include <weft/SceneIO.h>
 #include <weft/Simulation.h>
+#include <weft/Stats.h>
 
 #include <QDir>
 #include <QFile>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 
@@ -267,6 +271,37 @@ private Q_SLOTS:
         QCOMPARE(simulation.steps(), std::int64_t(step));
         // Stepping again meets the same failure, never a crash.
         QVERIFY(stepUntilFailure(simulation, 1).startsWith(expected));
+    }
+
+    // The check the step makes (weft::isFiniteRange, by bits) against std::isfinite, for the floats
+    // at the edges of the exponent's range and every NaN class, in any of the three
+    // components of a position or a velocity, at the start, inside and at the end of a cloth
+    // of 39 particles (not a multiple of any vector width).
+    void theFinitenessCheckTellsEveryKindOfFloat() {
+        const std::uint32_t patterns[] = {0x00000000u, 0x80000000u, 0x00000001u, 0x007fffffu,
+                                          0x00800000u, 0x3f800000u, 0x7f7fffffu, 0xff7fffffu,
+                                          0x7f800000u, 0xff800000u, 0x7f800001u, 0x7fc00000u,
+                                          0x7fffffffu, 0xffffffffu, 0xffc00000u, 0x7f000000u,
+                                          0x7effffffu};
+        GridSpec grid;
+        grid.rows = 3;
+        grid.cols = 13;
+        Cloth cloth = test::gridCloth(grid);
+        QVERIFY(isFiniteRange(cloth, 0, cloth.particleCount()));
+        for (const std::uint32_t bits : patterns) {
+            const Real value = std::bit_cast<Real>(bits);
+            for (const std::size_t p : {std::size_t(0), std::size_t(17), std::size_t(38)})
+                for (int c = 0; c < 3; ++c)
+                    for (const bool velocity : {false, true}) {
+                        Vec3& slot = velocity ? cloth.v[p] : cloth.x[p];
+                        const Real kept = slot[c];
+                        slot[c] = value;
+                        QVERIFY2(isFiniteRange(cloth, 0, cloth.particleCount()) ==
+                                     bool(std::isfinite(value)),
+                                 qPrintable(QString::number(bits, 16)));
+                        slot[c] = kept;
+                    }
+        }
     }
 
     // `weft run` of the corpus scene whose force leaks NaN into particle 5 at step 4, with a

@@ -14,6 +14,10 @@ public:
 
     // After each substep's integration, before the colliders.
     virtual void project(const StepContext& context, Cloth& cloth);
+    // Whether project() would change anything now. False (pins that are not being moved)
+    // lets the substep leave the call out, and with it the check of the state that a
+    // change of it would need afterwards. The default, true, always calls it.
+    virtual bool projectsAnything() const;
     // Once after all substeps of a step.
     virtual void postStep(const StepContext& context, Cloth& cloth);
 };

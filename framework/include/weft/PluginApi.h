@@ -26,7 +26,7 @@
 namespace weft {
 
 // Bumped whenever a public class layout, a virtual function or the manifest changes.
-inline constexpr std::uint32_t kPluginAbiVersion = 6;
+inline constexpr std::uint32_t kPluginAbiVersion = 7;
 
 using ComponentFactory = std::function<std::unique_ptr<Component>()>;
 

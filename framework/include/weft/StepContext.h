@@ -1,6 +1,7 @@
 #pragma once
 // What a component sees while the Simulation advances the cloth by one (sub)step.
 
+#include <weft/Parallel.h>
 #include <weft/Types.h>
 
 #include <cstdint>
@@ -42,6 +43,17 @@ struct StepContext {
     // Clears cloth.force and cloth.acceleration, then lets every force accumulate into them.
     // Integrators call this as often as their method needs.
     void computeForces(Cloth& cloth) const;
+    // computeForces, then `update` over the particles' parts (parallelFor's with
+    // kParticleLoopGrain), each part as consecutive ranges [begin, end) that cover it, then
+    // the check that the new positions and velocities are finite:
+    // the last stage of a substep for an integrator that moves each particle by its own
+    // force alone (the explicit methods), which writes positions and velocities only in
+    // `update`, only of [begin, end). When every enabled force takes the PartwiseForce role,
+    // all of it is one parallel job whose threads wait for each other once, between the
+    // forces and the update, where separate loops would fork and join five times; the
+    // Simulation then leaves out its own check of the state unless a constraint or a
+    // collider writes it afterwards. `update` runs only once the forces are found finite.
+    void integrateParticles(Cloth& cloth, const RangeBody& update) const;
     // Every constraint's project(), in scene order. The Simulation runs this and
     // resolveCollisions() after the integrator's step(); a solver that needs them inside its
     // iterations (position based dynamics) calls them itself, and the Simulation then leaves
@@ -55,6 +67,8 @@ struct StepContext {
         bool projected = false;           // projectConstraints() ran
         bool resolved = false;            // resolveCollisions() ran
         const Component* last = nullptr;  // the last constraint or collider called
+        // integrateParticles() found the state finite, and no component has written it since
+        bool stateChecked = false;
     };
     Trace* trace = nullptr;  // set by the Simulation; may be null (a test driving one stage)
 };
