@@ -45,10 +45,10 @@ struct StepContext {
     void computeForces(Cloth& cloth) const;
     // computeForces, then `update` over the particles' parts (parallelFor's with
     // kParticleLoopGrain), each part as consecutive ranges [begin, end) that cover it, then
-    // the check that the new positions and velocities are finite:
-    // the last stage of a substep for an integrator that moves each particle by its own
-    // force alone (the explicit methods), which writes positions and velocities only in
-    // `update`, only of [begin, end). When every enabled force takes the PartwiseForce role,
+    // the check that the new positions and velocities are finite. The last stage of a
+    // substep for an integrator that moves each particle by its own force alone (the
+    // explicit methods), which writes positions and velocities only in `update`, only of
+    // [begin, end). When every enabled force takes the PartwiseForce role,
     // all of it is one parallel job whose threads wait for each other once, between the
     // forces and the update, where separate loops would fork and join five times; the
     // Simulation then leaves out its own check of the state unless a constraint or a
