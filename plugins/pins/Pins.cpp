@@ -216,18 +216,11 @@ void Pins::pin(Cloth& cloth, Index vertex) {
 
 void Pins::unpin(Cloth& cloth, Index vertex) {
     const Index p = checkedVertex(cloth, vertex, "unpin");
-    const bool listed = std::find(vertices_.begin(), vertices_.end(), vertex) != vertices_.end();
     if (!holds(p)) {
-        // Released (key P) but still listed, for the next reset: it leaves the list, which
-        // is what undoing its pin after a release must do.
-        if (listed) {
-            std::erase(vertices_, vertex);
-            params().touch();
-            return;
-        }
         throw ParameterError(name(), "unpin",
                              "vertex " + std::to_string(vertex) + " is not pinned by " + name());
     }
+    const bool listed = std::find(vertices_.begin(), vertices_.end(), vertex) != vertices_.end();
     if (!listed && (select_ != Select::None || !group_.empty() || color_ != kNoColor)) {
         // The vertex came from the selector, the group or the colour: spell the pins out as
         // a list so that the edit survives the next attach (reset, rebuild).

@@ -413,9 +413,10 @@ private Q_SLOTS:
         QVERIFY(!pinned(2));
     }
 
-    // Pins released (key P) and then the pin edits undone: the scene is the one loaded, with
-    // the pinned vertices off the list again though the released pins no longer held them.
-    void undoingPinsAfterAReleaseGivesTheSceneLoaded() {
+    // Undone pin edits give the scene loaded exactly: after Release Pins (which frees the
+    // vertices but keeps the scene's list, so that the undone pins hold nothing), and for
+    // an unpin of the list's first vertex (which a pin would put back at its end).
+    void undoingPinEditsGivesTheSceneLoaded() {
         EditorDocument doc(test::plugins());
         QString error;
         QVERIFY(doc.open(dataScene("cli_small.yaml"), &error));
@@ -423,19 +424,26 @@ private Q_SLOTS:
             return doc.controller().locked([&] { return sceneToYaml(doc.scene()); });
         };
         const std::string loaded = yaml();
+        QVERIFY2(loaded.find("vertices: [0, 4]") != std::string::npos, loaded.c_str());
+        QVERIFY2(doc.setVertexPinned(0, false, &error), qPrintable(error));
         QVERIFY2(doc.setVertexPinned(2, true, &error), qPrintable(error));
         QVERIFY2(doc.setVertexPinned(7, true, &error), qPrintable(error));
         const std::vector<WithRole<Pinning>> pins = doc.pinningComponents();
         QCOMPARE(pins.size(), std::size_t(1));
         QVERIFY(doc.editPins(
-            *pins.front().component, [](Pinning& role, Cloth& cloth, double) { role.release(cloth); },
-            &error));
-        QCOMPARE(doc.undoStack().count(), 2);
+            *pins.front().component,
+            [](Pinning& role, Cloth& cloth, double) { role.release(cloth); }, &error));
+        QCOMPARE(doc.undoStack().count(), 3);
         doc.undoStack().setIndex(0);
         QCOMPARE(yaml(), loaded);
-        doc.undoStack().setIndex(2);
-        QVERIFY(doc.controller().locked(
-            [&] { return doc.controller().simulation().cloth().isPinned(7); }));
+        doc.undoStack().setIndex(3);
+        const std::string edited = yaml();
+        QVERIFY2(edited.find("vertices: [4, 2, 7]") != std::string::npos, edited.c_str());
+        QVERIFY(doc.controller().locked([&] {
+            return doc.controller().simulation().cloth().isPinned(7);
+        }));
+        doc.undoStack().setIndex(0);
+        QCOMPARE(yaml(), loaded);
     }
 
     void pinningWithoutAPinsConstraintAddsOne() {

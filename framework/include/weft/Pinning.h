@@ -28,9 +28,8 @@ public:
 
     // Pins one more vertex, kept over the next attach (a reset, a rebuilt cloth).
     virtual void pin(Cloth& cloth, Index vertex) = 0;
-    // Frees a vertex this component holds: it gets its mass back; a vertex it lists but has
-    // released leaves the list (what a reset would pin). Throws ParameterError for a vertex
-    // it neither holds nor lists.
+    // Frees a vertex this component holds: it gets its mass back. Throws ParameterError for
+    // a vertex it does not hold.
     virtual void unpin(Cloth& cloth, Index vertex) = 0;
     // Frees every vertex this component holds (the report's key p).
     virtual void release(Cloth& cloth) = 0;

@@ -214,32 +214,6 @@ private slots:
         }
     }
 
-    // A listed vertex that a release freed: unpinning it takes it off the list (what the
-    // next attach pins), leaves the cloth as the release left it; a second unpin is refused.
-    void unpinningAReleasedVertexTakesItOffTheList() {
-        Cloth cloth = gridCloth(3, 3);
-        auto pins = create<Constraint>(*registry_, "pins");
-        pins->params().set("vertices", IntList{0, 2});
-        pins->attach(cloth);
-        ActionContext context{cloth, 0.0};
-        pins->invoke("release", context);
-        QCOMPARE(pins->params().getIntList("vertices"), (IntList{0, 2}));
-        const std::uint64_t revision = pins->params().revision();
-        pins->invoke("unpin", context, vertexArg(2));
-        QCOMPARE(pins->params().getIntList("vertices"), (IntList{0}));
-        QVERIFY(pins->params().revision() > revision);
-        QVERIFY(!cloth.isPinned(0) && !cloth.isPinned(2));
-        try {
-            pins->invoke("unpin", context, vertexArg(2));
-            QFAIL("unpinning a vertex neither held nor listed was accepted");
-        } catch (const ParameterError& error) {
-            QVERIFY2(QString(error.what()).contains("vertex 2"), error.what());
-        }
-        Cloth fresh = gridCloth(3, 3);
-        pins->attach(fresh);
-        QCOMPARE(pinnedSet(fresh), (std::set<Index>{0}));
-    }
-
     // Unpinning a vertex that a selector pinned spells the selection out as a list, so
     // that the edit survives the next attach.
     void unpinningASelectedVertexKeepsTheEdit() {
