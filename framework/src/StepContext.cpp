@@ -98,80 +98,82 @@ struct FailureUnlessDone {
     throw failure("the forces together", {});
 }
 
-}  // namespace
+// The forces part by part, each part clearing its forces, adding every force's and
+// checking them while its particles are in its thread's cache; then, when `update` is given
+// and the forces came out finite, the update of each part once every part's forces are done
+// (the forces read the positions and velocities at the edges of the neighbouring parts, the
+// update writes them), checked block by block while what it wrote is still in the cache. One
+// job: the pool keeps a thread on the same range of pieces in both phases. Returns whether
+// the updated state is finite (true without an update).
+bool evaluateByParts(const StepContext& context, const PartwiseForces& partwise, Cloth& cloth,
+                     const RangeBody* update) {
+    const std::size_t n = cloth.particleCount();
+    const int parts = partCount(context.threads, n, kParticleLoopGrain);
+    partwise.prepare(context, cloth, parts);
+    std::atomic<bool> forcesFinite{cloth.acceleration.allFinite()};
+    std::atomic<bool> stateFinite{true};
+    const auto run = [&](std::size_t phase, std::size_t part, std::size_t) {
+        const auto [begin, end] = partRange(n, kParticleLoopGrain, parts, int(part));
+        if (phase == 0) {
+            FailureUnlessDone record{forcesFinite};
+            record.done = partwise.addToPart(context, cloth, int(part), begin, end);
+            return;
+        }
+        if (!forcesFinite.load(std::memory_order_relaxed)) return;
+        bool finite = true;
+        for (std::size_t first = begin; first < end; first += kUpdateBlock) {
+            const std::size_t last = std::min(end, first + kUpdateBlock);
+            (*update)(first, last);
+            finite = finite && detail::allFinite(cloth.x, first, last) &&
+                     detail::allFinite(cloth.v, first, last);
+        }
+        if (!finite) stateFinite.store(false, std::memory_order_relaxed);
+    };
+    const Phase phases[2] = {{std::size_t(parts), 1}, {std::size_t(parts), 1}};
+    parallelPhases(context.threads, std::span(phases, update ? 2 : 1), run);
+    if (!forcesFinite.load()) reportNonFiniteForces(context, cloth);
+    return stateFinite.load();
+}
 
-void StepContext::computeForces(Cloth& cloth) const {
-    const PartwiseForces partwise(forces);
-    if (partwise.all) {
-        // One loop: each part clears its forces, adds every force's and checks them while
-        // its particles are in its thread's cache.
-        const std::size_t n = cloth.particleCount();
-        const int parts = partCount(threads, n, kParticleLoopGrain);
-        partwise.prepare(*this, cloth, parts);
-        std::atomic<bool> finite{true};
-        const Phase phase[1] = {{std::size_t(parts), 1}};
-        parallelPhases(threads, phase, [&](std::size_t, std::size_t part, std::size_t) {
-            const auto [begin, end] = partRange(n, kParticleLoopGrain, parts, int(part));
-            if (!partwise.addToPart(*this, cloth, int(part), begin, end))
-                finite.store(false, std::memory_order_relaxed);
-        });
-        if (!finite.load() || !cloth.acceleration.allFinite()) reportNonFiniteForces(*this, cloth);
-        return;
-    }
+// The forces one after the other, each with its own loops, for a scene with a force that
+// does not take the PartwiseForce role.
+void evaluateForceByForce(const StepContext& context, Cloth& cloth) {
     // Cleared on the step's threads, each the particles it works on through the step: a
     // serial clear would pull every thread's forces into one core's cache, and back.
     Vec3* force = cloth.force.data();
     parallelFor(
-        threads, cloth.particleCount(),
+        context.threads, cloth.particleCount(),
         [force](std::size_t begin, std::size_t end) {
             for (std::size_t p = begin; p < end; ++p) force[p].setZero();
         },
         kParticleLoopGrain);
     cloth.acceleration.setZero();
-    for (Force* force : forces)
-        detail::runGuarded(*force, "addForces", step, time,
-                           [&] { force->addForces(*this, cloth); });
-    if (!cloth.acceleration.allFinite() || !detail::allFinite(cloth.force, threads))
-        reportNonFiniteForces(*this, cloth);
+    for (Force* f : context.forces)
+        detail::runGuarded(*f, "addForces", context.step, context.time,
+                           [&] { f->addForces(context, cloth); });
+    if (!cloth.acceleration.allFinite() || !detail::allFinite(cloth.force, context.threads))
+        reportNonFiniteForces(context, cloth);
+}
+
+}  // namespace
+
+void StepContext::computeForces(Cloth& cloth) const {
+    const PartwiseForces partwise(forces);
+    if (partwise.all)
+        evaluateByParts(*this, partwise, cloth, nullptr);
+    else
+        evaluateForceByForce(*this, cloth);
 }
 
 void StepContext::integrateParticles(Cloth& cloth, const RangeBody& update) const {
     const PartwiseForces partwise(forces);
-    const std::size_t n = cloth.particleCount();
     if (!partwise.all) {
-        computeForces(cloth);
-        parallelFor(threads, n, update, kParticleLoopGrain);
+        evaluateForceByForce(*this, cloth);
+        parallelFor(threads, cloth.particleCount(), update, kParticleLoopGrain);
         return;
     }
-    const int parts = partCount(threads, n, kParticleLoopGrain);
-    partwise.prepare(*this, cloth, parts);
-    // Two phases of one job, each part run by the same thread in both (the pool keeps a
-    // thread on its range of pieces): the forces, which read the positions and velocities at
-    // the edges of the neighbouring parts, then, once every part's forces are done, the
-    // update, which writes them.
-    std::atomic<bool> forcesFinite{cloth.acceleration.allFinite()};
-    std::atomic<bool> stateFinite{true};
-    const Phase phases[2] = {{std::size_t(parts), 1}, {std::size_t(parts), 1}};
-    parallelPhases(threads, phases, [&](std::size_t phase, std::size_t part, std::size_t) {
-        const auto [begin, end] = partRange(n, kParticleLoopGrain, parts, int(part));
-        if (phase == 0) {
-            FailureUnlessDone record{forcesFinite};
-            record.done = partwise.addToPart(*this, cloth, int(part), begin, end);
-            return;
-        }
-        if (!forcesFinite.load(std::memory_order_relaxed)) return;
-        // Block by block, each checked while what the update wrote is still in the cache.
-        bool finite = true;
-        for (std::size_t first = begin; first < end; first += kUpdateBlock) {
-            const std::size_t last = std::min(end, first + kUpdateBlock);
-            update(first, last);
-            finite = finite && detail::allFinite(cloth.x, first, last) &&
-                     detail::allFinite(cloth.v, first, last);
-        }
-        if (!finite) stateFinite.store(false, std::memory_order_relaxed);
-    });
-    if (!forcesFinite.load()) reportNonFiniteForces(*this, cloth);
-    if (trace) trace->stateChecked = stateFinite.load();
+    const bool finite = evaluateByParts(*this, partwise, cloth, &update);
+    if (trace) trace->stateChecked = finite;
 }
 
 void StepContext::projectConstraints(Cloth& cloth) const {
