@@ -1,4 +1,5 @@
-weft_add_plugin(xpbd Xpbd.cpp SpringChains.cpp ChainSolver.cpp ChainSweep.cpp Tethers.cpp Plugin.cpp)
+weft_add_plugin(xpbd Xpbd.cpp SpringChains.cpp ChainSolver.cpp ChainSweep.cpp Tethers.cpp LensBlock.cpp
+  Plugin.cpp)
 # sqrt without errno and arithmetic without trap semantics let GCC vectorise the solver's
 # loops (ChainSolver.cpp); the results are the same correctly rounded values.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

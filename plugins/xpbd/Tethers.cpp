@@ -1,5 +1,7 @@
 #include "Tethers.h"
 
+#include "LensBlock.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -83,6 +85,11 @@ std::size_t Tethers::count() const {
                                                   [](Index a) { return a >= 0; }));
 }
 
+std::size_t Tethers::blocksSharingAnchors() const {
+    return static_cast<std::size_t>(std::count_if(blockPair_.begin(), blockPair_.end(),
+                                                  [](Index pair) { return pair >= 0; }));
+}
+
 void Tethers::update(const Cloth& cloth) {
     const std::size_t n = cloth.particleCount();
     if (!built_ || particles_ != n || springs_ != cloth.springs.size() ||
@@ -120,6 +127,7 @@ void Tethers::build(const Cloth& cloth) {
         if (cloth.invMass[p] == Real(0)) pinned_.push_back(Index(p));
     anchor_.assign(2 * n, -1);
     length_.assign(2 * n, 0);
+    blockPair_.clear();
     if (pinned_.empty()) return;
 
     // Springs per particle (any kind of positive stiffness), for the paths.
@@ -184,6 +192,21 @@ void Tethers::build(const Cloth& cloth) {
                 static_cast<Real>(std::max(straight, path[2 * p + k] / kGridDetour));
         }
     }
+
+    constexpr std::size_t kBlock = LensBlock::kSize;
+    blockPair_.assign(n / kBlock, -1);
+    for (std::size_t block = 0; block < blockPair_.size(); ++block) {
+        const std::size_t first = block * kBlock;
+        const Index pair = pair_[first];
+        if (pair < 0) continue;
+        const auto [a, b] = pairs_[std::size_t(pair)];
+        bool shared = true;
+        for (std::size_t p = first; shared && p < first + kBlock; ++p) {
+            const Index q = pair_[p];
+            shared = q == pair || (q >= 0 && pairs_[std::size_t(q)] == std::make_pair(b, a));
+        }
+        if (shared) blockPair_[block] = pair;
+    }
 }
 
 void Tethers::measureAxes(const Cloth& cloth) {
@@ -202,28 +225,74 @@ void Tethers::measureAxes(const Cloth& cloth) {
 
 void Tethers::projectRange(Cloth& cloth, std::size_t begin, std::size_t end) const {
     if (pinned_.empty()) return;
-    std::vector<Vec3>& x = cloth.x;
-    for (std::size_t p = begin; p < end; ++p) {
-        const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
-        if (a < 0) continue;
-        const Real ra = length_[2 * p];
-        const Real da2 = (x[p] - x[a]).squaredNorm();
-        if (b < 0) {
-            if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+    constexpr std::size_t kBlock = LensBlock::kSize;
+    for (std::size_t p = begin; p < end;) {
+        const std::size_t block = p / kBlock, last = std::min(end, (block + 1) * kBlock);
+        if (p == block * kBlock && last - p == kBlock && blockPair_[block] >= 0) {
+            projectBlock(cloth.x, block);
+            p = last;
             continue;
         }
-        const Real rb = length_[2 * p + 1];
-        const Real db2 = (x[p] - x[b]).squaredNorm();
-        // Most particles are within their tethers.
-        if (da2 <= ra * ra && db2 <= rb * rb) continue;
-        const Axis& axis = axes_[std::size_t(pair_[p])];
-        // Pins moved further apart than the cloth between them reaches: both tethers
-        // cannot hold, and the nearer one does.
-        if (axis.span > ra + rb) {
-            if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
-            continue;
-        }
-        x[p] = nearestInLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
+        for (; p < last; ++p) projectParticle(cloth.x, p);
+    }
+}
+
+void Tethers::projectParticle(std::vector<Vec3>& x, std::size_t p) const {
+    const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
+    if (a < 0) return;
+    const Real ra = length_[2 * p];
+    const Real da2 = (x[p] - x[a]).squaredNorm();
+    if (b < 0) {
+        if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+        return;
+    }
+    const Real rb = length_[2 * p + 1];
+    const Real db2 = (x[p] - x[b]).squaredNorm();
+    // Most particles are within their tethers.
+    if (da2 <= ra * ra && db2 <= rb * rb) return;
+    const Axis& axis = axes_[std::size_t(pair_[p])];
+    // Pins moved further apart than the cloth between them reaches: both tethers cannot
+    // hold, and the nearer one does.
+    if (axis.span > ra + rb) {
+        if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+        return;
+    }
+    x[p] = nearestInLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
+}
+
+void Tethers::projectBlock(std::vector<Vec3>& x, std::size_t block) const {
+    // Below this many particles beyond their tethers, the block's few go one at a time.
+    constexpr std::size_t kSideBySideFrom = 12;
+    constexpr std::size_t kBlock = LensBlock::kSize;
+    const std::size_t first = block * kBlock;
+    const std::size_t pair = std::size_t(blockPair_[block]);
+    const Index anchorA = pairs_[pair].first;
+    const Vec3 a = x[std::size_t(anchorA)], b = x[std::size_t(pairs_[pair].second)];
+    const Axis& axis = axes_[pair];
+    LensBlock lens;
+    for (std::size_t i = 0; i < kBlock; ++i) {
+        const std::size_t p = first + i;
+        lens.x[i] = x[p].x();
+        lens.y[i] = x[p].y();
+        lens.z[i] = x[p].z();
+        lens.ra[i] = length_[2 * p];
+        lens.rb[i] = length_[2 * p + 1];
+        lens.swapped[i] = anchor_[2 * p] != anchorA;
+    }
+    const std::size_t outside = lens.findOutside(a, b);
+    if (outside == 0) return;
+    if (outside < kSideBySideFrom || !(axis.span > Real(0))) {
+        for (std::size_t i = 0; i < kBlock; ++i)
+            if (lens.outside[i]) projectParticle(x, first + i);
+        return;
+    }
+    lens.project(a, b, axis);
+    for (std::size_t i = 0; i < kBlock; ++i) {
+        if (!lens.outside[i]) continue;
+        if (lens.needsScalar[i])
+            projectParticle(x, first + i);
+        else
+            x[first + i] = Vec3(lens.x[i], lens.y[i], lens.z[i]);
     }
 }
 

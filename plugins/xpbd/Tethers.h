@@ -50,6 +50,9 @@ public:
     bool active() const { return !pinned_.empty(); }
 
     std::size_t count() const;
+    // Blocks of particles that projectRange projects side by side (LensBlock), their
+    // particles sharing both anchors.
+    std::size_t blocksSharingAnchors() const;
     // Anchor and rest distance of particle p's first (nearest) and second tether; anchor -1
     // where it has none.
     Index anchor(std::size_t p, int which) const { return anchor_[2 * p + which]; }
@@ -57,6 +60,9 @@ public:
 
 private:
     void build(const Cloth& cloth);
+    // Block b of LensBlock::kSize particles at once, when blockPair_[b] names its anchors.
+    void projectBlock(std::vector<Vec3>& x, std::size_t block) const;
+    void projectParticle(std::vector<Vec3>& x, std::size_t p) const;
 
     std::vector<Index> pinned_;  // the anchors of the last build, increasing
     std::uint64_t topology_ = 0;
@@ -68,6 +74,10 @@ private:
     std::vector<std::pair<Index, Index>> pairs_;
     std::vector<Index> pair_;
     std::vector<Axis> axes_;  // per pair, as of the current projection
+    // Per block of LensBlock::kSize particles: the pair of anchors every particle of it has
+    // two tethers to (its first particle's, nearest first; the others' in either order), or
+    // -1 (a pin in the block, a particle with fewer tethers, another pair of anchors).
+    std::vector<Index> blockPair_;
 };
 
 }  // namespace weft::xpbd
