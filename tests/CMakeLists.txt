@@ -74,12 +74,18 @@ target_include_directories(weft_test_plugins_xpbd_chain_halves PRIVATE ${CMAKE_S
 target_sources(weft_test_plugins_xpbd_tethers PRIVATE ${CMAKE_SOURCE_DIR}/plugins/xpbd/Tethers.cpp
   ${CMAKE_SOURCE_DIR}/plugins/xpbd/LensBlock.cpp)
 target_include_directories(weft_test_plugins_xpbd_tethers PRIVATE ${CMAKE_SOURCE_DIR}/plugins/xpbd)
-# Compiled as the plugin compiles them (plugins/xpbd/CMakeLists.txt), so that the test runs the
-# vectorised LensBlock; without the shared precompiled header, made with other options.
+target_sources(weft_test_plugins_xpbd_particle_steps PRIVATE
+  ${CMAKE_SOURCE_DIR}/plugins/xpbd/ParticleSteps.cpp)
+target_include_directories(weft_test_plugins_xpbd_particle_steps PRIVATE
+  ${CMAKE_SOURCE_DIR}/plugins/xpbd)
+# Compiled as the plugin compiles them (plugins/xpbd/CMakeLists.txt), so that the tests run the
+# vectorised code; without the shared precompiled header, made with other options.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(
     ${CMAKE_SOURCE_DIR}/plugins/xpbd/Tethers.cpp ${CMAKE_SOURCE_DIR}/plugins/xpbd/LensBlock.cpp
-    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math" SKIP_PRECOMPILE_HEADERS ON)
+    ${CMAKE_SOURCE_DIR}/plugins/xpbd/ParticleSteps.cpp
+    PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off"
+    SKIP_PRECOMPILE_HEADERS ON)
 endif()
 target_sources(weft_test_plugins_implicit_euler_spring_graph PRIVATE
   ${CMAKE_SOURCE_DIR}/plugins/implicit_euler/SpringGraphPreconditioner.cpp)

@@ -1,5 +1,7 @@
 #include "Xpbd.h"
 
+#include "ParticleSteps.h"
+
 #include <weft/Force.h>
 #include <weft/Parallel.h>
 #include <weft/Roles.h>
@@ -129,6 +131,11 @@ bool Xpbd::sameSources(const SpringArrays& springs, int threads) const {
 void Xpbd::predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end) {
     const Vec3 g = cloth.acceleration;
     const std::vector<Real>& w = cloth.invMass;
+    if (ownVelocityDerivative_.empty()) {
+        predictParticles(h, g, w.data(), cloth.force.data(), cloth.x.data(), cloth.v.data(),
+                         previous_.data(), begin, end);
+        return;
+    }
     for (std::size_t p = begin; p < end; ++p) {
         previous_[p] = cloth.x[p];
         // A pinned particle has no motion of its own; pins move it in project().
@@ -138,11 +145,9 @@ void Xpbd::predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end
         }
         Vec3 dv = h * (w[p] * cloth.force[p] + g);
         // Linearly implicit in the particle's own velocity: f(v') = f(v) + D (v' - v).
-        if (!ownVelocityDerivative_.empty()) {
-            const Mat3 system = Mat3::Identity() - (h * w[p]) * ownVelocityDerivative_[p];
-            // Singular only for a force that grows with the velocity (D > 1 / (h w)): explicit.
-            if (std::abs(system.determinant()) > Real(1e-6)) dv = system.inverse() * dv;
-        }
+        const Mat3 system = Mat3::Identity() - (h * w[p]) * ownVelocityDerivative_[p];
+        // Singular only for a force that grows with the velocity (D > 1 / (h w)): explicit.
+        if (std::abs(system.determinant()) > Real(1e-6)) dv = system.inverse() * dv;
         cloth.v[p] += dv;
         cloth.x[p] += h * cloth.v[p];
     }
@@ -240,10 +245,9 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     const Real h = context.dt;
     const Real keep = static_cast<Real>(std::exp(-dampingRate_ * double(h)));
     const Real invH = Real(1) / h;
-    const std::vector<Real>& w = cloth.invMass;
     parallelChunks(context.threads, n, particleChunk_, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t p = begin; p < end; ++p)
-            if (w[p] != Real(0)) cloth.v[p] = (cloth.x[p] - previous_[p]) * (invH * keep);
+        velocitiesFromMotion(invH * keep, cloth.invMass.data(), cloth.x.data(), previous_.data(),
+                             cloth.v.data(), begin, end);
     });
 
     context.resolveCollisions(cloth);
