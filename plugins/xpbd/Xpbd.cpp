@@ -2,11 +2,13 @@
 
 #include "ParticleSteps.h"
 
+#include <weft/Constraint.h>
 #include <weft/Force.h>
 #include <weft/Parallel.h>
 #include <weft/Roles.h>
 #include <weft/SpringSource.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -168,7 +170,14 @@ void Xpbd::gatherOwnVelocityDerivatives(const StepContext& context, const Cloth&
     }
 }
 
-void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
+void Xpbd::velocitiesRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end) const {
+    // In double: exp(-r h) differs from 1 by less than float epsilon for small substeps.
+    const Real keep = static_cast<Real>(std::exp(-dampingRate_ * double(h)));
+    velocitiesFromMotion((Real(1) / h) * keep, cloth.invMass.data(), cloth.x.data(),
+                         previous_.data(), cloth.v.data(), begin, end);
+}
+
+void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict, bool velocities) {
     const Real h = context.dt;
     const std::size_t n = cloth.particleCount();
     const bool tethers = useTethers_ && tethers_.active();
@@ -195,6 +204,7 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
         add({Stage::FirstPhase, g}, {ChainSweep::firstPhasePieces(chains_, g), kBatchChunk});
         add({Stage::SecondPhase, g}, {ChainSweep::secondPhasePieces(chains_, g), kBatchChunk});
     }
+    if (velocities) add({Stage::Velocities}, {n, particleChunk_});
     const ChainConstants constants{compliance_.data(), damping_.data(), rest_.data(),
                                    lambda_.data()};
     const ChainState state{cloth.x, previous_, cloth.invMass};
@@ -208,6 +218,7 @@ void Xpbd::sweep(const StepContext& context, Cloth& cloth, bool predict) {
                     sweep_.solveSecond(chains_, stage.group, k, constants, state);
             }
             if (stage.kind == Stage::Predict) predictRange(h, cloth, begin, end);
+            if (stage.kind == Stage::Velocities) velocitiesRange(h, cloth, begin, end);
             if (tethers && (stage.kind == Stage::Predict || stage.kind == Stage::Tethers))
                 tethers_.projectRange(cloth, begin, end);
         });
@@ -234,21 +245,22 @@ void Xpbd::step(const StepContext& context, Cloth& cloth) {
     external.computeForces(cloth);
     gatherOwnVelocityDerivatives(external, cloth);
 
-    const std::size_t n = cloth.particleCount();
     if (useTethers_) tethers_.update(cloth);
+    // The velocities follow the last iteration's constraints: in its sweep's job, one fork
+    // and join fewer, when no constraint has anything to project (pins that stay put).
+    const bool constraintsIdle =
+        std::none_of(context.constraints.begin(), context.constraints.end(),
+                     [](const Constraint* c) { return c->projectsAnything(); });
     for (int it = 0; it < iterations_; ++it) {
-        sweep(context, cloth, it == 0);
+        const bool last = it + 1 == iterations_;
+        sweep(context, cloth, it == 0, last && constraintsIdle);
         context.projectConstraints(cloth);
     }
-
-    // In double: exp(-r h) differs from 1 by less than float epsilon for small substeps.
-    const Real h = context.dt;
-    const Real keep = static_cast<Real>(std::exp(-dampingRate_ * double(h)));
-    const Real invH = Real(1) / h;
-    parallelChunks(context.threads, n, particleChunk_, [&](std::size_t begin, std::size_t end) {
-        velocitiesFromMotion(invH * keep, cloth.invMass.data(), cloth.x.data(), previous_.data(),
-                             cloth.v.data(), begin, end);
-    });
+    if (!constraintsIdle)
+        parallelChunks(context.threads, cloth.particleCount(), particleChunk_,
+                       [&](std::size_t begin, std::size_t end) {
+                           velocitiesRange(context.dt, cloth, begin, end);
+                       });
 
     context.resolveCollisions(cloth);
 }

@@ -68,8 +68,10 @@ private:
     bool sameSources(const SpringArrays& springs, int threads) const;
     // One iteration over the cloth, as one parallel sweep (weft::parallelPhases): the
     // prediction (first iteration only), the tethers, then the chains group after group
-    // (ChainSweep.h).
-    void sweep(const StepContext& context, Cloth& cloth, bool predict);
+    // (ChainSweep.h), then, when `velocities` is set, the velocities from the substep's
+    // motion (velocitiesRange).
+    void sweep(const StepContext& context, Cloth& cloth, bool predict, bool velocities);
+    void velocitiesRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end) const;
     void predictRange(Real h, Cloth& cloth, std::size_t begin, std::size_t end);
     // Each particle's df_p/dv_p from the forces that give their derivatives (air drag: -c I),
     // which the prediction takes implicitly: a drag of any strength then slows a particle
@@ -101,7 +103,7 @@ private:
     // The sweep's phases, and what each is (Predict projects the tethers too; Tethers alone
     // is an iteration after the first).
     struct Stage {
-        enum Kind { Predict, Tethers, FirstPhase, SecondPhase } kind;
+        enum Kind { Predict, Tethers, FirstPhase, SecondPhase, Velocities } kind;
         std::size_t group = 0;
     };
     std::vector<Phase> phases_;
