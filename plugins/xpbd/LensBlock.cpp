@@ -1,5 +1,7 @@
 #include "LensBlock.h"
 
+#include "VectorClones.h"
+
 #include <cmath>
 
 namespace weft::xpbd {
@@ -20,11 +22,7 @@ inline bool timesRootAtMost(Real x, Real d2, Real y) {
 
 }  // namespace
 
-// Wider vectors where the processor has them: the same operations on more lanes, and no FMA
-// (neither target enables it), so the same bits.
-#define WEFT_LENS_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-
-WEFT_LENS_CLONES std::size_t LensBlock::findOutside(const Vec3& a, const Vec3& b) {
+WEFT_VECTOR_CLONES std::size_t LensBlock::findOutside(const Vec3& a, const Vec3& b) {
     const Real ax = a.x(), ay = a.y(), az = a.z(), bx = b.x(), by = b.y(), bz = b.z();
     unsigned count = 0;
     for (std::size_t i = 0; i < N; ++i) {
@@ -41,7 +39,7 @@ WEFT_LENS_CLONES std::size_t LensBlock::findOutside(const Vec3& a, const Vec3& b
     return count;
 }
 
-WEFT_LENS_CLONES void LensBlock::project(const Vec3& a, const Vec3& b, const Tethers::Axis& axis) {
+WEFT_VECTOR_CLONES void LensBlock::project(const Vec3& a, const Vec3& b, const Tethers::Axis& axis) {
     const Real x0 = a.x(), y0 = a.y(), z0 = a.z(), x1 = b.x(), y1 = b.y(), z1 = b.z();
     const Real u0 = axis.u.x(), v0 = axis.u.y(), w0 = axis.u.z();
     const Real span = axis.span, span2 = axis.span2, halfInverse = axis.halfInverse;

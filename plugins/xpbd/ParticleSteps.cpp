@@ -1,5 +1,7 @@
 #include "ParticleSteps.h"
 
+#include "VectorClones.h"
+
 #include <algorithm>
 
 namespace weft::xpbd {
@@ -51,10 +53,7 @@ inline void velocitiesFlat(Real scale, const Real* __restrict w, const Real* __r
 
 }  // namespace
 
-// Wider vectors where the processor has them; neither target enables FMA, so the same bits.
-#define WEFT_PARTICLE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-
-WEFT_PARTICLE_CLONES void predictParticles(Real h, const Vec3& g, const Real* invMass,
+WEFT_VECTOR_CLONES void predictParticles(Real h, const Vec3& g, const Real* invMass,
                                            const Vec3* force, Vec3* x, Vec3* v, Vec3* previous,
                                            std::size_t begin, std::size_t end) {
     alignas(64) Real gravity[3 * kBlock], w[3 * kBlock];
@@ -67,7 +66,7 @@ WEFT_PARTICLE_CLONES void predictParticles(Real h, const Vec3& g, const Real* in
     }
 }
 
-WEFT_PARTICLE_CLONES void velocitiesFromMotion(Real scale, const Real* invMass, const Vec3* x,
+WEFT_VECTOR_CLONES void velocitiesFromMotion(Real scale, const Real* invMass, const Vec3* x,
                                                const Vec3* previous, Vec3* v, std::size_t begin,
                                                std::size_t end) {
     alignas(64) Real w[3 * kBlock];

@@ -178,8 +178,9 @@ void Tethers::build(const Cloth& cloth) {
     std::map<std::pair<Index, Index>, Index> pairIndex;
     for (std::size_t p = 0; p < n; ++p) {
         if (cloth.invMass[p] == Real(0)) continue;
-        if (settled[p] == 2) {
-            const std::pair<Index, Index> key(source[2 * p], source[2 * p + 1]);
+        if (settled[p] > 0) {
+            const std::pair<Index, Index> key(source[2 * p],
+                                              settled[p] == 2 ? source[2 * p + 1] : -1);
             const auto [at, added] = pairIndex.emplace(key, Index(pairs_.size()));
             if (added) pairs_.push_back(key);
             pair_[p] = at->second;
@@ -198,7 +199,7 @@ void Tethers::build(const Cloth& cloth) {
     for (std::size_t block = 0; block < blockPair_.size(); ++block) {
         const std::size_t first = block * kBlock;
         const Index pair = pair_[first];
-        if (pair < 0) continue;
+        if (pair < 0 || pairs_[std::size_t(pair)].second < 0) continue;
         const auto [a, b] = pairs_[std::size_t(pair)];
         bool shared = true;
         for (std::size_t p = first; shared && p < first + kBlock; ++p) {
@@ -213,8 +214,13 @@ void Tethers::measureAxes(const Cloth& cloth) {
     const std::vector<Vec3>& x = cloth.x;
     // Once per pair of anchors (particles share a few pairs).
     axes_.resize(pairs_.size());
+    anchorsAt_.resize(pairs_.size());
     for (std::size_t k = 0; k < pairs_.size(); ++k) {
-        const Vec3 ab = x[pairs_[k].second] - x[pairs_[k].first];
+        const auto [first, second] = pairs_[k];
+        const Vec3 a = x[std::size_t(first)];
+        const Vec3 b = second >= 0 ? x[std::size_t(second)] : a;
+        anchorsAt_[k] = {a, b};
+        const Vec3 ab = b - a;
         Axis& axis = axes_[k];
         axis.span2 = ab.squaredNorm();
         axis.span = std::sqrt(axis.span2);
@@ -238,26 +244,27 @@ void Tethers::projectRange(Cloth& cloth, std::size_t begin, std::size_t end) con
 }
 
 void Tethers::projectParticle(std::vector<Vec3>& x, std::size_t p) const {
-    const Index a = anchor_[2 * p], b = anchor_[2 * p + 1];
-    if (a < 0) return;
+    if (pair_[p] < 0) return;
+    const std::size_t pair = std::size_t(pair_[p]);
+    const auto& [a, b] = anchorsAt_[pair];
     const Real ra = length_[2 * p];
-    const Real da2 = (x[p] - x[a]).squaredNorm();
-    if (b < 0) {
-        if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+    const Real da2 = (x[p] - a).squaredNorm();
+    if (pairs_[pair].second < 0) {
+        if (da2 > ra * ra) x[p] = ontoSphere(x[p], a, ra, da2);
         return;
     }
     const Real rb = length_[2 * p + 1];
-    const Real db2 = (x[p] - x[b]).squaredNorm();
+    const Real db2 = (x[p] - b).squaredNorm();
     // Most particles are within their tethers.
     if (da2 <= ra * ra && db2 <= rb * rb) return;
-    const Axis& axis = axes_[std::size_t(pair_[p])];
+    const Axis& axis = axes_[pair];
     // Pins moved further apart than the cloth between them reaches: both tethers cannot
     // hold, and the nearer one does.
     if (axis.span > ra + rb) {
-        if (da2 > ra * ra) x[p] = ontoSphere(x[p], x[a], ra, da2);
+        if (da2 > ra * ra) x[p] = ontoSphere(x[p], a, ra, da2);
         return;
     }
-    x[p] = nearestInLens(x[p], x[a], ra, da2, x[b], rb, db2, axis);
+    x[p] = nearestInLens(x[p], a, ra, da2, b, rb, db2, axis);
 }
 
 void Tethers::projectBlock(std::vector<Vec3>& x, std::size_t block) const {
@@ -267,7 +274,7 @@ void Tethers::projectBlock(std::vector<Vec3>& x, std::size_t block) const {
     const std::size_t first = block * kBlock;
     const std::size_t pair = std::size_t(blockPair_[block]);
     const Index anchorA = pairs_[pair].first;
-    const Vec3 a = x[std::size_t(anchorA)], b = x[std::size_t(pairs_[pair].second)];
+    const auto& [a, b] = anchorsAt_[pair];
     const Axis& axis = axes_[pair];
     LensBlock lens;
     for (std::size_t i = 0; i < kBlock; ++i) {

@@ -37,9 +37,10 @@ public:
     // Rebuilds the tethers when the pinned particles or the spring topology changed since
     // the last build; cheap otherwise (one pass over the inverse masses).
     void update(const Cloth& cloth);
-    // Measures the lines between the anchors as they are now; then projectRange() puts the
-    // particles of [begin, end) back within their tethers, each particle independently (the
-    // anchors do not move), so that ranges may run on any threads.
+    // Measures where the anchors are and the lines between them; then projectRange() puts
+    // the particles of [begin, end) back within their tethers, each particle independently and
+    // reading no other particle (the anchors' positions are those measured), so that ranges
+    // may run on any threads while others write the rest of the cloth.
     void measureAxes(const Cloth& cloth);
     void projectRange(Cloth& cloth, std::size_t begin, std::size_t end) const;
     // The nearest point to p within both balls |x - a| <= ra and |x - b| <= rb, which meet
@@ -70,10 +71,13 @@ private:
     bool built_ = false;
     std::vector<Index> anchor_;  // two per particle
     std::vector<Real> length_;
-    // The distinct pairs of anchors, and each particle's pair (-1: fewer than two tethers).
+    // The distinct pairs of anchors (second -1 for a particle with one tether), and each
+    // particle's pair (-1: no tether).
     std::vector<std::pair<Index, Index>> pairs_;
     std::vector<Index> pair_;
-    std::vector<Axis> axes_;  // per pair, as of the current projection
+    // Per pair, as measureAxes found them: the line between its anchors, and where they are.
+    std::vector<Axis> axes_;
+    std::vector<std::pair<Vec3, Vec3>> anchorsAt_;
     // Per block of LensBlock::kSize particles: the pair of anchors every particle of it has
     // two tethers to (its first particle's, nearest first; the others' in either order), or
     // -1 (a pin in the block, a particle with fewer tethers, another pair of anchors).

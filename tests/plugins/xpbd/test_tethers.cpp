@@ -318,7 +318,7 @@ private slots:
         // A hanging grid: pins at the two top corners, so that every row of 64 but the first
         // is a block whose particles share the two anchors, nearer one first on either side;
         // then with a third pin, at a bottom corner, nearer than a top one to all but the top
-        // rows' particles, which leaves blocks of both kinds.
+        // rows' particles, which leaves blocks of both kinds; then with one pin alone.
         GridSpec grid;
         grid.rows = 100;
         grid.cols = 64;
@@ -332,7 +332,7 @@ private slots:
         QCOMPARE(tethers.blocksSharingAnchors(), std::size_t(grid.rows - 1));
         std::mt19937 random(5);
         std::normal_distribution<double> push(0, 0.2);
-        for (int round = 0; round < 6; ++round) {
+        for (int round = 0; round < 8; ++round) {
             if (round == 4) {
                 cloth.pin(Index(n - 1));
                 tethers.update(cloth);
@@ -340,10 +340,18 @@ private slots:
                 QVERIFY2(shared > 5 && shared < std::size_t(grid.rows - 5),
                          qPrintable(QString("%1 blocks share their anchors").arg(shared)));
             }
+            if (round == 6) {  // one pin left: a tether each, none side by side
+                cloth.unpin(Index(grid.cols - 1));
+                cloth.unpin(Index(n - 1));
+                tethers.update(cloth);
+                QCOMPARE(tethers.blocksSharingAnchors(), std::size_t(0));
+                QCOMPARE(tethers.anchor(n - 1, 1), Index(-1));
+            }
             // Pulled down and sideways, most particles beyond their tethers, some not; the
             // pins moved apart in one round, beyond what the top row's tethers reach.
             Cloth moved = cloth;
             if (round == 3 || round == 5) moved.x[std::size_t(grid.cols - 1)].x() += Real(0.5);
+            if (round == 7) moved.x[0].y() += Real(0.3);  // the one pin moved
             for (std::size_t p = 0; p < n; ++p)
                 if (!moved.isPinned(Index(p)))
                     moved.x[p] +=
