@@ -1,9 +1,9 @@
 #pragma once
 // WEFT_VECTOR_CLONES before a function: compiled for AVX-512, for AVX2 and for the baseline
 // processor, the dynamic loader choosing by the processor it runs on (GCC's and Clang's
-// target_clones). The same operations on wider vectors; neither AVX target contracts a
-// multiply and an add into one rounding because the plugin is compiled with
-// -ffp-contract=off (CMakeLists.txt), so every clone gives the same bits.
+// target_clones). The same operations on wider vectors, and the same bits: the plugin is
+// compiled with -ffp-contract=off (CMakeLists.txt), without which the AVX-512 clone fuses
+// multiplies and adds (AVX-512F has the instructions) and rounds differently.
 //
 // Not under ThreadSanitizer: a clone's resolver runs while the loader relocates the plugin,
 // before the sanitizer's calls in it are bound, and jumps to an unrelocated address. There the
