@@ -39,7 +39,8 @@ WEFT_VECTOR_CLONES std::size_t LensBlock::findOutside(const Vec3& a, const Vec3&
     return count;
 }
 
-WEFT_VECTOR_CLONES void LensBlock::project(const Vec3& a, const Vec3& b, const Tethers::Axis& axis) {
+WEFT_VECTOR_CLONES void LensBlock::project(const Vec3& a, const Vec3& b,
+                                           const Tethers::Axis& axis) {
     const Real x0 = a.x(), y0 = a.y(), z0 = a.z(), x1 = b.x(), y1 = b.y(), z1 = b.z();
     const Real u0 = axis.u.x(), v0 = axis.u.y(), w0 = axis.u.z();
     const Real span = axis.span, span2 = axis.span2, halfInverse = axis.halfInverse;

@@ -54,8 +54,8 @@ inline void velocitiesFlat(Real scale, const Real* __restrict w, const Real* __r
 }  // namespace
 
 WEFT_VECTOR_CLONES void predictParticles(Real h, const Vec3& g, const Real* invMass,
-                                           const Vec3* force, Vec3* x, Vec3* v, Vec3* previous,
-                                           std::size_t begin, std::size_t end) {
+                                         const Vec3* force, Vec3* x, Vec3* v, Vec3* previous,
+                                         std::size_t begin, std::size_t end) {
     alignas(64) Real gravity[3 * kBlock], w[3 * kBlock];
     for (std::size_t j = 0; j < 3 * kBlock; ++j) gravity[j] = g[int(j % 3)];
     for (std::size_t first = begin; first < end; first += kBlock) {
@@ -67,8 +67,8 @@ WEFT_VECTOR_CLONES void predictParticles(Real h, const Vec3& g, const Real* invM
 }
 
 WEFT_VECTOR_CLONES void velocitiesFromMotion(Real scale, const Real* invMass, const Vec3* x,
-                                               const Vec3* previous, Vec3* v, std::size_t begin,
-                                               std::size_t end) {
+                                             const Vec3* previous, Vec3* v, std::size_t begin,
+                                             std::size_t end) {
     alignas(64) Real w[3 * kBlock];
     for (std::size_t first = begin; first < end; first += kBlock) {
         const std::size_t count = std::min(kBlock, end - first);

@@ -13,12 +13,12 @@ namespace weft::xpbd {
 
 // For each particle p of [begin, end): previous[p] = x[p]; then, if it is free,
 // v[p] += h (invMass[p] force[p] + g) and x[p] += h v[p]; if it is pinned, v[p] = 0 and x[p]
-// stays.
+// keeps its value, written back all the same (no other thread may read it meanwhile).
 void predictParticles(Real h, const Vec3& g, const Real* invMass, const Vec3* force, Vec3* x,
                       Vec3* v, Vec3* previous, std::size_t begin, std::size_t end);
 
 // For each free particle p of [begin, end): v[p] = (x[p] - previous[p]) * scale. A pinned
-// particle's velocity stays.
+// particle's velocity keeps its value, written back as well.
 void velocitiesFromMotion(Real scale, const Real* invMass, const Vec3* x, const Vec3* previous,
                           Vec3* v, std::size_t begin, std::size_t end);
 
