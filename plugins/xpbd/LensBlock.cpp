@@ -13,13 +13,6 @@ constexpr std::size_t N = LensBlock::kSize;
 // Eigen's order for the sum of three terms (a dot product or a squared norm of a Vec3).
 inline Real sum3(Real a, Real b, Real c) { return a + (b + c); }
 
-// Tethers.cpp's timesRootAtMost without branches: whether x sqrt(d2) <= y (d2 >= 0).
-inline bool timesRootAtMost(Real x, Real d2, Real y) {
-    const Real lhs = x * x * d2, rhs = y * y;
-    const bool up = y >= Real(0), negative = x <= Real(0);
-    return (negative & (up | (lhs >= rhs))) | (!negative & up & (lhs <= rhs));
-}
-
 }  // namespace
 
 WEFT_VECTOR_CLONES std::size_t LensBlock::findOutside(const Vec3& a, const Vec3& b) {

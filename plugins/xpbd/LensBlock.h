@@ -23,6 +23,14 @@
 
 namespace weft::xpbd {
 
+// Whether x sqrt(d2) <= y (d2 >= 0), by the signs and the squares, without the root; without
+// branches, so that it vectorises in LensBlock::project, and the same test in nearestInLens.
+inline bool timesRootAtMost(Real x, Real d2, Real y) {
+    const Real lhs = x * x * d2, rhs = y * y;
+    const bool up = y >= Real(0), negative = x <= Real(0);
+    return (negative & (up | (lhs >= rhs))) | (!negative & up & (lhs <= rhs));
+}
+
 struct LensBlock {
     static constexpr std::size_t kSize = 64;
 

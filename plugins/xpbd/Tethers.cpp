@@ -37,12 +37,6 @@ Vec3 ontoCircle(const Vec3& p, const Vec3& a, Real t, Real rho2, const Axis& axi
     return centre + radial * std::sqrt(rho2 / l2);
 }
 
-// Whether x sqrt(d2) <= y (d2 >= 0), by the signs and the squares, without the root.
-bool timesRootAtMost(Real x, Real d2, Real y) {
-    if (x <= Real(0)) return y >= Real(0) || x * x * d2 >= y * y;
-    return y >= Real(0) && x * x * d2 <= y * y;
-}
-
 }  // namespace
 
 // Where the spheres meet in a circle (the usual lens), which part of the lens' surface is
@@ -273,7 +267,6 @@ void Tethers::projectBlock(std::vector<Vec3>& x, std::size_t block) const {
     constexpr std::size_t kBlock = LensBlock::kSize;
     const std::size_t first = block * kBlock;
     const std::size_t pair = std::size_t(blockPair_[block]);
-    const Index anchorA = pairs_[pair].first;
     const auto& [a, b] = anchorsAt_[pair];
     const Axis& axis = axes_[pair];
     LensBlock lens;
@@ -284,7 +277,7 @@ void Tethers::projectBlock(std::vector<Vec3>& x, std::size_t block) const {
         lens.z[i] = x[p].z();
         lens.ra[i] = length_[2 * p];
         lens.rb[i] = length_[2 * p + 1];
-        lens.swapped[i] = anchor_[2 * p] != anchorA;
+        lens.swapped[i] = pair_[p] != blockPair_[block];  // the block's anchors, b first
     }
     const std::size_t outside = lens.findOutside(a, b);
     if (outside == 0) return;
