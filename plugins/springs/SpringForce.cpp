@@ -33,12 +33,14 @@ using Lanes = SpringForce::Lanes;
 
 // The cloth's x and v side by side in four-lane records, so that each end of a spring is two
 // aligned loads and its differences two vector subtractions.
+inline void packOne(const Vec3& x, const Vec3& v, ParticleState& packed) {
+    packed.x = Lanes{x.x(), x.y(), x.z(), Real(0)};
+    packed.v = Lanes{v.x(), v.y(), v.z(), Real(0)};
+}
+
 void packParticles(const Vec3* x, const Vec3* v, std::size_t first, std::size_t last,
                    ParticleState* state) {
-    for (std::size_t p = first; p < last; ++p) {
-        state[p].x = Lanes{x[p].x(), x[p].y(), x[p].z(), Real(0)};
-        state[p].v = Lanes{v[p].x(), v[p].y(), v[p].z(), Real(0)};
-    }
+    for (std::size_t p = first; p < last; ++p) packOne(x[p], v[p], state[p]);
 }
 
 // The seed's formula for one spring, from the differences of its ends' positions (dx, dy,
@@ -91,51 +93,106 @@ void springBlock(const SpringArrays& s, const ParticleState* state, Real kScale,
     }
 }
 
+// Springs gathered one by one for the vector loop, at most kBlock of them: their ends'
+// differences and their parameters, then their forces on their i ends.
+struct GatheredSprings {
+    alignas(64) ParticleState delta[kBlock];  // xj - xi and vj - vi
+    alignas(64) Real rest[kBlock], k[kBlock], c[kBlock];
+    alignas(64) Real fx[kBlock], fy[kBlock], fz[kBlock];
+
+    void gather(std::size_t t, const SpringArrays& s, std::uint32_t spring, const ParticleState& i,
+                const ParticleState& j) {
+        delta[t].x = j.x - i.x;
+        delta[t].v = j.v - i.v;
+        rest[t] = s.restLength[spring];
+        k[t] = s.stiffness[spring];
+        c[t] = s.damping[spring];
+    }
+    void computeForces(std::size_t count, Real kScale, Real cScale) {
+        for (std::size_t t = 0; t < count; ++t)
+            springForce(delta[t].x[0], delta[t].x[1], delta[t].x[2], delta[t].v[0], delta[t].v[1],
+                        delta[t].v[2], rest[t], k[t], c[t], kScale, cScale, fx[t], fy[t], fz[t]);
+    }
+    Lanes force(std::size_t t) const { return Lanes{fx[t], fy[t], fz[t], Real(0)}; }
+};
+
 // Inner springs one by one, at most kBlock of them: as springBlock, each spring's f and -f
 // into its two slots.
 WEFT_SPRING_BLOCK_CLONES
 void singleBlock(const SpringArrays& s, const ParticleState* state, Real kScale, Real cScale,
                  const SpringLayout::Single* singles, std::size_t count, Lanes* slots) {
-    alignas(64) ParticleState delta[kBlock];
-    alignas(64) Real rest[kBlock], k[kBlock], c[kBlock];
+    GatheredSprings block;
     for (std::size_t t = 0; t < count; ++t) {
         const std::uint32_t spring = singles[t].spring;
-        const ParticleState& a = state[s.i[spring]];
-        const ParticleState& b = state[s.j[spring]];
-        delta[t].x = b.x - a.x;
-        delta[t].v = b.v - a.v;
-        rest[t] = s.restLength[spring];
-        k[t] = s.stiffness[spring];
-        c[t] = s.damping[spring];
+        block.gather(t, s, spring, state[s.i[spring]], state[s.j[spring]]);
     }
-    alignas(64) Real fx[kBlock], fy[kBlock], fz[kBlock];
-    for (std::size_t t = 0; t < count; ++t)
-        springForce(delta[t].x[0], delta[t].x[1], delta[t].x[2], delta[t].v[0], delta[t].v[1],
-                    delta[t].v[2], rest[t], k[t], c[t], kScale, cScale, fx[t], fy[t], fz[t]);
+    block.computeForces(count, kScale, cScale);
     for (std::size_t t = 0; t < count; ++t) {
-        const Lanes f = {fx[t], fy[t], fz[t], Real(0)};
+        const Lanes f = block.force(t);
         slots[singles[t].slot] = f;
         slots[singles[t].slot + 1] = -f;
     }
 }
 
-// The ends of springs across parts that this part owns, from the cloth's own arrays: the
-// other end's particle may not be packed yet, and nothing writes positions or velocities
-// while forces are computed.
-void crossingEnds(const SpringArrays& s, const Cloth& cloth, const SpringLayout::CrossingEnd* ends,
-                  std::size_t count, Real kScale, Real cScale, Lanes* slots) {
-    for (std::size_t e = 0; e < count; ++e) {
-        const std::uint32_t spring = ends[e].spring;
-        const Vec3& xa = cloth.x[s.i[spring]];
-        const Vec3& xb = cloth.x[s.j[spring]];
-        const Vec3& va = cloth.v[s.i[spring]];
-        const Vec3& vb = cloth.v[s.j[spring]];
-        Real fx, fy, fz;
-        springForce(xb.x() - xa.x(), xb.y() - xa.y(), xb.z() - xa.z(), vb.x() - va.x(),
-                    vb.y() - va.y(), vb.z() - va.z(), s.restLength[spring], s.stiffness[spring],
-                    s.damping[spring], kScale, cScale, fx, fy, fz);
-        const Lanes f = {fx, fy, fz, Real(0)};
-        slots[ends[e].slot] = ends[e].jEnd ? -f : f;
+// A part's halo (`count` particles in increasing order) packed at packed[h], from the cloth's
+// arrays, which nothing writes while forces are computed (another part may not have packed
+// them yet). Read towards the part's own particles [begin, end): those below it upwards,
+// those above it downwards, so that a hardware prefetcher following the reads runs into
+// this part's lines rather than on into the other part's.
+void packHalo(const Vec3* x, const Vec3* v, const std::uint32_t* particles, std::size_t count,
+              std::size_t begin, ParticleState* packed) {
+    std::size_t below = 0;
+    while (below < count && particles[below] < begin) ++below;
+    for (std::size_t h = 0; h < below; ++h) packOne(x[particles[h]], v[particles[h]], packed[h]);
+    for (std::size_t h = count; h-- > below;) packOne(x[particles[h]], v[particles[h]], packed[h]);
+}
+
+// PREFETCHW (x86-64; nothing elsewhere) of the cache lines holding [first, first + size),
+// but those up to `lastLine`, asked for just before.
+inline void prefetchForWriting(const void* first, std::size_t size, std::uintptr_t& lastLine) {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    constexpr std::uintptr_t kLine = 64;
+    const auto from = reinterpret_cast<std::uintptr_t>(first);
+    const std::uintptr_t last = (from + size - 1) / kLine;
+    for (std::uintptr_t line = from / kLine; line <= last; ++line) {
+        if (lastLine != ~std::uintptr_t(0) && line <= lastLine) continue;
+        // An address inside the range on every line, its first byte on the first.
+        const auto* byte = reinterpret_cast<const char*>(std::max(from, line * kLine));
+        asm volatile("prefetchw %0" ::"m"(*byte));
+    }
+    lastLine = last;
+#else
+    (void)first, (void)size, (void)lastLine;
+#endif
+}
+
+// Asks for the cache lines of the part's particles that other parts' halos hold, for writing:
+// those parts read them at the start of their evaluation, and the integrator writes them once
+// every part's forces are done. Asked for here, while this part's springs still run, the
+// lines come back meanwhile rather than one by one in the update, each a round trip to the
+// other core. Only a hint.
+void reclaimShared(const Vec3* x, const Vec3* v, const std::uint32_t* particles,
+                   std::size_t count) {
+    std::uintptr_t lastX = ~std::uintptr_t(0), lastV = ~std::uintptr_t(0);
+    for (std::size_t k = 0; k < count; ++k) {
+        prefetchForWriting(x + particles[k], sizeof(Vec3), lastX);
+        prefetchForWriting(v + particles[k], sizeof(Vec3), lastV);
+    }
+}
+
+// The part's own ends of springs across parts, at most kBlock of them, from its packed
+// particles and its halo: as singleBlock, but each end's slot gets only its own f or -f.
+WEFT_SPRING_BLOCK_CLONES
+void crossingBlock(const SpringArrays& s, const ParticleState* state,
+                   const SpringLayout::CrossingEnd* ends, std::size_t count, Real kScale,
+                   Real cScale, Lanes* slots) {
+    GatheredSprings block;
+    for (std::size_t t = 0; t < count; ++t)
+        block.gather(t, s, ends[t].spring, state[ends[t].i], state[ends[t].j]);
+    block.computeForces(count, kScale, cScale);
+    for (std::size_t t = 0; t < count; ++t) {
+        const Lanes f = block.force(t);
+        slots[ends[t].slot] = ends[t].jEnd ? -f : f;
     }
 }
 
@@ -190,7 +247,7 @@ void SpringForce::prepareParts(const StepContext&, Cloth& cloth, int parts) {
     if (cloth.springs.empty()) return;
     layout_.update(cloth, parts);
     slots_.resize(layout_.slotCount());
-    state_.resize(cloth.particleCount());
+    state_.resize(cloth.particleCount() + layout_.haloParticles().size());
 }
 
 void SpringForce::addPartForces(const StepContext&, Cloth& cloth, int part, std::size_t begin,
@@ -201,6 +258,11 @@ void SpringForce::addPartForces(const StepContext&, Cloth& cloth, int part, std:
     const Real cScale = static_cast<Real>(dampingScale_);
     ParticleState* state = state_.data();
     Lanes* slots = slots_.data();
+    // The other parts' particles first: their lines come from the other cores all at once,
+    // and this part reads nothing of theirs afterwards.
+    const std::size_t halo = layout_.partHalo(part);
+    packHalo(cloth.x.data(), cloth.v.data(), layout_.haloParticles().data() + halo,
+             layout_.partHalo(part + 1) - halo, begin, state + cloth.particleCount() + halo);
     packParticles(cloth.x.data(), cloth.v.data(), begin, end, state);
     const auto& runs = layout_.runs();
     for (std::size_t r = layout_.partRun(part); r < layout_.partRun(part + 1); ++r) {
@@ -215,9 +277,14 @@ void SpringForce::addPartForces(const StepContext&, Cloth& cloth, int part, std:
          first += kBlock)
         singleBlock(s, state, kScale, cScale, singles + first,
                     std::min(kBlock, layout_.partSingle(part + 1) - first), slots);
+    const std::size_t shared = layout_.partShared(part);
+    reclaimShared(cloth.x.data(), cloth.v.data(), layout_.sharedParticles().data() + shared,
+                  layout_.partShared(part + 1) - shared);
     const std::size_t crossing = layout_.partCrossing(part);
-    crossingEnds(s, cloth, layout_.crossings().data() + crossing,
-                 layout_.partCrossing(part + 1) - crossing, kScale, cScale, slots);
+    for (std::size_t first = crossing; first < layout_.partCrossing(part + 1); first += kBlock)
+        crossingBlock(s, state, layout_.crossings().data() + first,
+                      std::min(kBlock, layout_.partCrossing(part + 1) - first), kScale, cScale,
+                      slots);
     gatherParticles(layout_, slots, begin, end, cloth.force.data());
 }
 

@@ -5,7 +5,8 @@
 // with k, c and L0 taken per spring from the cloth and scaled by the two parameters.
 //
 // Computed in one parallel loop over the particles, each thread working on its own part as a
-// SpringLayout says: the particles' x and v packed in four-lane records; the springs in
+// SpringLayout says: the particles' x and v packed in four-lane records, with the part's halo
+// (the other parts' particles that its springs reach); the springs in
 // blocks whose arithmetic the compiler vectorises (with an AVX2 version chosen at run time
 // where the processor has it), each end's force into its slot; each particle's sum over its
 // slots, in increasing spring order. Each value is written by one thread and summed in a
@@ -58,8 +59,10 @@ private:
     double stiffnessScale_ = 1;
     double dampingScale_ = 1;
     SpringLayout layout_;
+    // The packed particles (the cloth's, then each part's halo) and each spring end's force,
+    // as SpringLayout places them.
     std::vector<ParticleState> state_;
-    std::vector<Lanes> slots_;  // each spring end's force, as SpringLayout places them
+    std::vector<Lanes> slots_;
 };
 
 }  // namespace weft::springs

@@ -72,10 +72,41 @@ void SpringLayout::build(const Cloth& cloth, int parts) {
         } else {
             slotOfI_[s] = static_cast<std::uint32_t>(slotCursor[a]++);
             slotOfJ_[s] = static_cast<std::uint32_t>(slotCursor[b]++);
-            partCrossings[a].push_back({spring, slotOfI_[s], false});
-            partCrossings[b].push_back({spring, slotOfJ_[s], true});
+            partCrossings[a].push_back({spring, slotOfI_[s], 0, 0, false});
+            partCrossings[b].push_back({spring, slotOfJ_[s], 0, 0, true});
         }
     }
+    // Each part's halo, and its crossing ends' indices into the packed particles.
+    haloParticles_.clear();
+    partHalo_.assign(partTotal + 1, 0);
+    for (std::size_t k = 0; k < partTotal; ++k) {
+        const std::size_t first = haloParticles_.size();
+        for (const CrossingEnd& end : partCrossings[k])
+            haloParticles_.push_back(end.jEnd ? springs.i[end.spring] : springs.j[end.spring]);
+        std::sort(haloParticles_.begin() + std::ptrdiff_t(first), haloParticles_.end());
+        haloParticles_.erase(std::unique(haloParticles_.begin() + std::ptrdiff_t(first),
+                                         haloParticles_.end()),
+                             haloParticles_.end());
+        partHalo_[k + 1] = haloParticles_.size();
+        for (CrossingEnd& end : partCrossings[k]) {
+            const Index far = end.jEnd ? springs.i[end.spring] : springs.j[end.spring];
+            const auto place = std::lower_bound(haloParticles_.begin() + std::ptrdiff_t(first),
+                                                haloParticles_.end(), std::uint32_t(far));
+            const auto packedFar =
+                static_cast<std::uint32_t>(n + std::size_t(place - haloParticles_.begin()));
+            end.i = end.jEnd ? packedFar : springs.i[end.spring];
+            end.j = end.jEnd ? springs.j[end.spring] : packedFar;
+        }
+    }
+    // What other parts read of each part: the halo entries, every one some part's particle.
+    shared_ = haloParticles_;
+    std::sort(shared_.begin(), shared_.end());
+    shared_.erase(std::unique(shared_.begin(), shared_.end()), shared_.end());
+    partShared_.assign(partTotal + 1, shared_.size());
+    for (std::size_t k = 0; k < partTotal; ++k)
+        partShared_[k] =
+            std::size_t(std::lower_bound(shared_.begin(), shared_.end(), particleBegin_[k]) -
+                        shared_.begin());
     runs_.clear();
     singles_.clear();
     crossings_.clear();

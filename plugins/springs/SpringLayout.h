@@ -11,7 +11,8 @@
 //   by side, f then -f: in runs of consecutive springs, or one by one where runs would be
 //   short (beside a part boundary, where inner and crossing springs alternate);
 // - a spring across two parts is computed by both, each writing only its own end's slot
-//   (the same inputs and operations give the same bits).
+//   (the same inputs and operations give the same bits), the other end read from the part's
+//   halo: a copy of the other parts' particles that its springs reach.
 // Then each particle adds its slots. A particle's entries name them in increasing spring
 // order, so that adding them one after the other repeats, per particle, exactly the
 // additions of a serial loop over the springs: the forces are the serial loop's bit for
@@ -43,9 +44,11 @@ public:
     struct Single {
         std::uint32_t spring, slot;
     };
-    // One end of a spring across parts, computed by the part that owns this end.
+    // One end of a spring across parts, computed by the part that owns this end. i and j
+    // are the spring's ends as indices into the packed particles: the own end's particle
+    // index, the other end's place in this part's halo.
     struct CrossingEnd {
-        std::uint32_t spring, slot;
+        std::uint32_t spring, slot, i, j;
         bool jEnd;  // the particle is the spring's j end: its slot holds -f
     };
 
@@ -65,6 +68,17 @@ public:
     std::size_t partSingle(int part) const { return partSingle_[std::size_t(part)]; }
     const std::vector<CrossingEnd>& crossings() const { return crossings_; }
     std::size_t partCrossing(int part) const { return partCrossing_[std::size_t(part)]; }
+    // Part k's halo: the other parts' particles at the far ends of its crossing springs, in
+    // increasing order, haloParticles()[partHalo(k)] up to haloParticles()[partHalo(k + 1)].
+    // The part packs them itself, from the cloth, at the start of its evaluation, after the
+    // cloth's own packed particles: halo entry h at packed index particles + h. Its crossing
+    // springs then read another core's lines once, together, and no other part's records.
+    const std::vector<std::uint32_t>& haloParticles() const { return haloParticles_; }
+    std::size_t partHalo(int part) const { return partHalo_[std::size_t(part)]; }
+    // Part k's particles in other parts' halos, in increasing order: sharedParticles()
+    // [partShared(k)] up to sharedParticles()[partShared(k + 1)].
+    const std::vector<std::uint32_t>& sharedParticles() const { return shared_; }
+    std::size_t partShared(int part) const { return partShared_[std::size_t(part)]; }
     // Particle p's slots, in increasing spring order, are entries()[offsets()[p]] up to
     // entries()[offsets()[p + 1]].
     const std::vector<std::uint32_t>& offsets() const { return offsets_; }
@@ -77,7 +91,11 @@ private:
     std::vector<Single> singles_;
     std::vector<std::size_t> partSingle_;  // parts + 1
     std::vector<CrossingEnd> crossings_;
-    std::vector<std::size_t> partCrossing_;         // parts + 1
+    std::vector<std::size_t> partCrossing_;  // parts + 1
+    std::vector<std::uint32_t> haloParticles_;
+    std::vector<std::size_t> partHalo_;  // parts + 1
+    std::vector<std::uint32_t> shared_;
+    std::vector<std::size_t> partShared_;           // parts + 1
     std::vector<std::uint32_t> slotOfI_, slotOfJ_;  // scratch
     std::vector<std::uint32_t> offsets_;
     std::vector<std::uint32_t> entries_;
