@@ -6,12 +6,12 @@
 //
 // Computed in one parallel loop over the particles, each thread working on its own part as a
 // SpringLayout says: the particles' x and v packed in four-lane records, with the part's halo
-// (the other parts' particles that its springs reach); the springs in
-// blocks whose arithmetic the compiler vectorises (with an AVX2 version chosen at run time
-// where the processor has it), each end's force into its slot; each particle's sum over its
-// slots, in increasing spring order. Each value is written by one thread and summed in a
-// fixed order, so the forces are bit-identical for any thread count, and identical to adding
-// f and -f spring after spring in one loop.
+// (the other parts' particles that its springs reach); the springs in blocks whose
+// arithmetic the compiler vectorises (with an AVX2 version chosen at run time where the
+// processor has it), each end's force into its slot; each particle's sum over its slots, in
+// increasing spring order. Each value is written by one thread and summed in a fixed order,
+// so the forces are bit-identical for any thread count, and identical to adding f and -f
+// spring after spring in one loop.
 //
 // It takes the SpringSource role: a solver that treats the springs as constraints (xpbd)
 // finds them, and the two scales, through it; and the PartwiseForce role, its loop's parts
