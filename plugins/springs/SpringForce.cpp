@@ -141,8 +141,8 @@ void singleBlock(const SpringArrays& s, const ParticleState* state, Real kScale,
 // this part's lines rather than on into the other part's.
 void packHalo(const Vec3* x, const Vec3* v, const std::uint32_t* particles, std::size_t count,
               std::size_t begin, ParticleState* packed) {
-    std::size_t below = 0;
-    while (below < count && particles[below] < begin) ++below;
+    const auto below =
+        std::size_t(std::lower_bound(particles, particles + count, begin) - particles);
     for (std::size_t h = 0; h < below; ++h) packOne(x[particles[h]], v[particles[h]], packed[h]);
     for (std::size_t h = count; h-- > below;) packOne(x[particles[h]], v[particles[h]], packed[h]);
 }

@@ -79,19 +79,20 @@ void SpringLayout::build(const Cloth& cloth, int parts) {
     // Each part's halo, and its crossing ends' indices into the packed particles.
     haloParticles_.clear();
     partHalo_.assign(partTotal + 1, 0);
+    auto farEnd = [&](const CrossingEnd& end) {
+        return end.jEnd ? springs.i[end.spring] : springs.j[end.spring];
+    };
     for (std::size_t k = 0; k < partTotal; ++k) {
         const std::size_t first = haloParticles_.size();
-        for (const CrossingEnd& end : partCrossings[k])
-            haloParticles_.push_back(end.jEnd ? springs.i[end.spring] : springs.j[end.spring]);
+        for (const CrossingEnd& end : partCrossings[k]) haloParticles_.push_back(farEnd(end));
         std::sort(haloParticles_.begin() + std::ptrdiff_t(first), haloParticles_.end());
         haloParticles_.erase(std::unique(haloParticles_.begin() + std::ptrdiff_t(first),
                                          haloParticles_.end()),
                              haloParticles_.end());
         partHalo_[k + 1] = haloParticles_.size();
         for (CrossingEnd& end : partCrossings[k]) {
-            const Index far = end.jEnd ? springs.i[end.spring] : springs.j[end.spring];
             const auto place = std::lower_bound(haloParticles_.begin() + std::ptrdiff_t(first),
-                                                haloParticles_.end(), std::uint32_t(far));
+                                                haloParticles_.end(), std::uint32_t(farEnd(end)));
             const auto packedFar =
                 static_cast<std::uint32_t>(n + std::size_t(place - haloParticles_.begin()));
             end.i = end.jEnd ? packedFar : springs.i[end.spring];
