@@ -84,6 +84,8 @@ private:
     void checkFinite(const char* phase, const Component* last);
     // cloth.x into substepStart_.
     void copyStartPositions();
+    // Leaves room past the end of the particle arrays that the step's threads write.
+    void keepRoomAfterParticleArrays();
 
     Scene& scene_;
     Cloth initial_;
